@@ -1,0 +1,83 @@
+cmake_minimum_required(VERSION 3.18)
+project(anmpc VERSION 0.1.0 LANGUAGES CXX)
+
+option(ANMPC_BUILD_PYTHON "Build the pybind11 module anmpc._core" OFF)
+option(ANMPC_BUILD_TESTS "Build the C++ test executables" ${PROJECT_IS_TOP_LEVEL})
+option(ANMPC_BUILD_BENCH "Build the C++ latency benchmarks" OFF)
+option(ANMPC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(ANMPC_NATIVE "Compile for the build machine's CPU (-march=native); wheels must not" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Eigen: from the cmeel-eigen wheel when building under pip (its prefix is found
+# through the build's own Python), else from the system.
+find_package(Python COMPONENTS Interpreter QUIET)
+if(Python_Interpreter_FOUND)
+  execute_process(
+    COMMAND "${Python_EXECUTABLE}" -c "import cmeel, os; print(os.path.join(os.path.dirname(cmeel.__path__[0]), 'cmeel.prefix'))"
+    OUTPUT_VARIABLE ANMPC_CMEEL_PREFIX OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(ANMPC_CMEEL_PREFIX AND EXISTS "${ANMPC_CMEEL_PREFIX}")
+    list(APPEND CMAKE_PREFIX_PATH "${ANMPC_CMEEL_PREFIX}")
+  endif()
+endif()
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+
+function(anmpc_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(ANMPC_WARNINGS_AS_ERRORS)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+add_library(anmpc_core STATIC
+  cpp/src/arm_model.cpp
+  cpp/src/plant.cpp
+  cpp/src/mode_filter.cpp
+  cpp/src/controller_config.cpp
+  cpp/src/supervisor.cpp
+  cpp/src/controller.cpp
+  cpp/src/trajectory.cpp
+  cpp/src/simulator.cpp)
+target_include_directories(anmpc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include)
+target_link_libraries(anmpc_core PUBLIC Eigen3::Eigen)
+target_compile_features(anmpc_core PUBLIC cxx_std_17)
+set_target_properties(anmpc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# No fused multiply-add contraction: results must not depend on the CPU flags.
+target_compile_options(anmpc_core PUBLIC -ffp-contract=off $<$<CONFIG:Release>:-O3>)
+if(ANMPC_NATIVE)
+  target_compile_options(anmpc_core PUBLIC -march=native)
+endif()
+anmpc_set_warnings(anmpc_core)
+
+if(ANMPC_BUILD_PYTHON)
+  find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(_core
+    cpp/bindings/module.cpp
+    cpp/bindings/expose_arm.cpp
+    cpp/bindings/expose_controller.cpp
+    cpp/bindings/expose_simulator.cpp)
+  target_link_libraries(_core PRIVATE anmpc_core)
+  anmpc_set_warnings(_core)
+  install(TARGETS _core LIBRARY DESTINATION anmpc)
+endif()
+
+if(ANMPC_BUILD_TESTS)
+  enable_testing()
+  add_executable(test_no_allocation cpp/tests/test_no_allocation.cpp)
+  target_link_libraries(test_no_allocation PRIVATE anmpc_core)
+  anmpc_set_warnings(test_no_allocation)
+  add_test(NAME no_allocation COMMAND test_no_allocation)
+  add_executable(test_bad_input cpp/tests/test_bad_input.cpp)
+  target_link_libraries(test_bad_input PRIVATE anmpc_core)
+  anmpc_set_warnings(test_bad_input)
+  add_test(NAME bad_input COMMAND test_bad_input)
+endif()
+
+if(ANMPC_BUILD_BENCH)
+  add_executable(bench_latency bench/bench_latency.cpp)
+  target_link_libraries(bench_latency PRIVATE anmpc_core)
+  anmpc_set_warnings(bench_latency)
+endif()

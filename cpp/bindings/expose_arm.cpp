@@ -1,0 +1,126 @@
+// ArmParams, the rigid-body functions and Plant.
+#include <sstream>
+#include <stdexcept>
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/operators.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "anmpc/arm_model.hpp"
+#include "anmpc/plant.hpp"
+#include "expose.hpp"
+
+namespace py = pybind11;
+
+namespace anmpc::bindings {
+
+namespace {
+
+ArmParams make_params(double c1, double c2, double c3, double mu1, double mu2) {
+  const ArmParams p{c1, c2, c3, mu1, mu2};
+  const std::string error = validation_error(p);
+  require(error.empty(), error);
+  return p;
+}
+
+std::string repr(const ArmParams& p) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "ArmParams(c1=" << p.c1 << ", c2=" << p.c2 << ", c3=" << p.c3 << ", mu1=" << p.mu1
+      << ", mu2=" << p.mu2 << ")";
+  return out.str();
+}
+
+Vec4 as_state(const Eigen::VectorXd& x) {
+  require(x.size() == 4, "state: needs 4 values (theta1, theta2, dtheta1, dtheta2), got " +
+                             std::to_string(x.size()));
+  require(x.allFinite(), "state: every entry must be finite");
+  return x;
+}
+
+Vec2 as_torque(const Eigen::VectorXd& tau) {
+  require(tau.size() == 2, "tau: needs 2 values (tau1, tau2), got " + std::to_string(tau.size()));
+  require(tau.allFinite(), "tau: every entry must be finite");
+  return tau;
+}
+
+}  // namespace
+
+void expose_arm(py::module_& m) {
+  py::class_<ArmParams>(m, "ArmParams",
+                        "Lumped parameters of the two-link arm (SPEC.md §1); immutable.")
+      .def(py::init(&make_params), py::arg("c1"), py::arg("c2"), py::arg("c3"), py::arg("mu1"),
+           py::arg("mu2"))
+      .def_readonly("c1", &ArmParams::c1)
+      .def_readonly("c2", &ArmParams::c2)
+      .def_readonly("c3", &ArmParams::c3)
+      .def_readonly("mu1", &ArmParams::mu1)
+      .def_readonly("mu2", &ArmParams::mu2)
+      .def_static("nominal", &ArmParams::nominal, "Table II of the paper.")
+      .def_static("payload", &ArmParams::payload, "With a 1 kg object gripped (section IV).")
+      .def_static(
+          "from_physical",
+          [](double m1, double m2, double l1, double l2, double lc1, double lc2, double I1,
+             double I2, double mu1, double mu2) {
+            const ArmParams p = ArmParams::from_physical(m1, m2, l1, l2, lc1, lc2, I1, I2, mu1, mu2);
+            return make_params(p.c1, p.c2, p.c3, p.mu1, p.mu2);
+          },
+          py::arg("m1"), py::arg("m2"), py::arg("l1"), py::arg("l2"), py::arg("lc1"),
+          py::arg("lc2"), py::arg("I1"), py::arg("I2"), py::arg("mu1"), py::arg("mu2"))
+      .def("to_array",
+           [](const ArmParams& p) {
+             return Eigen::Matrix<double, 5, 1>(p.c1, p.c2, p.c3, p.mu1, p.mu2);
+           },
+           "(c1, c2, c3, mu1, mu2) as a numpy array.")
+      .def(py::self == py::self)
+      .def(py::self != py::self)
+      .def("__hash__",
+           [](const ArmParams& p) {
+             return py::hash(py::make_tuple(p.c1, p.c2, p.c3, p.mu1, p.mu2));
+           })
+      .def("__repr__", &repr)
+      .def(py::pickle(
+          [](const ArmParams& p) { return py::make_tuple(p.c1, p.c2, p.c3, p.mu1, p.mu2); },
+          [](const py::tuple& t) {
+            return make_params(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
+                               t[3].cast<double>(), t[4].cast<double>());
+          }));
+
+  m.def("mass_matrix", &mass_matrix, py::arg("params"), py::arg("theta2"));
+  m.def("coriolis", &coriolis, py::arg("params"), py::arg("theta2"), py::arg("velocity"));
+  m.def("inverse_dynamics", &inverse_dynamics, py::arg("params"), py::arg("theta2"),
+        py::arg("velocity"), py::arg("acceleration"),
+        "M(theta) acc + phi + psi: the joint torque that produces `acceleration`.");
+  m.def("regressor_joint1", &regressor_joint1, py::arg("theta2"), py::arg("velocity"),
+        py::arg("acceleration"), "D1 of (14).");
+  m.def("regressor_joint2", &regressor_joint2, py::arg("theta2"), py::arg("velocity"),
+        py::arg("acceleration"), "D2 of (17).");
+
+  py::class_<Plant>(m, "Plant",
+                    "The simulated arm: zero-order-hold torque, RK4 with `substeps` per period.")
+      .def(py::init<const ArmParams&, double, int>(), py::arg("params"), py::arg("dt"),
+           py::arg("substeps") = 4)
+      .def("reset", [](Plant& p, const Eigen::VectorXd& x) { p.reset(as_state(x)); },
+           py::arg("state"))
+      .def("step", [](Plant& p, const Eigen::VectorXd& tau) { return Vec4(p.step(as_torque(tau))); },
+           py::arg("tau"), "Advance one period; returns the new state.")
+      .def_property_readonly("state", [](const Plant& p) { return Vec4(p.state()); })
+      .def_property_readonly("time", &Plant::time)
+      .def_property_readonly("params", &Plant::params)
+      .def_property_readonly("fault_gains", [](const Plant& p) { return Vec2(p.fault_gains()); })
+      .def_property_readonly("dt", &Plant::dt)
+      .def_property_readonly("substeps", &Plant::substeps)
+      .def("set_params", &Plant::set_params, py::arg("params"))
+      .def("set_fault_gains",
+           [](Plant& p, double h1, double h2) { p.set_fault_gains(Vec2(h1, h2)); },
+           py::arg("h1"), py::arg("h2"))
+      .def("acceleration",
+           [](const Plant& p, const Eigen::VectorXd& x, const Eigen::VectorXd& tau) {
+             return p.acceleration(as_state(x), as_torque(tau));
+           },
+           py::arg("state"), py::arg("tau"));
+}
+
+}  // namespace anmpc::bindings

@@ -1,0 +1,148 @@
+// The core ControllerConfig (filled by the Python dataclass anmpc.ControllerConfig),
+// the Controller and its enums.
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "anmpc/controller.hpp"
+#include "expose.hpp"
+
+namespace py = pybind11;
+
+namespace anmpc::bindings {
+
+namespace {
+
+const char* reason_name(StopReason r) {
+  switch (r) {
+    case StopReason::none: return "none";
+    case StopReason::actuator_fault: return "actuator_fault";
+    case StopReason::non_finite_measurement: return "non_finite_measurement";
+    case StopReason::angle_out_of_range: return "angle_out_of_range";
+    case StopReason::non_finite_desired: return "non_finite_desired";
+    case StopReason::time_not_advancing: return "time_not_advancing";
+    case StopReason::non_finite_torque: return "non_finite_torque";
+  }
+  return "none";
+}
+
+void require_differentiation(const Controller& c, Differentiation wanted, const char* method) {
+  require(c.config().differentiation == wanted,
+          std::string("differentiation: ") + method + " needs differentiation='" +
+              (wanted == Differentiation::exact ? "exact" : "backward") + "'");
+}
+
+}  // namespace
+
+void expose_controller(py::module_& m) {
+  py::enum_<Mode>(m, "Mode", "What the supervisor chose in the last step (SPEC.md §7).")
+      .value("ANMPC", Mode::anmpc)
+      .value("EXCITATION", Mode::excitation)
+      .value("SAFE_STOP", Mode::safe_stop);
+  py::enum_<Sigmoid>(m, "Sigmoid").value("bipolar", Sigmoid::bipolar).value("logistic", Sigmoid::logistic);
+  py::enum_<Differentiation>(m, "Differentiation")
+      .value("backward", Differentiation::backward)
+      .value("exact", Differentiation::exact);
+  py::enum_<Pairing>(m, "Pairing").value("average", Pairing::average).value("lag1", Pairing::lag1);
+  py::enum_<OnFault>(m, "OnFault")
+      .value("stop_all", OnFault::stop_all)
+      .value("stop_faulted", OnFault::stop_faulted);
+  m.def("stop_reason_names", [] {
+    py::list names;
+    for (int r = 0; r <= static_cast<int>(StopReason::non_finite_torque); ++r) {
+      names.append(reason_name(static_cast<StopReason>(r)));
+    }
+    return names;
+  });
+
+  py::class_<ControllerConfig>(m, "CoreConfig", "Plain C++ config; build it with anmpc.ControllerConfig.")
+      .def(py::init<>())
+      .def_readwrite("dt", &ControllerConfig::dt)
+      .def_readwrite("horizon", &ControllerConfig::horizon)
+      .def_readwrite("t_max", &ControllerConfig::t_max)
+      .def_readwrite("t_min", &ControllerConfig::t_min)
+      .def_readwrite("beta", &ControllerConfig::beta)
+      .def_readwrite("sigmoid", &ControllerConfig::sigmoid)
+      .def_readwrite("differentiation", &ControllerConfig::differentiation)
+      .def_readwrite("pairing", &ControllerConfig::pairing)
+      .def_readwrite("tau_min", &ControllerConfig::tau_min)
+      .def_readwrite("cond_max", &ControllerConfig::cond_max)
+      .def_property(
+          "window", [](const ControllerConfig& c) { return c.mode_filter.window; },
+          [](ControllerConfig& c, int v) { c.mode_filter.window = v; })
+      .def_property(
+          "min_fill", [](const ControllerConfig& c) { return c.mode_filter.min_fill; },
+          [](ControllerConfig& c, int v) { c.mode_filter.min_fill = v; })
+      .def_property(
+          "mode_trim", [](const ControllerConfig& c) { return c.mode_filter.trim; },
+          [](ControllerConfig& c, double v) { c.mode_filter.trim = v; })
+      .def_property(
+          "mode_bins", [](const ControllerConfig& c) { return c.mode_filter.bins; },
+          [](ControllerConfig& c, int v) { c.mode_filter.bins = v; })
+      .def_property(
+          "mode_levels", [](const ControllerConfig& c) { return c.mode_filter.levels; },
+          [](ControllerConfig& c, int v) { c.mode_filter.levels = v; })
+      .def_readwrite("v_threshold", &ControllerConfig::v_threshold)
+      .def_readwrite("confirm_steps", &ControllerConfig::confirm_steps)
+      .def_readwrite("on_fault", &ControllerConfig::on_fault)
+      .def_readwrite("trip_error", &ControllerConfig::trip_error)
+      .def_readwrite("trip_velocity", &ControllerConfig::trip_velocity)
+      .def_readwrite("excitation_amplitude", &ControllerConfig::excitation_amplitude)
+      .def_readwrite("excitation_frequency", &ControllerConfig::excitation_frequency)
+      .def_readwrite("excitation_duration", &ControllerConfig::excitation_duration)
+      .def_readwrite("tau_max", &ControllerConfig::tau_max)
+      .def("validation_error",
+           [](const ControllerConfig& c) { return validation_error(c); },
+           "Empty when valid, else 'field: rule (got value)'.");
+
+  py::class_<Controller>(m, "Controller", "The real-time ANMPC controller (SPEC.md §2-§8, §10).")
+      .def(py::init<const ControllerConfig&, const ArmParams&>(), py::arg("config"),
+           py::arg("initial_estimate"))
+      .def("reset", &Controller::reset)
+      .def(
+          "step",
+          [](Controller& c, double t, const Vec2& theta, const Vec2& desired, const Vec2& ahead) {
+            require_differentiation(c, Differentiation::backward, "step");
+            return c.step(t, theta, desired, ahead);
+          },
+          py::arg("t"), py::arg("theta"), py::arg("theta_des"), py::arg("theta_des_ahead"),
+          "One control period; returns (tau1, tau2). theta_des_ahead is theta_s(t + H dt).")
+      .def(
+          "step_exact",
+          [](Controller& c, double t, const Vec4& state, const Vec2& desired, const Vec2& ahead,
+             const Vec2& acceleration) {
+            require_differentiation(c, Differentiation::exact, "step_exact");
+            const Measurement m{state.head<2>(), state.tail<2>(), acceleration};
+            return c.step_exact(t, m, desired, ahead);
+          },
+          py::arg("t"), py::arg("state"), py::arg("theta_des"), py::arg("theta_des_ahead"),
+          py::arg("acceleration"))
+      .def_property_readonly("mode", &Controller::mode)
+      .def_property_readonly("reason",
+                             [](const Controller& c) -> py::object {
+                               if (c.reason() == StopReason::none) return py::none();
+                               return py::str(reason_name(c.reason()));
+                             })
+      .def_property_readonly("estimate", &Controller::estimate,
+                             "ArmParams used by the control law in the last step.")
+      .def_property_readonly(
+          "raw_estimate",
+          [](const Controller& c) {
+            const py::object p1 = c.status_p1() == EstimateStatus::ok
+                                      ? py::cast(Vec4(c.raw_p1())) : py::none();
+            const py::object p2 = c.status_p2() == EstimateStatus::ok
+                                      ? py::cast(Vec3(c.raw_p2())) : py::none();
+            return py::make_tuple(p1, p2);
+          },
+          "(P1, P2) of the last step, each None when that step skipped it.")
+      .def_property_readonly("filtered_estimate",
+                             [](const Controller& c) {
+                               return py::make_tuple(c.filtered_p1(), c.filtered_p2());
+                             })
+      .def_property_readonly("v", [](const Controller& c) { return Vec2(c.v()); })
+      .def_property_readonly("fault", [](const Controller& c) {
+        return py::make_tuple(c.fault(0), c.fault(1));
+      });
+}
+
+}  // namespace anmpc::bindings

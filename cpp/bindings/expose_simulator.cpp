@@ -1,0 +1,112 @@
+// Trajectories and the whole-run simulator (the GIL is released while it runs).
+#include <memory>
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "anmpc/simulator.hpp"
+#include "expose.hpp"
+
+namespace py = pybind11;
+
+namespace anmpc::bindings {
+
+namespace {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+template <class T>
+py::array_t<T> to_array(std::vector<T>&& column, py::ssize_t rows, py::ssize_t cols) {
+  auto* owned = new std::vector<T>(std::move(column));
+  py::capsule release(owned, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+  if (cols == 1) return py::array_t<T>({rows}, owned->data(), release);
+  return py::array_t<T>({rows, cols}, owned->data(), release);
+}
+
+SampledTrajectory make_sampled(const Eigen::VectorXd& t, const RowMatrix& theta) {
+  require(theta.cols() == 2, "theta: needs shape (n, 2), got (" + std::to_string(theta.rows()) +
+                                 ", " + std::to_string(theta.cols()) + ")");
+  std::vector<Vec2> rows(static_cast<std::size_t>(theta.rows()));
+  for (Eigen::Index i = 0; i < theta.rows(); ++i) rows[static_cast<std::size_t>(i)] = theta.row(i);
+  return SampledTrajectory(std::vector<double>(t.data(), t.data() + t.size()), std::move(rows));
+}
+
+Eigen::VectorXd evaluate(const Trajectory& trajectory, const Eigen::VectorXd& t) {
+  Eigen::VectorXd out(2 * t.size());
+  for (Eigen::Index i = 0; i < t.size(); ++i) out.segment<2>(2 * i) = trajectory.at(t(i));
+  return out;
+}
+
+}  // namespace
+
+void expose_simulator(py::module_& m) {
+  py::class_<Trajectory, std::shared_ptr<Trajectory>>(m, "Trajectory")
+      .def("__call__", [](const Trajectory& tr, double t) { return tr.at(t); }, py::arg("t"),
+           "theta_s(t) as (theta1, theta2).")
+      .def("sample",
+           [](const Trajectory& tr, const Eigen::VectorXd& t) {
+             Eigen::VectorXd flat = evaluate(tr, t);
+             return RowMatrix(Eigen::Map<RowMatrix>(flat.data(), t.size(), 2));
+           },
+           py::arg("t"), "theta_s at each time, shape (n, 2).");
+  py::class_<CosineTrajectory, Trajectory, std::shared_ptr<CosineTrajectory>>(
+      m, "CosineTrajectory", "theta_s_i(t) = offset_i + A_i (1 - cos(2 pi f_i t)).")
+      .def(py::init<const Vec2&, const Vec2&, const Vec2&>(),
+           py::arg("amplitude") = Vec2(0.5, 0.4), py::arg("frequency") = Vec2(0.5, 0.7),
+           py::arg("offset") = Vec2(0.0, 0.0))
+      .def_property_readonly("amplitude", [](const CosineTrajectory& c) { return Vec2(c.amplitude()); })
+      .def_property_readonly("frequency", [](const CosineTrajectory& c) { return Vec2(c.frequency()); })
+      .def_property_readonly("offset", [](const CosineTrajectory& c) { return Vec2(c.offset()); });
+  py::class_<SampledTrajectory, Trajectory, std::shared_ptr<SampledTrajectory>>(
+      m, "SampledTrajectory", "Linear interpolation in (t, theta) samples, held outside their span.")
+      .def(py::init(&make_sampled), py::arg("t"), py::arg("theta"));
+
+  m.def(
+      "simulate",
+      [](std::int64_t steps, double dt, int substeps, const ArmParams& plant_params,
+         const ArmParams& initial_estimate, const ControllerConfig& controller,
+         std::shared_ptr<Trajectory> desired,
+         const std::vector<std::pair<double, ArmParams>>& param_changes,
+         const std::vector<std::tuple<double, int, double>>& faults) {
+        SimulationSetup setup;
+        setup.steps = steps;
+        setup.dt = dt;
+        setup.substeps = substeps;
+        setup.plant_params = plant_params;
+        setup.initial_estimate = initial_estimate;
+        setup.controller = controller;
+        setup.desired = std::move(desired);
+        for (const auto& [t, p] : param_changes) setup.param_changes.push_back({t, p});
+        for (const auto& [t, joint, gain] : faults) setup.faults.push_back({t, joint, gain});
+        SimulationLog log;
+        {
+          py::gil_scoped_release release;
+          log = simulate(setup);
+        }
+        const auto n = static_cast<py::ssize_t>(steps);
+        py::dict out;
+        out["t"] = to_array(std::move(log.t), n, 1);
+        out["theta"] = to_array(std::move(log.theta), n, 2);
+        out["theta_des"] = to_array(std::move(log.theta_des), n, 2);
+        out["velocity"] = to_array(std::move(log.velocity), n, 2);
+        out["tau"] = to_array(std::move(log.tau), n, 2);
+        out["estimate"] = to_array(std::move(log.estimate), n, 5);
+        out["true_params"] = to_array(std::move(log.true_params), n, 5);
+        out["gains"] = to_array(std::move(log.gains), n, 2);
+        out["v"] = to_array(std::move(log.v), n, 2);
+        out["raw_p1"] = to_array(std::move(log.raw_p1), n, 4);
+        out["raw_p2"] = to_array(std::move(log.raw_p2), n, 3);
+        out["fault"] = to_array(std::move(log.fault), n, 2);
+        out["mode"] = to_array(std::move(log.mode), n, 1);
+        out["reason"] = to_array(std::move(log.reason), n, 1);
+        return out;
+      },
+      py::arg("steps"), py::arg("dt"), py::arg("substeps"), py::arg("plant_params"),
+      py::arg("initial_estimate"), py::arg("controller"), py::arg("desired"),
+      py::arg("param_changes"), py::arg("faults"),
+      "Low-level whole-run simulation; use anmpc.simulate(Scenario).");
+}
+
+}  // namespace anmpc::bindings

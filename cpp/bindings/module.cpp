@@ -1,0 +1,11 @@
+// The compiled module anmpc._core: one expose_* file per topic.
+#include <pybind11/pybind11.h>
+
+#include "expose.hpp"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "anmpc C++ core: arm model, plant, ANMPC controller and simulator";
+  anmpc::bindings::expose_arm(m);
+  anmpc::bindings::expose_controller(m);
+  anmpc::bindings::expose_simulator(m);
+}

@@ -1,0 +1,58 @@
+// The two-link planar arm on a horizontal plane (SPEC.md §1): lumped
+// parameters, rigid-body terms, and the linear-in-parameters regressor rows.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "anmpc/types.hpp"
+
+namespace anmpc {
+
+// Lumped parameters of (1), (2). Joints are numbered 1 and 2 as in the paper.
+struct ArmParams {
+  double c1 = 0.0;
+  double c2 = 0.0;
+  double c3 = 0.0;
+  double mu1 = 0.0;
+  double mu2 = 0.0;
+
+  static ArmParams nominal() noexcept { return {0.0711, 0.0173, 0.0152, 0.0390, 0.0350}; }
+  static ArmParams payload() noexcept { return {0.1502, 0.0374, 0.0483, 0.0390, 0.0400}; }
+  // c1 uses m2*l1^2 (the paper prints m2*l2^2; l1 reproduces its c1 = 0.0711).
+  static ArmParams from_physical(double m1, double m2, double l1, double l2, double lc1,
+                                 double lc2, double I1, double I2, double mu1,
+                                 double mu2) noexcept;
+
+  // True when the parameters describe a physical arm: finite, c1, c2 > 0,
+  // friction >= 0 and a mass matrix positive definite for every theta2.
+  bool is_physical() const noexcept;
+
+  bool operator==(const ArmParams& other) const noexcept;
+  bool operator!=(const ArmParams& other) const noexcept { return !(*this == other); }
+};
+
+// Empty when the parameters are physical; otherwise "field: rule (got value)".
+std::string validation_error(const ArmParams& params);
+
+Mat2 mass_matrix(const ArmParams& p, double theta2) noexcept;
+// Coriolis and centrifugal terms phi of (1), (2).
+Vec2 coriolis(const ArmParams& p, double theta2, const Vec2& velocity) noexcept;
+// Viscous friction psi.
+Vec2 friction(const ArmParams& p, const Vec2& velocity) noexcept;
+// M(theta) acc + phi + psi: the torque that produces `acceleration`.
+Vec2 inverse_dynamics(const ArmParams& p, double theta2, const Vec2& velocity,
+                      const Vec2& acceleration) noexcept;
+// Acceleration under the effective joint torque diag(h) tau.
+Vec2 forward_dynamics(const ArmParams& p, double theta2, const Vec2& velocity,
+                      const Vec2& effective_torque) noexcept;
+
+using Regressor1 = Eigen::Matrix<double, 1, 4>;
+using Regressor2 = Eigen::Matrix<double, 1, 3>;
+// D1 of (14): D1 (c1, c2, c3, mu1)^T is the first row of the dynamics.
+Regressor1 regressor_joint1(double theta2, const Vec2& velocity, const Vec2& acceleration) noexcept;
+// D2 of (17): D2 (c2, c3, mu2)^T is the second row of the dynamics.
+Regressor2 regressor_joint2(double theta2, const Vec2& velocity, const Vec2& acceleration) noexcept;
+
+}  // namespace anmpc

@@ -1,0 +1,85 @@
+// The ANMPC controller: one real-time step composes every stage in the data
+// flow order measurement -> differentiator -> (reference; estimators -> mode
+// filters -> fault detector) -> supervisor -> torque.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "anmpc/arm_model.hpp"
+#include "anmpc/controller_config.hpp"
+#include "anmpc/differentiator.hpp"
+#include "anmpc/fault_detector.hpp"
+#include "anmpc/mode_filter.hpp"
+#include "anmpc/supervisor.hpp"
+#include "anmpc/window_estimator.hpp"
+
+namespace anmpc {
+
+// Largest angle accepted as a measurement, rad.
+constexpr double max_measured_angle = 1e3;
+
+class Controller {
+ public:
+  // Throws std::invalid_argument naming the field on an invalid config or estimate.
+  Controller(const ControllerConfig& config, const ArmParams& initial_estimate);
+
+  void reset() noexcept;
+
+  // One control period in backward-difference mode: theta is the measured
+  // angle at t, desired = theta_s(t), desired_ahead = theta_s(t + H dt).
+  // Never allocates, never throws, never returns a non-finite torque.
+  Vec2 step(double t, const Vec2& theta, const Vec2& desired, const Vec2& desired_ahead) noexcept;
+  // The same with measured velocity and acceleration (Differentiation::exact).
+  Vec2 step_exact(double t, const Measurement& measurement, const Vec2& desired,
+                  const Vec2& desired_ahead) noexcept;
+
+  const ControllerConfig& config() const noexcept { return config_; }
+  Mode mode() const noexcept { return supervisor_.mode(); }
+  StopReason reason() const noexcept { return supervisor_.reason(); }
+  // The parameters the control law used in the last step.
+  const ArmParams& estimate() const noexcept { return law_estimate_; }
+  // Latest unfiltered P1, P2 and whether they were produced in the last step.
+  const Vec4& raw_p1() const noexcept { return raw_p1_; }
+  const Vec3& raw_p2() const noexcept { return raw_p2_; }
+  EstimateStatus status_p1() const noexcept { return status_p1_; }
+  EstimateStatus status_p2() const noexcept { return status_p2_; }
+  // Mode-filtered P1, P2.
+  Vec4 filtered_p1() const noexcept;
+  Vec3 filtered_p2() const noexcept;
+  const Vec2& v() const noexcept { return detector_.v(); }
+  bool fault(int joint_index) const noexcept { return detector_.fault(joint_index); }
+  const Measurement& measurement() const noexcept { return measurement_; }
+
+ private:
+  Vec2 run(double t, const Vec2& desired, const Vec2& desired_ahead) noexcept;
+  bool accept_input(double t, const Vec2& theta, const Vec2& desired,
+                    const Vec2& desired_ahead) noexcept;
+  void estimate_parameters() noexcept;
+  Vec2 control_torque(double t, const Vec2& desired, const Vec2& desired_ahead) const noexcept;
+  Vec2 finish(Vec2 torque) noexcept;
+
+  ControllerConfig config_;
+  ArmParams initial_estimate_;
+  BackwardDifferentiator differentiator_;
+  WindowEstimator<4> estimator1_;
+  WindowEstimator<3> estimator2_;
+  std::array<ModeFilter, 4> filters1_;  // c1, c2, c3, mu1 over h1
+  std::array<ModeFilter, 3> filters2_;  // c2, c3, mu2 over h2
+  FaultDetector detector_;
+  Supervisor supervisor_;
+
+  Measurement measurement_;
+  ArmParams law_estimate_;
+  Vec4 raw_p1_ = Vec4::Zero();
+  Vec3 raw_p2_ = Vec3::Zero();
+  EstimateStatus status_p1_ = EstimateStatus::filling;
+  EstimateStatus status_p2_ = EstimateStatus::filling;
+  std::int64_t estimates_produced_ = 0;
+  Vec2 torque_lag1_ = Vec2::Zero();  // tau(k-1)
+  Vec2 torque_lag2_ = Vec2::Zero();  // tau(k-2)
+  double last_time_ = 0.0;
+  bool has_stepped_ = false;
+};
+
+}  // namespace anmpc

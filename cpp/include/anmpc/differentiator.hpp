@@ -1,0 +1,42 @@
+// Approximate differentiation (3), (4): only the angle is measured; velocity and
+// acceleration are backward differences.
+#pragma once
+
+#include "anmpc/types.hpp"
+
+namespace anmpc {
+
+// Angle, velocity and acceleration as the controller sees them at one sample.
+struct Measurement {
+  Vec2 theta = Vec2::Zero();
+  Vec2 velocity = Vec2::Zero();
+  Vec2 acceleration = Vec2::Zero();
+};
+
+class BackwardDifferentiator {
+ public:
+  explicit BackwardDifferentiator(double dt) noexcept : inv_dt_(1.0 / dt) {}
+
+  void reset() noexcept { primed_ = false; }
+
+  // The first sample after reset fills the history, so velocity and acceleration start at 0.
+  const Measurement& update(const Vec2& theta) noexcept {
+    if (!primed_) {
+      last_ = Measurement{theta, Vec2::Zero(), Vec2::Zero()};
+      primed_ = true;
+      return last_;
+    }
+    const Vec2 velocity = (theta - last_.theta) * inv_dt_;
+    last_.acceleration = (velocity - last_.velocity) * inv_dt_;
+    last_.velocity = velocity;
+    last_.theta = theta;
+    return last_;
+  }
+
+ private:
+  double inv_dt_;
+  bool primed_ = false;
+  Measurement last_;
+};
+
+}  // namespace anmpc

@@ -1,0 +1,50 @@
+// Elimination of estimate error (section III-D, SPEC.md §6): the histogram
+// mode of the last N raw estimates of one parameter.
+//
+// The window is kept sorted incrementally (one binary search and one shift per
+// new sample), so the histogram needs no rebuild: the count of a bin is the
+// distance between two binary searches. The mode is found by refinement:
+//   1. the range is the trimmed [q, 1 - q] quantile range, so heavy tails do
+//      not stretch the bins;
+//   2. `bins` equal bins over the range; the densest one (the first on ties)
+//      becomes the range of the next level, `levels` times;
+//   3. the value is the median of the samples in the final densest bin.
+#pragma once
+
+#include <vector>
+
+namespace anmpc {
+
+struct ModeFilterConfig {
+  int window = 200;     // N: the last N produced estimates
+  int min_fill = 50;    // until then the filter reports its prior
+  double trim = 0.1;    // quantile cut at each end of the sorted window
+  int bins = 8;
+  int levels = 3;
+};
+
+class ModeFilter {
+ public:
+  // Allocates its two buffers here, never afterwards. The config must be valid
+  // (ControllerConfig validation checks it).
+  ModeFilter(const ModeFilterConfig& config, double prior);
+
+  void reset(double prior) noexcept;
+  void push(double sample) noexcept;  // sample must be finite
+
+  double value() const noexcept { return count_ >= config_.min_fill ? mode_ : prior_; }
+  int size() const noexcept { return count_; }
+
+ private:
+  double compute_mode() const noexcept;
+
+  ModeFilterConfig config_;
+  double prior_;
+  double mode_;
+  std::vector<double> ring_;    // arrival order, to know which sample leaves
+  std::vector<double> sorted_;  // the same samples, ascending
+  int count_ = 0;
+  int oldest_ = 0;
+};
+
+}  // namespace anmpc

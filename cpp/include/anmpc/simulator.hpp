@@ -1,0 +1,51 @@
+// A whole closed-loop run in C++: the plant, the controller and the desired
+// trajectory, with timed parameter changes and actuator faults, logged into
+// arrays sized once for the run.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "anmpc/controller.hpp"
+#include "anmpc/plant.hpp"
+#include "anmpc/trajectory.hpp"
+
+namespace anmpc {
+
+// An event takes effect at the first control step k with k dt >= time.
+struct ParamChangeEvent {
+  double time;
+  ArmParams params;
+};
+struct ActuatorFaultEvent {
+  double time;
+  int joint;  // 1 or 2
+  double gain;
+};
+
+struct SimulationSetup {
+  std::int64_t steps = 0;  // control periods to run
+  double dt = 1e-3;
+  int substeps = 4;
+  ArmParams plant_params = ArmParams::nominal();
+  ArmParams initial_estimate = ArmParams::nominal();
+  ControllerConfig controller{};
+  std::shared_ptr<const Trajectory> desired;
+  std::vector<ParamChangeEvent> param_changes;  // sorted by time
+  std::vector<ActuatorFaultEvent> faults;       // sorted by time
+};
+
+// One row per control step; 2-vectors are stored row-major (k * 2 + i).
+struct SimulationLog {
+  std::vector<double> t, theta, theta_des, velocity, tau, estimate /*k*5*/, true_params /*k*5*/,
+      gains, v, raw_p1 /*k*4, NaN when skipped*/, raw_p2 /*k*3*/;
+  std::vector<std::uint8_t> fault, mode, reason;
+
+  void resize(std::int64_t steps);
+};
+
+// Runs the whole scenario; throws std::invalid_argument on an invalid setup.
+SimulationLog simulate(const SimulationSetup& setup);
+
+}  // namespace anmpc

@@ -1,0 +1,59 @@
+// The flow of decision of the control input (Fig. 6, SPEC.md §7): ANMPC, the
+// excitation fallback (19), (20) when tracking is lost, and the safe stop.
+#pragma once
+
+#include <cstdint>
+
+#include "anmpc/controller_config.hpp"
+
+namespace anmpc {
+
+enum class Mode : std::uint8_t { anmpc, excitation, safe_stop };
+
+// Why the controller is in SAFE_STOP.
+enum class StopReason : std::uint8_t {
+  none,
+  actuator_fault,
+  non_finite_measurement,
+  angle_out_of_range,  // |theta| > 1e3 rad
+  non_finite_desired,
+  time_not_advancing,  // non-finite, or not after the previous step's
+  non_finite_torque,
+};
+
+class Supervisor {
+ public:
+  explicit Supervisor(const ControllerConfig& config) noexcept;
+
+  void reset() noexcept;
+
+  // Chooses the mode of this step. `estimates_produced` counts, since reset,
+  // the steps in which both estimators produced an estimate.
+  Mode update(double t, const Vec2& error, const Vec2& velocity, bool fault_stop,
+              std::int64_t estimates_produced) noexcept;
+
+  // Latches SAFE_STOP (bad input); only reset() leaves it.
+  void stop(StopReason reason) noexcept;
+
+  Vec2 excitation_torque(double t) const noexcept;
+  Mode mode() const noexcept { return mode_; }
+  StopReason reason() const noexcept { return reason_; }
+
+ private:
+  bool tracking_lost(const Vec2& error, const Vec2& velocity) const noexcept;
+
+  double trip_error_;
+  double trip_velocity_;
+  double duration_;
+  int estimates_needed_;
+  Vec2 amplitude_;
+  double frequency_;
+
+  Mode mode_ = Mode::anmpc;
+  StopReason reason_ = StopReason::none;
+  bool trip_armed_ = true;
+  double excitation_start_ = 0.0;
+  std::int64_t estimates_at_start_ = 0;
+};
+
+}  // namespace anmpc

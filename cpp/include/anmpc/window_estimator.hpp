@@ -1,0 +1,68 @@
+// Parameter estimation (13)-(18): an exact solve of the last N regressor rows
+// against the torques paired with them, on fixed-size types (N = 4 for joint 1,
+// N = 3 for joint 2).
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+namespace anmpc {
+
+enum class EstimateStatus {
+  ok,
+  filling,          // fewer than N rows since reset
+  low_torque,       // every |u| in the window below tau_min
+  ill_conditioned,  // singular, or the Hadamard proxy of the condition number above cond_max
+  non_finite,
+};
+
+template <int N>
+class WindowEstimator {
+ public:
+  using Row = Eigen::Matrix<double, 1, N>;
+  using Vector = Eigen::Matrix<double, N, 1>;
+  using Matrix = Eigen::Matrix<double, N, N>;
+
+  WindowEstimator(double tau_min, double cond_max) noexcept
+      : tau_min_(tau_min), cond_max_(cond_max) {}
+
+  void reset() noexcept { rows_seen_ = 0; }
+
+  // Rows live in a circular buffer: row order does not change the solution.
+  void push(const Row& row, double torque) noexcept {
+    rows_.row(next_) = row;
+    torques_(next_) = torque;
+    next_ = (next_ + 1) % N;
+    if (rows_seen_ < N) ++rows_seen_;
+  }
+
+  // Solves the window into `estimate` (P_i of (15), (18)); leaves it untouched
+  // unless the status is ok.
+  EstimateStatus solve(Vector& estimate) const noexcept {
+    if (rows_seen_ < N) return EstimateStatus::filling;
+    if (!rows_.allFinite() || !torques_.allFinite()) return EstimateStatus::non_finite;
+    if (torques_.cwiseAbs().maxCoeff() < tau_min_) return EstimateStatus::low_torque;
+    // Hadamard's inequality: |det A| <= prod ||row_i||, with equality for
+    // orthogonal rows. The ratio is a scale-free proxy for 1 / cond(A).
+    const double row_norms = rows_.rowwise().norm().prod();
+    const Eigen::PartialPivLU<Matrix> lu(rows_);
+    const double det = std::fabs(lu.determinant());
+    if (!(det > 0.0) || row_norms > cond_max_ * det) return EstimateStatus::ill_conditioned;
+    const Vector solution = lu.solve(torques_);
+    if (!solution.allFinite()) return EstimateStatus::non_finite;
+    estimate = solution;
+    return EstimateStatus::ok;
+  }
+
+ private:
+  double tau_min_;
+  double cond_max_;
+  Matrix rows_ = Matrix::Zero();
+  Vector torques_ = Vector::Zero();
+  int next_ = 0;
+  int rows_seen_ = 0;
+};
+
+}  // namespace anmpc

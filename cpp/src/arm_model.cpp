@@ -1,0 +1,109 @@
+#include "anmpc/arm_model.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace anmpc {
+
+ArmParams ArmParams::from_physical(double m1, double m2, double l1, double /*l2*/, double lc1,
+                                   double lc2, double I1, double I2, double mu1,
+                                   double mu2) noexcept {
+  // l2 does not enter the dynamics of a two-link arm: only the second link's
+  // centre of mass lc2 does. It is accepted so that Table II maps one to one.
+  ArmParams p;
+  p.c1 = m1 * lc1 * lc1 + m2 * l1 * l1 + m2 * lc2 * lc2 + I1 + I2;
+  p.c2 = m2 * lc2 * lc2 + I2;
+  p.c3 = m2 * l1 * lc2;
+  p.mu1 = mu1;
+  p.mu2 = mu2;
+  return p;
+}
+
+bool ArmParams::is_physical() const noexcept {
+  const bool finite = std::isfinite(c1) && std::isfinite(c2) && std::isfinite(c3) &&
+                      std::isfinite(mu1) && std::isfinite(mu2);
+  // det M = c1 c2 - c2^2 - c3^2 cos^2(theta2) is smallest at cos^2 = 1.
+  return finite && c1 > 0.0 && c2 > 0.0 && mu1 >= 0.0 && mu2 >= 0.0 &&
+         c1 * c2 - c2 * c2 - c3 * c3 > 0.0;
+}
+
+bool ArmParams::operator==(const ArmParams& o) const noexcept {
+  return c1 == o.c1 && c2 == o.c2 && c3 == o.c3 && mu1 == o.mu1 && mu2 == o.mu2;
+}
+
+std::string validation_error(const ArmParams& p) {
+  std::ostringstream out;
+  out.precision(17);
+  const char* names[] = {"c1", "c2", "c3", "mu1", "mu2"};
+  const double values[] = {p.c1, p.c2, p.c3, p.mu1, p.mu2};
+  for (int i = 0; i < 5; ++i) {
+    if (!std::isfinite(values[i])) {
+      out << names[i] << ": must be finite (got " << values[i] << ")";
+      return out.str();
+    }
+  }
+  if (!(p.c1 > 0.0)) {
+    out << "c1: must be > 0 (got " << p.c1 << ")";
+  } else if (!(p.c2 > 0.0)) {
+    out << "c2: must be > 0 (got " << p.c2 << ")";
+  } else if (p.mu1 < 0.0) {
+    out << "mu1: friction must be >= 0 (got " << p.mu1 << ")";
+  } else if (p.mu2 < 0.0) {
+    out << "mu2: friction must be >= 0 (got " << p.mu2 << ")";
+  } else if (!(p.c1 * p.c2 - p.c2 * p.c2 - p.c3 * p.c3 > 0.0)) {
+    out << "c3: mass matrix not positive definite for every theta2, c1*c2 - c2^2 - c3^2 = "
+        << p.c1 * p.c2 - p.c2 * p.c2 - p.c3 * p.c3 << " must be > 0";
+  }
+  return out.str();
+}
+
+Mat2 mass_matrix(const ArmParams& p, double theta2) noexcept {
+  const double c = std::cos(theta2);
+  Mat2 m;
+  m << p.c1 + 2.0 * p.c3 * c, p.c2 + p.c3 * c,
+       p.c2 + p.c3 * c,       p.c2;
+  return m;
+}
+
+Vec2 coriolis(const ArmParams& p, double theta2, const Vec2& v) noexcept {
+  const double s = std::sin(theta2);
+  return Vec2(-p.c3 * (2.0 * v(0) * v(1) + v(1) * v(1)) * s, p.c3 * v(0) * v(0) * s);
+}
+
+Vec2 friction(const ArmParams& p, const Vec2& v) noexcept {
+  return Vec2(p.mu1 * v(0), p.mu2 * v(1));
+}
+
+Vec2 inverse_dynamics(const ArmParams& p, double theta2, const Vec2& velocity,
+                      const Vec2& acceleration) noexcept {
+  return mass_matrix(p, theta2) * acceleration + coriolis(p, theta2, velocity) +
+         friction(p, velocity);
+}
+
+Vec2 forward_dynamics(const ArmParams& p, double theta2, const Vec2& velocity,
+                      const Vec2& effective_torque) noexcept {
+  const Mat2 m = mass_matrix(p, theta2);
+  const Vec2 rhs = effective_torque - coriolis(p, theta2, velocity) - friction(p, velocity);
+  // Closed-form 2x2 solve; det > 0 for physical parameters.
+  const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+  return Vec2(m(1, 1) * rhs(0) - m(0, 1) * rhs(1), m(0, 0) * rhs(1) - m(1, 0) * rhs(0)) / det;
+}
+
+Regressor1 regressor_joint1(double theta2, const Vec2& v, const Vec2& a) noexcept {
+  const double c = std::cos(theta2);
+  const double s = std::sin(theta2);
+  const double d1 = (2.0 * a(0) + a(1)) * c - (2.0 * v(0) * v(1) + v(1) * v(1)) * s;
+  Regressor1 row;
+  row << a(0), a(1), d1, v(0);
+  return row;
+}
+
+Regressor2 regressor_joint2(double theta2, const Vec2& v, const Vec2& a) noexcept {
+  const double c = std::cos(theta2);
+  const double s = std::sin(theta2);
+  Regressor2 row;
+  row << a(0) + a(1), a(0) * c + v(0) * v(0) * s, v(1);
+  return row;
+}
+
+}  // namespace anmpc

@@ -1,0 +1,67 @@
+#include "anmpc/supervisor.hpp"
+
+#include <cmath>
+
+namespace anmpc {
+
+Supervisor::Supervisor(const ControllerConfig& c) noexcept
+    : trip_error_(c.trip_error),
+      trip_velocity_(c.trip_velocity),
+      duration_(c.excitation_duration),
+      estimates_needed_(c.mode_filter.min_fill),
+      amplitude_(c.excitation_amplitude),
+      frequency_(c.excitation_frequency) {}
+
+void Supervisor::reset() noexcept {
+  mode_ = Mode::anmpc;
+  reason_ = StopReason::none;
+  trip_armed_ = true;
+  excitation_start_ = 0.0;
+  estimates_at_start_ = 0;
+}
+
+void Supervisor::stop(StopReason reason) noexcept {
+  if (mode_ == Mode::safe_stop) return;  // keep the first reason
+  mode_ = Mode::safe_stop;
+  reason_ = reason;
+}
+
+bool Supervisor::tracking_lost(const Vec2& error, const Vec2& velocity) const noexcept {
+  return error.cwiseAbs().maxCoeff() > trip_error_ ||
+         velocity.cwiseAbs().maxCoeff() > trip_velocity_;
+}
+
+Mode Supervisor::update(double t, const Vec2& error, const Vec2& velocity, bool fault_stop,
+                        std::int64_t estimates_produced) noexcept {
+  if (mode_ == Mode::safe_stop) return mode_;
+  if (fault_stop) {
+    stop(StopReason::actuator_fault);
+    return mode_;
+  }
+  const bool lost = tracking_lost(error, velocity);
+  if (mode_ == Mode::excitation) {
+    // Leave on time and data, not on tracking error: the excitation itself
+    // drives the arm away from the desired path.
+    const bool long_enough = t - excitation_start_ >= duration_;
+    const bool enough_data = estimates_produced - estimates_at_start_ >= estimates_needed_;
+    if (long_enough && enough_data) {
+      mode_ = Mode::anmpc;
+      // ANMPC starts far from the path; the trip re-arms once it is back.
+      trip_armed_ = false;
+    }
+    return mode_;
+  }
+  if (!lost) trip_armed_ = true;
+  if (lost && trip_armed_) {
+    mode_ = Mode::excitation;
+    excitation_start_ = t;
+    estimates_at_start_ = estimates_produced;
+  }
+  return mode_;
+}
+
+Vec2 Supervisor::excitation_torque(double t) const noexcept {
+  return -amplitude_ * std::sin(frequency_ * t);
+}
+
+}  // namespace anmpc

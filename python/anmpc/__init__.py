@@ -1,0 +1,45 @@
+"""anmpc: adaptive nonlinear model predictive control of a two-link planar arm,
+with online parameter estimation and actuator fault detection."""
+
+from . import scenarios
+from ._core import (
+    ArmParams,
+    CosineTrajectory,
+    Mode,
+    Plant,
+    SampledTrajectory,
+    Trajectory,
+    coriolis,
+    inverse_dynamics,
+    mass_matrix,
+    regressor_joint1,
+    regressor_joint2,
+)
+from .config import ControllerConfig
+from .controller import Controller
+from .results import SimResult
+from .scenario import ActuatorFault, ParamChange, Scenario, simulate
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "ActuatorFault",
+    "ArmParams",
+    "Controller",
+    "ControllerConfig",
+    "CosineTrajectory",
+    "Mode",
+    "ParamChange",
+    "Plant",
+    "SampledTrajectory",
+    "Scenario",
+    "SimResult",
+    "Trajectory",
+    "coriolis",
+    "inverse_dynamics",
+    "mass_matrix",
+    "regressor_joint1",
+    "regressor_joint2",
+    "scenarios",
+    "simulate",
+]

@@ -1,0 +1,113 @@
+"""ControllerConfig: every parameter of the controller, validated at construction."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Optional, Tuple, Union
+
+from . import _core
+
+Pair = Tuple[float, float]
+
+_CHOICES = {
+    "pairing": ("average", "lag1"),
+    "differentiation": ("backward", "exact"),
+    "sigmoid": ("bipolar", "logistic"),
+    "on_fault": ("stop_all", "stop_faulted"),
+}
+_CORE_ENUMS = {
+    "pairing": _core.Pairing,
+    "differentiation": _core.Differentiation,
+    "sigmoid": _core.Sigmoid,
+    "on_fault": _core.OnFault,
+}
+_PAIRS = ("t_max", "t_min", "beta", "v_threshold", "excitation_amplitude")
+_INTS = ("horizon", "window", "min_fill", "mode_bins", "mode_levels", "confirm_steps")
+
+
+def _as_pair(name: str, value) -> Pair:
+    try:
+        items = tuple(float(v) for v in value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}: needs two numbers (joint 1, joint 2), got {value!r}") from None
+    if len(items) != 2:
+        raise ValueError(f"{name}: needs two numbers (joint 1, joint 2), got {len(items)}")
+    return items  # type: ignore[return-value]
+
+
+def _as_int(name: str, value) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) and not (
+        isinstance(value, float) and value.is_integer()
+    ):
+        raise ValueError(f"{name}: needs a whole number, got {value!r}")
+    return int(value)
+
+
+@dataclasses.dataclass(frozen=True)
+class ControllerConfig:
+    """Controller parameters (SPEC.md §2-§9, Table III). Keyword-constructed, immutable.
+
+    `trip_velocity=None` disables the velocity trip; `tau_max=None` means no
+    saturation, a number bounds both joints, a pair bounds each.
+    """
+
+    dt: float = 0.001
+    horizon: int = 10
+    t_max: Pair = (10.0, 10.0)
+    t_min: Pair = (0.0, 0.0)
+    beta: Pair = (0.1, 0.1)
+    sigmoid: str = "bipolar"
+    differentiation: str = "backward"
+    pairing: str = "average"
+    tau_min: float = 1e-9
+    cond_max: float = 1e16
+    window: int = 200
+    min_fill: int = 50
+    mode_trim: float = 0.1
+    mode_bins: int = 8
+    mode_levels: int = 3
+    v_threshold: Pair = (1.0, 0.5)
+    confirm_steps: int = 1
+    on_fault: str = "stop_all"
+    trip_error: float = 0.5
+    trip_velocity: Optional[float] = None
+    excitation_amplitude: Pair = (10.0, 6.0)
+    excitation_frequency: float = 5.0
+    excitation_duration: float = 1.0
+    tau_max: Union[None, float, Pair] = None
+
+    def __post_init__(self) -> None:
+        for name in _PAIRS:
+            object.__setattr__(self, name, _as_pair(name, getattr(self, name)))
+        for name in _INTS:
+            object.__setattr__(self, name, _as_int(name, getattr(self, name)))
+        for name, options in _CHOICES.items():
+            if getattr(self, name) not in options:
+                raise ValueError(f"{name}: must be one of {options}, got {getattr(self, name)!r}")
+        if self.tau_max is not None and not isinstance(self.tau_max, (int, float)):
+            object.__setattr__(self, "tau_max", _as_pair("tau_max", self.tau_max))
+        error = self.to_core().validation_error()
+        if error:
+            raise ValueError(error)
+
+    def to_core(self) -> _core.CoreConfig:
+        """The plain C++ struct the controller and simulator take."""
+        core = _core.CoreConfig()
+        for field in dataclasses.fields(self):
+            value = getattr(self, field.name)
+            if field.name in _CORE_ENUMS:
+                value = getattr(_CORE_ENUMS[field.name], value)
+            elif field.name == "trip_velocity":
+                value = math.inf if value is None else float(value)
+            elif field.name == "tau_max":
+                value = (math.inf, math.inf) if value is None else value
+                value = (float(value), float(value)) if isinstance(value, (int, float)) else value
+            try:
+                setattr(core, field.name, value)
+            except TypeError:
+                raise ValueError(f"{field.name}: needs a number, got {value!r}") from None
+        return core
+
+    def replace(self, **changes) -> "ControllerConfig":
+        return dataclasses.replace(self, **changes)

@@ -1,0 +1,32 @@
+"""The ANMPC controller as Python sees it: the C++ class, built from a ControllerConfig."""
+
+from __future__ import annotations
+
+from typing import Optional
+
+from . import _core
+from .config import ControllerConfig
+
+
+class Controller(_core.Controller):
+    """Real-time ANMPC controller (SPEC.md §2-§8, §10).
+
+    `step(t, theta, theta_des, theta_des_ahead)` runs one control period and
+    returns (tau1, tau2); `theta_des_ahead` is theta_s(t + horizon * dt).
+    After each step: `mode`, `estimate`, `raw_estimate`, `v`, `fault`, `reason`.
+    """
+
+    def __init__(
+        self,
+        config: Optional[ControllerConfig] = None,
+        initial_estimate: Optional[_core.ArmParams] = None,
+    ) -> None:
+        self._config = config if config is not None else ControllerConfig()
+        if not isinstance(self._config, ControllerConfig):
+            raise ValueError(f"config: needs an anmpc.ControllerConfig, got {type(config).__name__}")
+        estimate = initial_estimate if initial_estimate is not None else _core.ArmParams.nominal()
+        super().__init__(self._config.to_core(), estimate)
+
+    @property
+    def config(self) -> ControllerConfig:
+        return self._config

@@ -1,0 +1,132 @@
+"""Scenario: everything a closed-loop run needs, validated; and simulate()."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _core
+from .config import ControllerConfig
+from .results import SimResult
+
+ArmParams = _core.ArmParams
+CosineTrajectory = _core.CosineTrajectory
+SampledTrajectory = _core.SampledTrajectory
+
+
+@dataclasses.dataclass(frozen=True)
+class ParamChange:
+    """The plant's parameters become `params` at time `t` (a period boundary)."""
+
+    t: float
+    params: ArmParams
+
+
+@dataclasses.dataclass(frozen=True)
+class ActuatorFault:
+    """The fault gain h of `joint` (1 or 2) becomes `gain` at time `t`."""
+
+    t: float
+    joint: int
+    gain: float = 0.0
+
+
+Event = Union[ParamChange, ActuatorFault]
+
+
+def _steps(duration: float, dt: float) -> int:
+    steps = round(duration / dt)
+    if steps < 1 or abs(steps * dt - duration) > 1e-9 * max(1.0, duration):
+        raise ValueError(f"duration: must be a whole number of periods dt={dt} (got {duration})")
+    return steps
+
+
+def _check_event(event: Event, duration: float) -> None:
+    if not isinstance(event, (ParamChange, ActuatorFault)):
+        raise ValueError(f"events: needs ParamChange or ActuatorFault, got {type(event).__name__}")
+    if not (math.isfinite(event.t) and 0.0 <= event.t < duration):
+        raise ValueError(f"events: time must be in [0, duration={duration}) (got {event.t})")
+    if isinstance(event, ParamChange) and not isinstance(event.params, ArmParams):
+        raise ValueError("events: ParamChange.params must be an ArmParams")
+    if isinstance(event, ActuatorFault):
+        if event.joint not in (1, 2) or isinstance(event.joint, bool):
+            raise ValueError(f"events: ActuatorFault.joint must be 1 or 2 (got {event.joint!r})")
+        if not 0.0 <= event.gain <= 1.0:
+            raise ValueError(f"events: ActuatorFault.gain must be in [0, 1] (got {event.gain})")
+
+
+@dataclasses.dataclass(frozen=True)
+class Scenario:
+    """A closed-loop run: plant, controller, desired trajectory and timed events.
+
+    `controller=None` means ControllerConfig(dt=dt). Events must be sorted by
+    time; two events of one kind (same joint for faults) may not share a time.
+    """
+
+    duration: float
+    dt: float = 0.001
+    substeps: int = 4
+    plant_params: ArmParams = dataclasses.field(default_factory=ArmParams.nominal)
+    initial_estimate: ArmParams = dataclasses.field(default_factory=ArmParams.nominal)
+    controller: Optional[ControllerConfig] = None
+    desired: _core.Trajectory = dataclasses.field(default_factory=CosineTrajectory)
+    events: Sequence[Event] = ()
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.dt, (int, float)) and math.isfinite(self.dt) and self.dt > 0):
+            raise ValueError(f"dt: must be finite and > 0 (got {self.dt!r})")
+        if not (isinstance(self.duration, (int, float)) and math.isfinite(self.duration)):
+            raise ValueError(f"duration: must be a finite number (got {self.duration!r})")
+        _steps(self.duration, self.dt)
+        if isinstance(self.substeps, bool) or not isinstance(self.substeps, int) or self.substeps < 1:
+            raise ValueError(f"substeps: must be a whole number >= 1 (got {self.substeps!r})")
+        for name in ("plant_params", "initial_estimate"):
+            if not isinstance(getattr(self, name), ArmParams):
+                raise ValueError(f"{name}: needs an anmpc.ArmParams")
+        controller = self.controller if self.controller is not None else ControllerConfig(dt=self.dt)
+        if not isinstance(controller, ControllerConfig):
+            raise ValueError("controller: needs an anmpc.ControllerConfig")
+        if controller.dt != self.dt:
+            raise ValueError(f"controller.dt: must equal dt={self.dt} (got {controller.dt})")
+        object.__setattr__(self, "controller", controller)
+        if not isinstance(self.desired, _core.Trajectory):
+            raise ValueError("desired: needs a CosineTrajectory or SampledTrajectory")
+        events = tuple(self.events)
+        previous: dict = {}
+        for event in events:
+            _check_event(event, self.duration)
+            key = (type(event), getattr(event, "joint", None))
+            if key in previous and event.t <= previous[key]:
+                raise ValueError(
+                    f"events: must be sorted by time, without two of a kind at once (t={event.t})")
+            previous[key] = event.t
+        times = [e.t for e in events]
+        if times != sorted(times):
+            raise ValueError("events: must be sorted by time")
+        object.__setattr__(self, "events", events)
+
+    @property
+    def steps(self) -> int:
+        return _steps(self.duration, self.dt)
+
+
+def simulate(scenario: Scenario) -> SimResult:
+    """Run the whole scenario in C++ (GIL released); one row per control step."""
+    if not isinstance(scenario, Scenario):
+        raise ValueError("scenario: needs an anmpc.Scenario")
+    changes = [(e.t, e.params) for e in scenario.events if isinstance(e, ParamChange)]
+    faults = [(e.t, e.joint, e.gain) for e in scenario.events if isinstance(e, ActuatorFault)]
+    arrays = _core.simulate(
+        scenario.steps, scenario.dt, scenario.substeps, scenario.plant_params,
+        scenario.initial_estimate, scenario.controller.to_core(), scenario.desired,
+        changes, faults)
+    return SimResult(
+        **arrays,
+        fault_events=np.array(faults, dtype=float).reshape(-1, 3),
+        v_threshold=np.array(scenario.controller.v_threshold),
+    )
+
+
