@@ -1,1 +1,48 @@
-int main() { return 0; }
+// SPEC.md §10 from C++: bad input never throws out of step, yields torque 0,
+// and latches SAFE_STOP with a reason until reset().
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "anmpc/controller.hpp"
+#include "test_support.hpp"
+
+using anmpc::Controller;
+using anmpc::Mode;
+using anmpc::StopReason;
+using anmpc::Vec2;
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+void expect_stop(double t2, const Vec2& theta, const Vec2& des, StopReason reason) {
+  Controller c(anmpc::ControllerConfig{}, anmpc::ArmParams::nominal());
+  c.step(0.0, Vec2(0.1, 0.2), Vec2(0.1, 0.2), Vec2(0.1, 0.2));
+  const Vec2 tau = c.step(t2, theta, des, des);
+  CHECK(tau.isZero(0.0));
+  CHECK(c.mode() == Mode::safe_stop);
+  CHECK(c.reason() == reason);
+  // Latched: good input afterwards still gives zero torque.
+  CHECK(c.step(t2 + 1.0, Vec2(0.1, 0.2), Vec2(0.5, 0.5), Vec2(0.5, 0.5)).isZero(0.0));
+  CHECK(c.mode() == Mode::safe_stop);
+  c.reset();
+  CHECK(c.mode() == Mode::anmpc);
+  CHECK(c.reason() == StopReason::none);
+}
+
+}  // namespace
+
+int main() {
+  const Vec2 ok(0.1, 0.2);
+  expect_stop(0.001, Vec2(nan, 0.0), ok, StopReason::non_finite_measurement);
+  expect_stop(0.001, Vec2(0.0, inf), ok, StopReason::non_finite_measurement);
+  expect_stop(0.001, Vec2(0.0, -2e3), ok, StopReason::angle_out_of_range);
+  expect_stop(0.001, ok, Vec2(nan, 0.0), StopReason::non_finite_desired);
+  expect_stop(0.0, ok, ok, StopReason::time_not_advancing);
+  expect_stop(-1.0, ok, ok, StopReason::time_not_advancing);
+  expect_stop(nan, ok, ok, StopReason::time_not_advancing);
+  std::printf("bad_input: %d failures\n", anmpc_test::failures);
+  return anmpc_test::failures == 0 ? 0 : 1;
+}
