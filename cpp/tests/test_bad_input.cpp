@@ -14,8 +14,8 @@ using anmpc::Vec2;
 
 namespace {
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void expect_stop(double t2, const Vec2& theta, const Vec2& des, StopReason reason) {
   Controller c(anmpc::ControllerConfig{}, anmpc::ArmParams::nominal());
@@ -36,13 +36,13 @@ void expect_stop(double t2, const Vec2& theta, const Vec2& des, StopReason reaso
 
 int main() {
   const Vec2 ok(0.1, 0.2);
-  expect_stop(0.001, Vec2(nan, 0.0), ok, StopReason::non_finite_measurement);
-  expect_stop(0.001, Vec2(0.0, inf), ok, StopReason::non_finite_measurement);
+  expect_stop(0.001, Vec2(kNaN, 0.0), ok, StopReason::non_finite_measurement);
+  expect_stop(0.001, Vec2(0.0, kInf), ok, StopReason::non_finite_measurement);
   expect_stop(0.001, Vec2(0.0, -2e3), ok, StopReason::angle_out_of_range);
-  expect_stop(0.001, ok, Vec2(nan, 0.0), StopReason::non_finite_desired);
+  expect_stop(0.001, ok, Vec2(kNaN, 0.0), StopReason::non_finite_desired);
   expect_stop(0.0, ok, ok, StopReason::time_not_advancing);
   expect_stop(-1.0, ok, ok, StopReason::time_not_advancing);
-  expect_stop(nan, ok, ok, StopReason::time_not_advancing);
+  expect_stop(kNaN, ok, ok, StopReason::time_not_advancing);
   std::printf("bad_input: %d failures\n", anmpc_test::failures);
   return anmpc_test::failures == 0 ? 0 : 1;
 }
