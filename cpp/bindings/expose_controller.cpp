@@ -1,5 +1,7 @@
 // The core ControllerConfig (filled by the Python dataclass anmpc.ControllerConfig),
 // the Controller and its enums.
+#include <cmath>
+
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -32,9 +34,56 @@ void require_differentiation(const Controller& c, Differentiation wanted, const 
               (wanted == Differentiation::exact ? "exact" : "backward") + "'");
 }
 
+const char* status_name(EstimateStatus s) {
+  switch (s) {
+    case EstimateStatus::ok: return "ok";
+    case EstimateStatus::filling: return "filling";
+    case EstimateStatus::low_torque: return "low_torque";
+    case EstimateStatus::ill_conditioned: return "ill_conditioned";
+    case EstimateStatus::non_finite: return "non_finite";
+  }
+  return "ok";
+}
+
+// The estimator stages on their own, for tests and studies of the method.
+template <int N>
+void expose_estimator(py::module_& m, const char* name) {
+  using Estimator = WindowEstimator<N>;
+  py::class_<Estimator>(m, name, "Exact solve of the last N regressor rows (SPEC.md §5).")
+      .def(py::init<double, double>(), py::arg("tau_min") = 1e-9, py::arg("cond_max") = 1e16)
+      .def("reset", &Estimator::reset)
+      .def("push", &Estimator::push, py::arg("row"), py::arg("torque"))
+      .def("solve", [](const Estimator& e) {
+        typename Estimator::Vector x = Estimator::Vector::Zero();
+        const EstimateStatus status = e.solve(x);
+        return py::make_tuple(status_name(status),
+                              status == EstimateStatus::ok ? py::cast(x) : py::none());
+      }, "(status, estimate or None).");
+}
+
 }  // namespace
 
 void expose_controller(py::module_& m) {
+  expose_estimator<4>(m, "WindowEstimator4");
+  expose_estimator<3>(m, "WindowEstimator3");
+  py::class_<ModeFilter>(m, "ModeFilter", "Histogram mode of the last `window` samples (SPEC.md §6).")
+      .def(py::init([](int window, int min_fill, double trim, int bins, int levels, double prior) {
+             ControllerConfig c;
+             c.mode_filter = ModeFilterConfig{window, min_fill, trim, bins, levels};
+             const std::string error = validation_error(c);
+             require(error.empty(), error);
+             return ModeFilter(c.mode_filter, prior);
+           }),
+           py::arg("window") = 200, py::arg("min_fill") = 50, py::arg("trim") = 0.1,
+           py::arg("bins") = 8, py::arg("levels") = 3, py::arg("prior") = 0.0)
+      .def("push", [](ModeFilter& f, double x) {
+        require(std::isfinite(x), "sample: must be finite");
+        f.push(x);
+      }, py::arg("sample"))
+      .def("reset", &ModeFilter::reset, py::arg("prior"))
+      .def_property_readonly("value", &ModeFilter::value)
+      .def_property_readonly("size", &ModeFilter::size);
+
   py::enum_<Mode>(m, "Mode", "What the supervisor chose in the last step (SPEC.md §7).")
       .value("ANMPC", Mode::anmpc)
       .value("EXCITATION", Mode::excitation)

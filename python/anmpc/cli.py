@@ -1,0 +1,76 @@
+"""Command line: `anmpc run paper --out DIR [...]` (also `python -m anmpc`)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import pathlib
+import sys
+from typing import List, Optional
+
+from . import scenarios
+from .scenario import simulate
+
+
+def _fault_time(text: str) -> Optional[float]:
+    if text.lower() == "none":
+        return None
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"needs a time in seconds or 'none', got {text!r}") from None
+    return value
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="anmpc", description=__doc__)
+    commands = parser.add_subparsers(dest="command", required=True)
+    run = commands.add_parser("run", help="simulate a scenario and write its figures and data")
+    run.add_argument("scenario", choices=["paper"])
+    run.add_argument("--out", required=True, type=pathlib.Path, help="output directory")
+    run.add_argument("--fault-joint", type=int, default=2, choices=[1, 2])
+    run.add_argument("--fault-time", type=_fault_time, default=25.0, help="seconds, or 'none'")
+    run.add_argument("--horizon", type=int, default=10, help="prediction horizon H in periods")
+    run.add_argument("--duration", type=float, default=30.0, help="seconds")
+    run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    return parser
+
+
+def _table(metrics: dict) -> str:
+    rms = metrics["rms_error_rad"]
+    lines = [f"RMS tracking error before {metrics['rms_until_s']:g} s: "
+             f"joint 1 {rms['joint1']:.3e} rad, joint 2 {rms['joint2']:.3e} rad"]
+    for joint, delay in metrics["detection_delay_s"].items():
+        lines.append(f"detection delay {joint}: " + ("-" if delay is None else f"{delay:.3f} s"))
+    lines.append("false alarms: " + (", ".join(f"joint {j}" for j in metrics["false_alarms"]) or "none"))
+    lines.append("median estimate error per phase [%]:  c1      c2      c3      mu1     mu2")
+    for phase in metrics["estimate_phases"]:
+        errors = "".join(f"{100 * e:+8.3f}" for e in phase["relative_error"].values())
+        lines.append(f"  {phase['start']:5.1f}-{phase['end']:5.1f} s{' ' * 22}{errors}")
+    return "\n".join(lines)
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        scenario = scenarios.paper(fault_joint=args.fault_joint, fault_time=args.fault_time,
+                                   horizon=args.horizon, duration=args.duration)
+    except ValueError as error:
+        print(f"anmpc: error: {error}", file=sys.stderr)
+        return 2
+    result = simulate(scenario)
+    args.out.mkdir(parents=True, exist_ok=True)
+    metrics = result.metrics()
+    result.to_npz(args.out / "result.npz")
+    result.to_csv(args.out / "result.csv")
+    (args.out / "metrics.json").write_text(json.dumps(metrics, indent=2) + "\n")
+    if not args.no_figures:
+        from .plotting import paper_figures
+        paper_figures(result, args.out)
+    print(_table(metrics))
+    print(f"wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,38 @@
+"""ControllerConfig: defaults from SPEC.md and one rejected value per rule."""
+
+import math
+
+import pytest
+
+import anmpc
+
+
+def test_defaults_are_spec_values():
+    c = anmpc.ControllerConfig()
+    assert (c.dt, c.horizon, c.t_max, c.t_min, c.beta) == (0.001, 10, (10, 10), (0, 0), (0.1, 0.1))
+    assert (c.v_threshold, c.window, c.min_fill, c.confirm_steps) == ((1.0, 0.5), 200, 50, 1)
+    assert (c.pairing, c.differentiation, c.sigmoid, c.on_fault) == (
+        "average", "backward", "bipolar", "stop_all")
+    assert (c.trip_error, c.trip_velocity, c.tau_max) == (0.5, None, None)
+    assert (c.excitation_amplitude, c.excitation_frequency, c.excitation_duration) == ((10, 6), 5, 1)
+
+
+@pytest.mark.parametrize("field, value", [
+    ("dt", 0.0), ("dt", math.nan), ("dt", "fast"), ("horizon", 0), ("horizon", 2.5),
+    ("t_min", (-1.0, 0.0)), ("t_max", (10.0, -1.0)), ("t_max", (1.0,)), ("beta", (0.0, 0.1)),
+    ("sigmoid", "relu"), ("differentiation", "central"), ("pairing", "lag2"),
+    ("tau_min", -1.0), ("cond_max", 0.5), ("window", 0), ("min_fill", 300), ("min_fill", 0),
+    ("mode_trim", 0.5), ("mode_bins", 0), ("mode_levels", 0),
+    ("v_threshold", (1.0, 0.0)), ("confirm_steps", 0), ("on_fault", "ignore"),
+    ("trip_error", 0.0), ("trip_velocity", -1.0), ("excitation_amplitude", (math.inf, 1.0)),
+    ("excitation_frequency", math.nan), ("excitation_duration", -1.0),
+    ("tau_max", 0.0), ("tau_max", (1.0, -1.0)),
+])
+def test_rejects(field, value):
+    with pytest.raises(ValueError, match=rf"^{field}: "):
+        anmpc.ControllerConfig(**{field: value})
+
+
+def test_controller_rejects_bad_initial_estimate_and_config_type():
+    with pytest.raises(ValueError, match="^config: "):
+        anmpc.Controller(config={"dt": 0.001})

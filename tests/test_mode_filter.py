@@ -1,0 +1,96 @@
+"""SPEC.md §6: the histogram mode filter against a brute-force numpy evaluation."""
+
+import numpy as np
+import pytest
+
+from anmpc import _core
+
+
+def brute_force_mode(samples, trim=0.1, bins=8, levels=3):
+    """The definition, evaluated from scratch with explicit bin membership."""
+    s = np.sort(np.asarray(samples, float))
+    n = len(s)
+    cut = int(trim * n)
+    lo, hi = s[cut], s[n - 1 - cut]
+    inside = s[(s >= lo) & (s <= hi)]
+    for _ in range(levels):
+        if not hi > lo:
+            break
+        w = (hi - lo) / bins
+        best = None
+        for j in range(bins):
+            left = lo + j * w
+            if j == bins - 1:
+                members = inside[inside >= left]
+            else:
+                members = inside[(inside >= left) & (inside < lo + (j + 1) * w)]
+            if best is None or len(members) > len(best):
+                best = members
+        inside = best
+        lo, hi = inside[0], inside[-1]
+    return np.median(inside)
+
+
+@pytest.mark.parametrize("window", [7, 50, 200])
+def test_matches_brute_force_on_random_windows(window, rng):
+    f = _core.ModeFilter(window=window, min_fill=1, prior=0.0)
+    stream = np.concatenate([rng.normal(1.0, 0.01, 3 * window),
+                             rng.standard_cauchy(2 * window),
+                             np.round(rng.normal(size=window), 2)])  # with ties
+    for i, x in enumerate(stream):
+        f.push(x)
+        recent = stream[max(0, i + 1 - window):i + 1]
+        assert f.value == brute_force_mode(recent)
+        assert f.size == len(recent)
+
+
+@pytest.mark.parametrize("trim, bins, levels", [(0.0, 1, 1), (0.25, 16, 2), (0.05, 5, 6)])
+def test_matches_brute_force_for_other_settings(trim, bins, levels, rng):
+    f = _core.ModeFilter(window=100, min_fill=1, trim=trim, bins=bins, levels=levels)
+    stream = rng.lognormal(size=500)
+    for i, x in enumerate(stream):
+        f.push(x)
+        assert f.value == brute_force_mode(stream[max(0, i - 99):i + 1], trim, bins, levels)
+
+
+def test_robust_to_thirty_percent_wild_outliers(rng):
+    centre = 0.0483
+    inliers = rng.normal(centre, 0.002 * centre, 140)
+    outliers = rng.standard_cauchy(60) * 1e3  # 30 %, scale 1e3
+    stream = rng.permutation(np.concatenate([inliers, outliers]))
+    f = _core.ModeFilter(window=200, min_fill=50)
+    for x in stream:
+        f.push(x)
+    assert abs(f.value / centre - 1) <= 0.01
+    assert abs(np.mean(stream) / centre - 1) > 100  # a plain mean is off by orders of magnitude
+
+
+def test_prior_until_min_fill():
+    f = _core.ModeFilter(window=200, min_fill=50, prior=0.0711)
+    for _ in range(49):
+        f.push(5.0)
+        assert f.value == 0.0711
+    f.push(5.0)
+    assert f.value == 5.0
+
+
+def test_follows_a_step_change_within_the_window(rng):
+    f = _core.ModeFilter(window=200, min_fill=50)
+    for x in rng.normal(1.0, 0.001, 400):
+        f.push(x)
+    moved_after = None
+    for i, x in enumerate(rng.normal(2.0, 0.002, 200)):
+        f.push(x)
+        if moved_after is None and abs(f.value - 2.0) < 0.01:
+            moved_after = i + 1
+    assert moved_after is not None and moved_after <= 200
+    assert abs(f.value - 2.0) < 0.01
+
+
+def test_rejects_bad_settings():
+    with pytest.raises(ValueError, match="^min_fill: "):
+        _core.ModeFilter(window=10, min_fill=20)
+    with pytest.raises(ValueError, match="^mode_trim: "):
+        _core.ModeFilter(trim=0.5)
+    with pytest.raises(ValueError, match="^sample: "):
+        _core.ModeFilter().push(float("nan"))
