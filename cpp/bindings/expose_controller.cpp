@@ -50,7 +50,7 @@ template <int N>
 void expose_estimator(py::module_& m, const char* name) {
   using Estimator = WindowEstimator<N>;
   py::class_<Estimator>(m, name, "Exact solve of the last N regressor rows (SPEC.md §5).")
-      .def(py::init<double, double>(), py::arg("tau_min") = 1e-9, py::arg("cond_max") = 1e16)
+      .def(py::init<double, double>(), py::arg("tau_min") = 1e-9, py::arg("cond_max") = 1e18)
       .def("reset", &Estimator::reset)
       .def("push", &Estimator::push, py::arg("row"), py::arg("torque"))
       .def("solve", [](const Estimator& e) {

@@ -61,7 +61,7 @@ class ControllerConfig:
     differentiation: str = "backward"
     pairing: str = "average"
     tau_min: float = 1e-9
-    cond_max: float = 1e16
+    cond_max: float = 1e18
     window: int = 200
     min_fill: int = 50
     mode_trim: float = 0.1

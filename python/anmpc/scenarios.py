@@ -32,7 +32,8 @@ def paper(
         start, end = payload_interval
         if not start < end:
             raise ValueError(f"payload_interval: start must be before end (got {payload_interval})")
-        events.append(ParamChange(start, ArmParams.payload()))
+        if start < duration:  # a shortened run may end before the payload
+            events.append(ParamChange(start, ArmParams.payload()))
         if end < duration:
             events.append(ParamChange(end, ArmParams.nominal()))
     if fault_time is not None:

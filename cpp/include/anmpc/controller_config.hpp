@@ -28,7 +28,7 @@ struct ControllerConfig {
 
   Pairing pairing = Pairing::average;
   double tau_min = 1e-9;   // skip a window whose torques are all below this
-  double cond_max = 1e16;  // skip a window whose Hadamard proxy of cond() exceeds this
+  double cond_max = 1e18;  // skip a window whose Hadamard proxy of cond() exceeds this
   ModeFilterConfig mode_filter{};
 
   Vec2 v_threshold{1.0, 0.5};

@@ -1,0 +1,72 @@
+"""SPEC.md §9: the paper scenario and its variants meet the stated criteria."""
+
+import numpy as np
+import pytest
+
+import anmpc
+
+PAY = anmpc.ArmParams.payload().to_array()
+NOM = anmpc.ArmParams.nominal().to_array()
+TOL = np.array([0.01, 0.01, 0.01, 0.02, 0.01])  # c1, c2, c3, mu1, mu2
+
+
+def check_phase(result, start, end, truth):
+    window = (result.t >= start) & (result.t < end)
+    median = np.median(result.estimate[window], axis=0)
+    assert np.all(np.abs(median / truth - 1) <= TOL), (start, end, median / truth - 1)
+
+
+def check_criteria(result, fault_joint, fault_time, payload=(10.0, 20.0)):
+    before = result.t < (fault_time if fault_time is not None else np.inf)
+    rms = np.sqrt(np.mean(result.error[before] ** 2, axis=0))
+    assert np.all(rms <= 1e-3), rms
+    healthy = 3 - fault_joint if fault_joint else None
+    for joint in (1, 2):
+        flagged = result.fault_time(joint)
+        if fault_time is None or joint != fault_joint:
+            assert flagged is None, f"false alarm on joint {joint} at {flagged}"
+        else:
+            assert flagged is not None and fault_time <= flagged <= fault_time + 0.25
+            after = result.t >= flagged
+            assert np.all(result.tau[after] == 0.0)
+    del healthy
+
+
+def test_paper_scenario(paper_result):
+    r = paper_result
+    check_criteria(r, 2, 25.0)
+    check_phase(r, 5, 10, NOM)
+    check_phase(r, 12, 20, PAY)
+    check_phase(r, 22, 25, NOM)
+    assert np.all(r.mode[r.t < 25.0] == int(anmpc.Mode.ANMPC))
+
+
+def test_fault_on_joint_1():
+    r = anmpc.simulate(anmpc.scenarios.paper(fault_joint=1))
+    check_criteria(r, 1, 25.0)
+    check_phase(r, 22, 25, NOM)
+
+
+def test_no_fault_no_flag():
+    r = anmpc.simulate(anmpc.scenarios.paper(fault_time=None))
+    check_criteria(r, None, None)
+    check_phase(r, 22, 30, NOM)
+
+
+@pytest.mark.parametrize("joint", [1, 2])
+def test_fault_during_payload(joint):
+    r = anmpc.simulate(anmpc.scenarios.paper(fault_joint=joint, fault_time=15.0))
+    check_criteria(r, joint, 15.0)
+    check_phase(r, 12, 15, PAY)
+
+
+def test_metrics_agree_with_direct_computation(paper_result):
+    m = paper_result.metrics()
+    before = paper_result.t < 25.0
+    rms = np.sqrt(np.mean(paper_result.error[before] ** 2, axis=0))
+    assert m["rms_error_rad"] == {"joint1": rms[0], "joint2": rms[1]}
+    assert m["detection_delay_s"]["joint1"] is None
+    assert m["detection_delay_s"]["joint2"] == pytest.approx(paper_result.fault_time(2) - 25.0)
+    assert m["false_alarms"] == []
+    assert [(p["start"], p["end"]) for p in m["estimate_phases"]] == [(0, 10), (10, 20), (20, 25)]
+    assert m["max_abs_torque_after_flag"] == 0.0
