@@ -1,0 +1,594 @@
+"""
+anmpc C++ core: arm model, plant, ANMPC controller and simulator
+"""
+from __future__ import annotations
+import collections.abc
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CosineTrajectory', 'Differentiation', 'Mode', 'ModeFilter', 'OnFault', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'Trajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'inverse_dynamics', 'mass_matrix', 'regressor_joint1', 'regressor_joint2', 'simulate', 'stop_reason_names']
+class ArmParams:
+    """
+    Lumped parameters of the two-link arm (SPEC.md §1); immutable.
+    """
+    @staticmethod
+    def from_physical(m1: typing.SupportsFloat | typing.SupportsIndex, m2: typing.SupportsFloat | typing.SupportsIndex, l1: typing.SupportsFloat | typing.SupportsIndex, l2: typing.SupportsFloat | typing.SupportsIndex, lc1: typing.SupportsFloat | typing.SupportsIndex, lc2: typing.SupportsFloat | typing.SupportsIndex, I1: typing.SupportsFloat | typing.SupportsIndex, I2: typing.SupportsFloat | typing.SupportsIndex, mu1: typing.SupportsFloat | typing.SupportsIndex, mu2: typing.SupportsFloat | typing.SupportsIndex) -> ArmParams:
+        ...
+    @staticmethod
+    def nominal() -> ArmParams:
+        """
+        Table II of the paper.
+        """
+    @staticmethod
+    def payload() -> ArmParams:
+        """
+        With a 1 kg object gripped (section IV).
+        """
+    def __eq__(self, arg0: ArmParams) -> bool:
+        ...
+    def __getstate__(self) -> tuple[float, float, float, float, float]:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __init__(self, c1: typing.SupportsFloat | typing.SupportsIndex, c2: typing.SupportsFloat | typing.SupportsIndex, c3: typing.SupportsFloat | typing.SupportsIndex, mu1: typing.SupportsFloat | typing.SupportsIndex, mu2: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __ne__(self, arg0: ArmParams) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def to_array(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
+        """
+        (c1, c2, c3, mu1, mu2) as a numpy array.
+        """
+    @property
+    def c1(self) -> float:
+        ...
+    @property
+    def c2(self) -> float:
+        ...
+    @property
+    def c3(self) -> float:
+        ...
+    @property
+    def mu1(self) -> float:
+        ...
+    @property
+    def mu2(self) -> float:
+        ...
+class Plant:
+    """
+    The simulated arm: zero-order-hold torque, RK4 with `substeps` per period.
+    """
+    def __init__(self, params: ArmParams, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> None:
+        ...
+    def acceleration(self, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    def reset(self, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    def set_fault_gains(self, h1: typing.SupportsFloat | typing.SupportsIndex, h2: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def set_params(self, params: ArmParams) -> None:
+        ...
+    def step(self, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+        """
+        Advance one period; returns the new state.
+        """
+    @property
+    def dt(self) -> float:
+        ...
+    @property
+    def fault_gains(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def params(self) -> ArmParams:
+        ...
+    @property
+    def state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
+        ...
+    @property
+    def substeps(self) -> int:
+        ...
+    @property
+    def time(self) -> float:
+        ...
+class WindowEstimator4:
+    """
+    Exact solve of the last N regressor rows (SPEC.md §5).
+    """
+    def __init__(self, tau_min: typing.SupportsFloat | typing.SupportsIndex = 1e-09, cond_max: typing.SupportsFloat | typing.SupportsIndex = 1e+18) -> None:
+        ...
+    def push(self, row: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[1, 4]"], torque: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def reset(self) -> None:
+        ...
+    def solve(self) -> tuple[str, typing.Any]:
+        """
+        (status, estimate or None).
+        """
+class WindowEstimator3:
+    """
+    Exact solve of the last N regressor rows (SPEC.md §5).
+    """
+    def __init__(self, tau_min: typing.SupportsFloat | typing.SupportsIndex = 1e-09, cond_max: typing.SupportsFloat | typing.SupportsIndex = 1e+18) -> None:
+        ...
+    def push(self, row: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[1, 3]"], torque: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def reset(self) -> None:
+        ...
+    def solve(self) -> tuple[str, typing.Any]:
+        """
+        (status, estimate or None).
+        """
+class ModeFilter:
+    """
+    Histogram mode of the last `window` samples (SPEC.md §6).
+    """
+    def __init__(self, window: typing.SupportsInt | typing.SupportsIndex = 200, min_fill: typing.SupportsInt | typing.SupportsIndex = 50, trim: typing.SupportsFloat | typing.SupportsIndex = 0.1, bins: typing.SupportsInt | typing.SupportsIndex = 8, levels: typing.SupportsInt | typing.SupportsIndex = 3, prior: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def push(self, sample: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def reset(self, prior: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def size(self) -> int:
+        ...
+    @property
+    def value(self) -> float:
+        ...
+class Mode:
+    """
+    What the supervisor chose in the last step (SPEC.md §7).
+    
+    Members:
+    
+      ANMPC
+    
+      EXCITATION
+    
+      SAFE_STOP
+    """
+    ANMPC: typing.ClassVar[Mode]
+    EXCITATION: typing.ClassVar[Mode]
+    SAFE_STOP: typing.ClassVar[Mode]
+    __members__: typing.ClassVar[dict[str, Mode]]
+    @typing.overload
+    def __eq__(self, other: Mode) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Mode) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Sigmoid:
+    """
+    Members:
+    
+      bipolar
+    
+      logistic
+    """
+    __members__: typing.ClassVar[dict[str, Sigmoid]]
+    bipolar: typing.ClassVar[Sigmoid]
+    logistic: typing.ClassVar[Sigmoid]
+    @typing.overload
+    def __eq__(self, other: Sigmoid) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Sigmoid) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Differentiation:
+    """
+    Members:
+    
+      backward
+    
+      exact
+    """
+    __members__: typing.ClassVar[dict[str, Differentiation]]
+    backward: typing.ClassVar[Differentiation]
+    exact: typing.ClassVar[Differentiation]
+    @typing.overload
+    def __eq__(self, other: Differentiation) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Differentiation) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Pairing:
+    """
+    Members:
+    
+      average
+    
+      lag1
+    """
+    __members__: typing.ClassVar[dict[str, Pairing]]
+    average: typing.ClassVar[Pairing]
+    lag1: typing.ClassVar[Pairing]
+    @typing.overload
+    def __eq__(self, other: Pairing) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Pairing) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class OnFault:
+    """
+    Members:
+    
+      stop_all
+    
+      stop_faulted
+    """
+    __members__: typing.ClassVar[dict[str, OnFault]]
+    stop_all: typing.ClassVar[OnFault]
+    stop_faulted: typing.ClassVar[OnFault]
+    @typing.overload
+    def __eq__(self, other: OnFault) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: OnFault) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class CoreConfig:
+    """
+    Plain C++ config; build it with anmpc.ControllerConfig.
+    """
+    differentiation: Differentiation
+    on_fault: OnFault
+    pairing: Pairing
+    sigmoid: Sigmoid
+    def __init__(self) -> None:
+        ...
+    def validation_error(self) -> str:
+        """
+        Empty when valid, else 'field: rule (got value)'.
+        """
+    @property
+    def beta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @beta.setter
+    def beta(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def cond_max(self) -> float:
+        ...
+    @cond_max.setter
+    def cond_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def confirm_steps(self) -> int:
+        ...
+    @confirm_steps.setter
+    def confirm_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dt(self) -> float:
+        ...
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def excitation_amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @excitation_amplitude.setter
+    def excitation_amplitude(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def excitation_duration(self) -> float:
+        ...
+    @excitation_duration.setter
+    def excitation_duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def excitation_frequency(self) -> float:
+        ...
+    @excitation_frequency.setter
+    def excitation_frequency(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def horizon(self) -> int:
+        ...
+    @horizon.setter
+    def horizon(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_fill(self) -> int:
+        ...
+    @min_fill.setter
+    def min_fill(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mode_bins(self) -> int:
+        ...
+    @mode_bins.setter
+    def mode_bins(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mode_levels(self) -> int:
+        ...
+    @mode_levels.setter
+    def mode_levels(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mode_trim(self) -> float:
+        ...
+    @mode_trim.setter
+    def mode_trim(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def t_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @t_max.setter
+    def t_max(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def t_min(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @t_min.setter
+    def t_min(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def tau_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @tau_max.setter
+    def tau_max(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def tau_min(self) -> float:
+        ...
+    @tau_min.setter
+    def tau_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def trip_error(self) -> float:
+        ...
+    @trip_error.setter
+    def trip_error(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def trip_velocity(self) -> float:
+        ...
+    @trip_velocity.setter
+    def trip_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_threshold(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @v_threshold.setter
+    def v_threshold(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def window(self) -> int:
+        ...
+    @window.setter
+    def window(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class Controller:
+    """
+    The real-time ANMPC controller (SPEC.md §2-§8, §10).
+    """
+    def __init__(self, config: CoreConfig, initial_estimate: ArmParams) -> None:
+        ...
+    def reset(self) -> None:
+        ...
+    def step(self, t: typing.SupportsFloat | typing.SupportsIndex, theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], theta_des: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], theta_des_ahead: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        One control period; returns (tau1, tau2). theta_des_ahead is theta_s(t + H dt).
+        """
+    def step_exact(self, t: typing.SupportsFloat | typing.SupportsIndex, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], theta_des: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], theta_des_ahead: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def estimate(self) -> ArmParams:
+        """
+        ArmParams used by the control law in the last step.
+        """
+    @property
+    def fault(self) -> tuple[bool, bool]:
+        ...
+    @property
+    def filtered_estimate(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+        ...
+    @property
+    def mode(self) -> Mode:
+        ...
+    @property
+    def raw_estimate(self) -> tuple[typing.Any, typing.Any]:
+        """
+        (P1, P2) of the last step, each None when that step skipped it.
+        """
+    @property
+    def reason(self) -> typing.Any:
+        ...
+    @property
+    def v(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+class Trajectory:
+    def __call__(self, t: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        theta_s(t) as (theta1, theta2).
+        """
+    def sample(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        theta_s at each time, shape (n, 2).
+        """
+class CosineTrajectory(Trajectory):
+    """
+    theta_s_i(t) = offset_i + A_i (1 - cos(2 pi f_i t)).
+    """
+    def __init__(self, amplitude: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ..., frequency: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ..., offset: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ...) -> None:
+        ...
+    @property
+    def amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def frequency(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def offset(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+class SampledTrajectory(Trajectory):
+    """
+    Linear interpolation in (t, theta) samples, held outside their span.
+    """
+    def __init__(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+        ...
+def coriolis(params: ArmParams, theta2: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    ...
+def inverse_dynamics(params: ArmParams, theta2: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    """
+    M(theta) acc + phi + psi: the joint torque that produces `acceleration`.
+    """
+def mass_matrix(params: ArmParams, theta2: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+    ...
+def regressor_joint1(theta2: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[1, 4]"]:
+    """
+    D1 of (14).
+    """
+def regressor_joint2(theta2: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[1, 3]"]:
+    """
+    D2 of (17).
+    """
+def simulate(steps: typing.SupportsInt | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex, plant_params: ArmParams, initial_estimate: ArmParams, controller: CoreConfig, desired: Trajectory, param_changes: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, ArmParams]], faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]]) -> dict:
+    """
+    Low-level whole-run simulation; use anmpc.simulate(Scenario).
+    """
+def stop_reason_names() -> list:
+    ...
