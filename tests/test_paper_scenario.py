@@ -20,7 +20,6 @@ def check_criteria(result, fault_joint, fault_time, payload=(10.0, 20.0)):
     before = result.t < (fault_time if fault_time is not None else np.inf)
     rms = np.sqrt(np.mean(result.error[before] ** 2, axis=0))
     assert np.all(rms <= 1e-3), rms
-    healthy = 3 - fault_joint if fault_joint else None
     for joint in (1, 2):
         flagged = result.fault_time(joint)
         if fault_time is None or joint != fault_joint:
@@ -29,7 +28,6 @@ def check_criteria(result, fault_joint, fault_time, payload=(10.0, 20.0)):
             assert flagged is not None and fault_time <= flagged <= fault_time + 0.25
             after = result.t >= flagged
             assert np.all(result.tau[after] == 0.0)
-    del healthy
 
 
 def test_paper_scenario(paper_result):
