@@ -36,20 +36,14 @@ void time_both(long calls, Stats& controller, Stats& plant) {
   for (int i = 0; i < 20000; ++i) loop.step();  // warm-up: filters full, caches hot
   std::vector<double> c_ns(static_cast<std::size_t>(calls)), p_ns(static_cast<std::size_t>(calls));
   for (long i = 0; i < calls; ++i) {
-    const double t = static_cast<double>(loop.k) * 1e-3;
-    if (loop.k % 30000 == 10000) loop.plant.set_params(anmpc::ArmParams::payload());
-    if (loop.k % 30000 == 20000) loop.plant.set_params(anmpc::ArmParams::nominal());
-    const anmpc::Vec2 theta = loop.plant.state().head<2>();
-    const anmpc::Vec2 des = loop.desired.at(t);
-    const anmpc::Vec2 ahead = loop.desired.at(t + 0.01);
+    const anmpc_test::PaperLoop::Inputs in = loop.inputs();
     const auto t0 = Clock::now();
-    const anmpc::Vec2 tau = loop.controller.step(t, theta, des, ahead);
+    const anmpc::Vec2 tau = loop.controller.step(in.t, in.theta, in.desired, in.ahead);
     const auto t1 = Clock::now();
     do_not_optimize(tau);
-    loop.plant.step(tau);
+    loop.advance(tau);
     const auto t2 = Clock::now();
     do_not_optimize(loop.plant.state());
-    ++loop.k;
     c_ns[static_cast<std::size_t>(i)] = std::chrono::duration<double, std::nano>(t1 - t0).count();
     p_ns[static_cast<std::size_t>(i)] = std::chrono::duration<double, std::nano>(t2 - t1).count();
   }

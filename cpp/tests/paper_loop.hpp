@@ -21,15 +21,32 @@ struct PaperLoop {
     plant.reset(start);
   }
 
-  // One closed-loop period; the payload is on over 10-20 s of each 30 s cycle.
-  anmpc::Vec2 step() noexcept {
-    const double t = static_cast<double>(k) * 1e-3;
+  // What the controller is given in the current period: time, measured angle,
+  // theta_s(t) and theta_s(t + H dt).
+  struct Inputs {
+    double t;
+    anmpc::Vec2 theta, desired, ahead;
+  };
+
+  // Applies the payload schedule (on over 10-20 s of each 30 s cycle) and
+  // returns this period's controller inputs.
+  Inputs inputs() noexcept {
     if (k % 30000 == 10000) plant.set_params(anmpc::ArmParams::payload());
     if (k % 30000 == 20000) plant.set_params(anmpc::ArmParams::nominal());
-    const anmpc::Vec2 theta = plant.state().head<2>();
-    const anmpc::Vec2 tau = controller.step(t, theta, desired.at(t), desired.at(t + 0.01));
+    const double t = static_cast<double>(k) * 1e-3;
+    return {t, plant.state().head<2>(), desired.at(t), desired.at(t + 0.01)};
+  }
+
+  void advance(const anmpc::Vec2& tau) noexcept {
     plant.step(tau);
     ++k;
+  }
+
+  // One closed-loop period.
+  anmpc::Vec2 step() noexcept {
+    const Inputs in = inputs();
+    const anmpc::Vec2 tau = controller.step(in.t, in.theta, in.desired, in.ahead);
+    advance(tau);
     return tau;
   }
 };
