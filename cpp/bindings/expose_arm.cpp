@@ -88,15 +88,29 @@ void expose_arm(py::module_& m) {
                                t[3].cast<double>(), t[4].cast<double>());
           }));
 
-  m.def("mass_matrix", &mass_matrix, py::arg("params"), py::arg("theta2"));
-  m.def("coriolis", &coriolis, py::arg("params"), py::arg("theta2"), py::arg("velocity"));
-  m.def("inverse_dynamics", &inverse_dynamics, py::arg("params"), py::arg("theta2"),
-        py::arg("velocity"), py::arg("acceleration"),
+  m.def("mass_matrix", [](const ArmParams& p, double theta2) { return mass_matrix(p, ElbowAngle(theta2)); },
+        py::arg("params"), py::arg("theta2"));
+  m.def("coriolis",
+        [](const ArmParams& p, double theta2, const Vec2& velocity) {
+          return coriolis(p, ElbowAngle(theta2), velocity);
+        },
+        py::arg("params"), py::arg("theta2"), py::arg("velocity"));
+  m.def("inverse_dynamics",
+        [](const ArmParams& p, double theta2, const Vec2& velocity, const Vec2& acceleration) {
+          return inverse_dynamics(p, ElbowAngle(theta2), velocity, acceleration);
+        },
+        py::arg("params"), py::arg("theta2"), py::arg("velocity"), py::arg("acceleration"),
         "M(theta) acc + phi + psi: the joint torque that produces `acceleration`.");
-  m.def("regressor_joint1", &regressor_joint1, py::arg("theta2"), py::arg("velocity"),
-        py::arg("acceleration"), "D1 of (14).");
-  m.def("regressor_joint2", &regressor_joint2, py::arg("theta2"), py::arg("velocity"),
-        py::arg("acceleration"), "D2 of (17).");
+  m.def("regressor_joint1",
+        [](double theta2, const Vec2& velocity, const Vec2& acceleration) {
+          return regressor_joint1(ElbowAngle(theta2), velocity, acceleration);
+        },
+        py::arg("theta2"), py::arg("velocity"), py::arg("acceleration"), "D1 of (14).");
+  m.def("regressor_joint2",
+        [](double theta2, const Vec2& velocity, const Vec2& acceleration) {
+          return regressor_joint2(ElbowAngle(theta2), velocity, acceleration);
+        },
+        py::arg("theta2"), py::arg("velocity"), py::arg("acceleration"), "D2 of (17).");
 
   py::class_<Plant>(m, "Plant",
                     "The simulated arm: zero-order-hold torque, RK4 with `substeps` per period.")

@@ -57,16 +57,16 @@ std::string validation_error(const ArmParams& p) {
   return out.str();
 }
 
-Mat2 mass_matrix(const ArmParams& p, double theta2) noexcept {
-  const double c = std::cos(theta2);
+Mat2 mass_matrix(const ArmParams& p, const ElbowAngle& elbow) noexcept {
+  const double c = elbow.cos;
   Mat2 m;
   m << p.c1 + 2.0 * p.c3 * c, p.c2 + p.c3 * c,
        p.c2 + p.c3 * c,       p.c2;
   return m;
 }
 
-Vec2 coriolis(const ArmParams& p, double theta2, const Vec2& v) noexcept {
-  const double s = std::sin(theta2);
+Vec2 coriolis(const ArmParams& p, const ElbowAngle& elbow, const Vec2& v) noexcept {
+  const double s = elbow.sin;
   return Vec2(-p.c3 * (2.0 * v(0) * v(1) + v(1) * v(1)) * s, p.c3 * v(0) * v(0) * s);
 }
 
@@ -74,33 +74,33 @@ Vec2 friction(const ArmParams& p, const Vec2& v) noexcept {
   return Vec2(p.mu1 * v(0), p.mu2 * v(1));
 }
 
-Vec2 inverse_dynamics(const ArmParams& p, double theta2, const Vec2& velocity,
+Vec2 inverse_dynamics(const ArmParams& p, const ElbowAngle& elbow, const Vec2& velocity,
                       const Vec2& acceleration) noexcept {
-  return mass_matrix(p, theta2) * acceleration + coriolis(p, theta2, velocity) +
+  return mass_matrix(p, elbow) * acceleration + coriolis(p, elbow, velocity) +
          friction(p, velocity);
 }
 
-Vec2 forward_dynamics(const ArmParams& p, double theta2, const Vec2& velocity,
+Vec2 forward_dynamics(const ArmParams& p, const ElbowAngle& elbow, const Vec2& velocity,
                       const Vec2& effective_torque) noexcept {
-  const Mat2 m = mass_matrix(p, theta2);
-  const Vec2 rhs = effective_torque - coriolis(p, theta2, velocity) - friction(p, velocity);
+  const Mat2 m = mass_matrix(p, elbow);
+  const Vec2 rhs = effective_torque - coriolis(p, elbow, velocity) - friction(p, velocity);
   // Closed-form 2x2 solve; det > 0 for physical parameters.
   const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
   return Vec2(m(1, 1) * rhs(0) - m(0, 1) * rhs(1), m(0, 0) * rhs(1) - m(1, 0) * rhs(0)) / det;
 }
 
-Regressor1 regressor_joint1(double theta2, const Vec2& v, const Vec2& a) noexcept {
-  const double c = std::cos(theta2);
-  const double s = std::sin(theta2);
+Regressor1 regressor_joint1(const ElbowAngle& elbow, const Vec2& v, const Vec2& a) noexcept {
+  const double c = elbow.cos;
+  const double s = elbow.sin;
   const double d1 = (2.0 * a(0) + a(1)) * c - (2.0 * v(0) * v(1) + v(1) * v(1)) * s;
   Regressor1 row;
   row << a(0), a(1), d1, v(0);
   return row;
 }
 
-Regressor2 regressor_joint2(double theta2, const Vec2& v, const Vec2& a) noexcept {
-  const double c = std::cos(theta2);
-  const double s = std::sin(theta2);
+Regressor2 regressor_joint2(const ElbowAngle& elbow, const Vec2& v, const Vec2& a) noexcept {
+  const double c = elbow.cos;
+  const double s = elbow.sin;
   Regressor2 row;
   row << a(0) + a(1), a(0) * c + v(0) * v(0) * s, v(1);
   return row;

@@ -110,7 +110,8 @@ Vec2 Controller::step_exact(double t, const Measurement& m, const Vec2& desired,
 Vec2 Controller::run(double t, const Vec2& desired, const Vec2& desired_ahead) noexcept {
   has_stepped_ = true;
   last_time_ = t;
-  estimate_parameters();
+  const ElbowAngle elbow(measurement_.theta(1));
+  estimate_parameters(elbow);
   const Vec4 p1 = filtered_p1();
   const Vec3 p2 = filtered_p2();
   detector_.update(p1, p2);
@@ -125,18 +126,18 @@ Vec2 Controller::run(double t, const Vec2& desired, const Vec2& desired_ahead) n
                                             : detector_.fault(0) && detector_.fault(1);
   const Vec2 error = desired - measurement_.theta;
   supervisor_.update(t, error, measurement_.velocity, fault_stop, estimates_produced_);
-  return finish(control_torque(t, desired, desired_ahead));
+  return finish(control_torque(t, desired, desired_ahead, elbow));
 }
 
-void Controller::estimate_parameters() noexcept {
+void Controller::estimate_parameters(const ElbowAngle& elbow) noexcept {
   const Measurement& m = measurement_;
   // Row j pairs with the torque that drove the samples behind its differences
   // (SPEC.md §5): tau(j-1) for exact derivatives, else the chosen pairing.
   const bool lag1 = config_.differentiation == Differentiation::exact ||
                     config_.pairing == Pairing::lag1;
   const Vec2 u = lag1 ? torque_lag1_ : Vec2(0.5 * (torque_lag1_ + torque_lag2_));
-  estimator1_.push(regressor_joint1(m.theta(1), m.velocity, m.acceleration), u(0));
-  estimator2_.push(regressor_joint2(m.theta(1), m.velocity, m.acceleration), u(1));
+  estimator1_.push(regressor_joint1(elbow, m.velocity, m.acceleration), u(0));
+  estimator2_.push(regressor_joint2(elbow, m.velocity, m.acceleration), u(1));
   status_p1_ = estimator1_.solve(raw_p1_);
   status_p2_ = estimator2_.solve(raw_p2_);
   if (status_p1_ == EstimateStatus::ok) {
@@ -148,8 +149,8 @@ void Controller::estimate_parameters() noexcept {
   if (status_p1_ == EstimateStatus::ok && status_p2_ == EstimateStatus::ok) ++estimates_produced_;
 }
 
-Vec2 Controller::control_torque(double t, const Vec2& desired,
-                                const Vec2& desired_ahead) const noexcept {
+Vec2 Controller::control_torque(double t, const Vec2& desired, const Vec2& desired_ahead,
+                                const ElbowAngle& elbow) const noexcept {
   switch (supervisor_.mode()) {
     case Mode::safe_stop:
       return Vec2::Zero();
@@ -166,7 +167,7 @@ Vec2 Controller::control_torque(double t, const Vec2& desired,
                                                config_.t_max(i), config_.beta(i));
     reference(i) = reference_point(desired_ahead(i), error(i), time_coeff, horizon_time);
   }
-  return predictive_torque(law_estimate_, measurement_, reference, horizon_time);
+  return predictive_torque(law_estimate_, measurement_, elbow, reference, horizon_time);
 }
 
 Vec2 Controller::finish(Vec2 torque) noexcept {

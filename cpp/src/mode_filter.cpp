@@ -4,6 +4,34 @@
 
 namespace anmpc {
 
+namespace {
+
+// First element of [first, first + n) not less than x (std::lower_bound), and
+// first element greater than x (std::upper_bound), without data-dependent
+// branches: the loop runs ceil(log2 n) times whatever the data, and the
+// compiler turns the ternary into a conditional move.
+const double* first_not_less(const double* first, std::ptrdiff_t n, double x) noexcept {
+  if (n == 0) return first;
+  while (n > 1) {
+    const std::ptrdiff_t half = n / 2;
+    first = first[half] < x ? first + half : first;
+    n -= half;
+  }
+  return first + (*first < x);
+}
+
+const double* first_greater(const double* first, std::ptrdiff_t n, double x) noexcept {
+  if (n == 0) return first;
+  while (n > 1) {
+    const std::ptrdiff_t half = n / 2;
+    first = first[half] <= x ? first + half : first;
+    n -= half;
+  }
+  return first + (*first <= x);
+}
+
+}  // namespace
+
 ModeFilter::ModeFilter(const ModeFilterConfig& config, double prior)
     : config_(config), prior_(prior), mode_(prior),
       ring_(static_cast<std::size_t>(config.window)),
@@ -25,20 +53,20 @@ void ModeFilter::push(double sample) noexcept {
     ring_[static_cast<std::size_t>(oldest_)] = sample;
     oldest_ = (oldest_ + 1) % config_.window;
     double* const last = first + count_;
-    double* hole = std::lower_bound(first, last, leaving);
+    double* hole = const_cast<double*>(first_not_less(first, count_, leaving));
     if (sample > leaving) {
-      double* const slot = std::lower_bound(hole + 1, last, sample);
+      double* const slot = const_cast<double*>(first_not_less(hole + 1, last - hole - 1, sample));
       std::copy(hole + 1, slot, hole);
       *(slot - 1) = sample;
     } else {
-      double* const slot = std::upper_bound(first, hole, sample);
+      double* const slot = const_cast<double*>(first_greater(first, hole - first, sample));
       std::copy_backward(slot, hole, hole + 1);
       *slot = sample;
     }
   } else {
     ring_[static_cast<std::size_t>((oldest_ + count_) % config_.window)] = sample;
     double* const last = first + count_;
-    double* const slot = std::upper_bound(first, last, sample);
+    double* const slot = const_cast<double*>(first_greater(first, count_, sample));
     std::copy_backward(slot, last, last + 1);
     *slot = sample;
     ++count_;
@@ -52,8 +80,11 @@ double ModeFilter::compute_mode() const noexcept {
   const int cut = static_cast<int>(config_.trim * n);
   double lo = s[cut];
   double hi = s[n - 1 - cut];
-  const double* a = std::lower_bound(s, s + n, lo);
-  const double* b = std::upper_bound(a, s + n, hi);
+  // The trimmed range's ends, widened over samples equal to them.
+  const double* a = s + cut;
+  while (a > s && *(a - 1) == lo) --a;
+  const double* b = s + (n - cut);
+  while (b < s + n && *b == hi) ++b;
   for (int level = 0; level < config_.levels && hi > lo; ++level) {
     const double width = (hi - lo) / config_.bins;
     const double* best_begin = a;
@@ -62,7 +93,7 @@ double ModeFilter::compute_mode() const noexcept {
     for (int j = 0; j < config_.bins; ++j) {
       // Bin j is [lo + j w, lo + (j + 1) w); the last one closes at hi.
       const double* bin_end =
-          j + 1 == config_.bins ? b : std::lower_bound(bin_begin, b, lo + (j + 1) * width);
+          j + 1 == config_.bins ? b : first_not_less(bin_begin, b - bin_begin, lo + (j + 1) * width);
       if (bin_end - bin_begin > best_end - best_begin) {
         best_begin = bin_begin;
         best_end = bin_end;

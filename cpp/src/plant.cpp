@@ -48,7 +48,7 @@ void Plant::set_fault_gains(const Vec2& gains) {
 }
 
 Vec2 Plant::acceleration(const Vec4& x, const Vec2& tau) const noexcept {
-  return forward_dynamics(params_, x(1), x.tail<2>(), gains_.cwiseProduct(tau));
+  return forward_dynamics(params_, ElbowAngle(x(1)), x.tail<2>(), gains_.cwiseProduct(tau));
 }
 
 Vec4 Plant::derivative(const Vec4& x, const Vec2& tau) const noexcept {

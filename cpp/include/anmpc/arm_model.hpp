@@ -2,6 +2,7 @@
 // parameters, rigid-body terms, and the linear-in-parameters regressor rows.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include <Eigen/Core>
@@ -36,23 +37,31 @@ struct ArmParams {
 // Empty when the parameters are physical; otherwise "field: rule (got value)".
 std::string validation_error(const ArmParams& params);
 
-Mat2 mass_matrix(const ArmParams& p, double theta2) noexcept;
+// cos and sin of theta2, computed once: every configuration-dependent term of
+// the dynamics and of the regressors needs only these two numbers.
+struct ElbowAngle {
+  double cos;
+  double sin;
+  explicit ElbowAngle(double theta2) noexcept : cos(std::cos(theta2)), sin(std::sin(theta2)) {}
+};
+
+Mat2 mass_matrix(const ArmParams& p, const ElbowAngle& elbow) noexcept;
 // Coriolis and centrifugal terms phi of (1), (2).
-Vec2 coriolis(const ArmParams& p, double theta2, const Vec2& velocity) noexcept;
+Vec2 coriolis(const ArmParams& p, const ElbowAngle& elbow, const Vec2& velocity) noexcept;
 // Viscous friction psi.
 Vec2 friction(const ArmParams& p, const Vec2& velocity) noexcept;
 // M(theta) acc + phi + psi: the torque that produces `acceleration`.
-Vec2 inverse_dynamics(const ArmParams& p, double theta2, const Vec2& velocity,
+Vec2 inverse_dynamics(const ArmParams& p, const ElbowAngle& elbow, const Vec2& velocity,
                       const Vec2& acceleration) noexcept;
 // Acceleration under the effective joint torque diag(h) tau.
-Vec2 forward_dynamics(const ArmParams& p, double theta2, const Vec2& velocity,
+Vec2 forward_dynamics(const ArmParams& p, const ElbowAngle& elbow, const Vec2& velocity,
                       const Vec2& effective_torque) noexcept;
 
 using Regressor1 = Eigen::Matrix<double, 1, 4>;
 using Regressor2 = Eigen::Matrix<double, 1, 3>;
 // D1 of (14): D1 (c1, c2, c3, mu1)^T is the first row of the dynamics.
-Regressor1 regressor_joint1(double theta2, const Vec2& velocity, const Vec2& acceleration) noexcept;
+Regressor1 regressor_joint1(const ElbowAngle& elbow, const Vec2& velocity, const Vec2& acceleration) noexcept;
 // D2 of (17): D2 (c2, c3, mu2)^T is the second row of the dynamics.
-Regressor2 regressor_joint2(double theta2, const Vec2& velocity, const Vec2& acceleration) noexcept;
+Regressor2 regressor_joint2(const ElbowAngle& elbow, const Vec2& velocity, const Vec2& acceleration) noexcept;
 
 }  // namespace anmpc

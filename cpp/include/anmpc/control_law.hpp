@@ -22,9 +22,11 @@ inline Vec2 predictive_acceleration(const Measurement& m, const Vec2& reference,
 }
 
 // tau of (10), with the erratum (row i of M theta_ddot*, a plus between the terms).
+// `elbow` is the trig of m.theta(1).
 inline Vec2 predictive_torque(const ArmParams& estimate, const Measurement& m,
-                              const Vec2& reference, double horizon_time) noexcept {
-  return inverse_dynamics(estimate, m.theta(1), m.velocity,
+                              const ElbowAngle& elbow, const Vec2& reference,
+                              double horizon_time) noexcept {
+  return inverse_dynamics(estimate, elbow, m.velocity,
                           predictive_acceleration(m, reference, horizon_time));
 }
 

@@ -55,8 +55,9 @@ class Controller {
   Vec2 run(double t, const Vec2& desired, const Vec2& desired_ahead) noexcept;
   bool accept_input(double t, const Vec2& theta, const Vec2& desired,
                     const Vec2& desired_ahead) noexcept;
-  void estimate_parameters() noexcept;
-  Vec2 control_torque(double t, const Vec2& desired, const Vec2& desired_ahead) const noexcept;
+  void estimate_parameters(const ElbowAngle& elbow) noexcept;
+  Vec2 control_torque(double t, const Vec2& desired, const Vec2& desired_ahead,
+                      const ElbowAngle& elbow) const noexcept;
   Vec2 finish(Vec2 torque) noexcept;
 
   ControllerConfig config_;
