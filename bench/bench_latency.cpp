@@ -1,85 +1,278 @@
-// Latency of the real-time calls on data from the paper scenario's closed loop.
-//   bench_latency               time 1e6 calls of each, print p50/p99/p99.9/max (ns) and JSON
-//   bench_latency --calls N X   run exactly N calls of X, for callgrind: loop (one closed-loop
-//                               period: controller, trajectory and plant) or plant
+// Latency of the real-time calls, on a stream of data recorded from the paper
+// scenario's closed loop (not constant inputs the optimiser could fold away).
+//
+//   bench_latency [--calls N] [--window W] [--stride S]
+//       time N calls (default 1e6, after 2e4 warm-up) of every component;
+//       print p50 / p99 / p99.9 / max in ns as a table, then as one JSON line
+//   bench_latency --only COMPONENT --calls N [--window W] [--stride S]
+//       run exactly N calls of one component, untimed, for
+//       `valgrind --tool=callgrind` (bench/callgrind.sh takes the difference of
+//       two N, which cancels the recording and set-up)
+//
+// Components: loop (one closed-loop period: trajectory, controller, plant),
+// controller, plant, differentiator, reference, law, estimator1, estimator2,
+// mode_filter, detector, supervisor. --window sets the mode filters' N,
+// --stride their mode_stride.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "../cpp/tests/paper_loop.hpp"
+#include "anmpc/control_law.hpp"
 
 namespace {
 
+using namespace anmpc;
 using Clock = std::chrono::steady_clock;
+constexpr long warmup = 20000;
+// One cycle of the paper loop: the desired path repeats every 10 s and the
+// payload schedule every 30 s, so the recording is replayed end to end.
+constexpr long cycle = 30000;
+constexpr double cycle_time = 30.0;
 
 template <class T>
 void do_not_optimize(const T& value) {
   asm volatile("" : : "r,m"(value) : "memory");
 }
 
+// Everything the stages see, one entry per closed-loop period.
+struct Recording {
+  std::vector<anmpc_test::PaperLoop::Inputs> inputs;
+  std::vector<Measurement> measurement;
+  std::vector<Vec2> torque;
+  std::vector<Vec4> state;  // plant state at the start of each period
+  std::vector<ArmParams> params;
+  std::vector<Vec4> raw_p1;
+  std::vector<Vec3> raw_p2;
+  std::vector<double> estimate_c1;  // produced raw c1 estimates only
+  std::vector<std::int64_t> estimates_produced;
+
+  static std::size_t at(long i) { return static_cast<std::size_t>(i % cycle); }
+  double time(long i) const { return inputs[at(i)].t + cycle_time * static_cast<double>(i / cycle); }
+};
+
+ControllerConfig make_config(int window, int stride) {
+  ControllerConfig config;
+  config.mode_filter.window = window;
+  config.mode_filter.stride = stride;
+  config.mode_filter.min_fill = std::min(config.mode_filter.min_fill, window);
+  return config;
+}
+
+Recording record(const ControllerConfig& config) {
+  anmpc_test::PaperLoop loop;
+  loop.controller = Controller(config, ArmParams::nominal());
+  Recording r;
+  std::int64_t produced = 0;
+  for (long k = 0; k < cycle; ++k) {
+    const auto in = loop.inputs();
+    const Vec2 tau = loop.controller.step(in.t, in.theta, in.desired, in.ahead);
+    const bool ok1 = loop.controller.status_p1() == EstimateStatus::ok;
+    const bool ok2 = loop.controller.status_p2() == EstimateStatus::ok;
+    if (ok1) r.estimate_c1.push_back(loop.controller.raw_p1()(0));
+    produced += ok1 && ok2;
+    r.inputs.push_back(in);
+    r.measurement.push_back(loop.controller.measurement());
+    r.torque.push_back(tau);
+    r.state.push_back(loop.plant.state());
+    r.params.push_back(loop.plant.params());
+    r.raw_p1.push_back(loop.controller.raw_p1());
+    r.raw_p2.push_back(loop.controller.raw_p2());
+    r.estimates_produced.push_back(produced);
+    loop.advance(tau);
+  }
+  return r;
+}
+
 struct Stats {
   double p50, p99, p999, max;
 };
 
-Stats percentiles(std::vector<double>& ns) {
+// Runs call(i) for i in [0, calls); with timing, returns the percentiles of
+// the calls after the warm-up.
+Stats run(long calls, bool timed, const std::function<void(long)>& call) {
+  std::vector<double> ns;
+  if (timed) ns.reserve(static_cast<std::size_t>(calls));
+  for (long i = 0; i < calls; ++i) {
+    if (!timed) {
+      call(i);
+      continue;
+    }
+    const auto t0 = Clock::now();
+    call(i);
+    const auto t1 = Clock::now();
+    if (i >= warmup) ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+  }
+  if (ns.empty()) return {0, 0, 0, 0};
   std::sort(ns.begin(), ns.end());
-  auto at = [&](double q) { return ns[static_cast<std::size_t>(q * (ns.size() - 1))]; };
+  auto at = [&](double q) { return ns[static_cast<std::size_t>(q * static_cast<double>(ns.size() - 1))]; };
   return {at(0.5), at(0.99), at(0.999), ns.back()};
 }
 
-// Times the controller and the plant separately inside one closed loop.
-void time_both(long calls, Stats& controller, Stats& plant) {
-  anmpc_test::PaperLoop loop;
-  for (int i = 0; i < 20000; ++i) loop.step();  // warm-up: filters full, caches hot
-  std::vector<double> c_ns(static_cast<std::size_t>(calls)), p_ns(static_cast<std::size_t>(calls));
-  for (long i = 0; i < calls; ++i) {
-    const anmpc_test::PaperLoop::Inputs in = loop.inputs();
-    const auto t0 = Clock::now();
-    const anmpc::Vec2 tau = loop.controller.step(in.t, in.theta, in.desired, in.ahead);
-    const auto t1 = Clock::now();
-    do_not_optimize(tau);
-    loop.advance(tau);
-    const auto t2 = Clock::now();
-    do_not_optimize(loop.plant.state());
-    c_ns[static_cast<std::size_t>(i)] = std::chrono::duration<double, std::nano>(t1 - t0).count();
-    p_ns[static_cast<std::size_t>(i)] = std::chrono::duration<double, std::nano>(t2 - t1).count();
-  }
-  controller = percentiles(c_ns);
-  plant = percentiles(p_ns);
-}
+using Component = std::function<std::function<void(long)>()>;
 
-int run_calls(long calls, const char* what) {
-  anmpc_test::PaperLoop loop;
-  if (std::strcmp(what, "loop") == 0) {
-    for (long i = 0; i < calls; ++i) do_not_optimize(loop.step());
-  } else if (std::strcmp(what, "plant") == 0) {
-    anmpc::Vec2 tau(0.3, -0.1);
-    for (long i = 0; i < calls; ++i) {
-      tau = -tau;
-      do_not_optimize(loop.plant.step(tau));
-    }
-  } else {
-    std::fprintf(stderr, "unknown component '%s' (loop | plant)\n", what);
-    return 2;
-  }
-  return 0;
+// Each entry builds fresh state and returns the per-call function over the recording.
+std::vector<std::pair<std::string, Component>> components(const Recording& r,
+                                                          const ControllerConfig& config) {
+  auto loop = std::make_shared<anmpc_test::PaperLoop>();
+  return {
+      {"clock overhead", [] { return [](long) {}; }},
+      {"loop", [=] {
+         *loop = anmpc_test::PaperLoop();
+         loop->controller = Controller(config, ArmParams::nominal());
+         return [loop](long) { do_not_optimize(loop->step()); };
+       }},
+      {"controller", [&r, config] {
+         auto c = std::make_shared<Controller>(config, ArmParams::nominal());
+         return [&r, c](long i) {
+           const auto& in = r.inputs[r.at(i)];
+           do_not_optimize(c->step(r.time(i), in.theta, in.desired, in.ahead));
+         };
+       }},
+      {"plant", [&r] {
+         // Each call restarts from the recorded state: an open-loop replay would drift.
+         auto p = std::make_shared<Plant>(ArmParams::nominal(), 1e-3, 4);
+         return [&r, p](long i) {
+           const std::size_t k = r.at(i);
+           if (!(r.params[k] == p->params())) p->set_params(r.params[k]);
+           p->reset(r.state[k]);
+           do_not_optimize(p->step(r.torque[k]));
+         };
+       }},
+      {"differentiator", [&r] {
+         auto d = std::make_shared<BackwardDifferentiator>(1e-3);
+         return [&r, d](long i) { do_not_optimize(d->update(r.inputs[r.at(i)].theta)); };
+       }},
+      {"reference", [&r, config] {
+         return [&r, config](long i) {
+           const auto& in = r.inputs[r.at(i)];
+           Vec2 reference;
+           for (int j = 0; j < 2; ++j) {
+             const double e = in.desired(j) - in.theta(j);
+             const double tc = time_coefficient(config.sigmoid, e, config.t_min(j), config.t_max(j), config.beta(j));
+             reference(j) = reference_point(in.ahead(j), e, tc, config.horizon_time());
+           }
+           do_not_optimize(reference);
+         };
+       }},
+      {"law", [&r] {
+         return [&r](long i) {
+           const auto& m = r.measurement[r.at(i)];
+           const Vec2& reference = r.inputs[r.at(i)].ahead;
+           do_not_optimize(predictive_torque(ArmParams::nominal(), m, ElbowAngle(m.theta(1)), reference, 0.01));
+         };
+       }},
+      {"estimator1", [&r, config] {
+         auto e = std::make_shared<WindowEstimator<4>>(config.tau_min, config.cond_max);
+         return [&r, e](long i) {
+           const auto& m = r.measurement[r.at(i)];
+           e->push(regressor_joint1(ElbowAngle(m.theta(1)), m.velocity, m.acceleration),
+                   r.torque[r.at(i)](0));
+           Vec4 p;
+           do_not_optimize(e->solve(p));
+           do_not_optimize(p);
+         };
+       }},
+      {"estimator2", [&r, config] {
+         auto e = std::make_shared<WindowEstimator<3>>(config.tau_min, config.cond_max);
+         return [&r, e](long i) {
+           const auto& m = r.measurement[r.at(i)];
+           e->push(regressor_joint2(ElbowAngle(m.theta(1)), m.velocity, m.acceleration),
+                   r.torque[r.at(i)](1));
+           Vec3 p;
+           do_not_optimize(e->solve(p));
+           do_not_optimize(p);
+         };
+       }},
+      {"mode_filter", [&r, config] {
+         auto f = std::make_shared<ModeFilter>(config.mode_filter, 0.0711);
+         return [&r, f](long i) {
+           f->push(r.estimate_c1[static_cast<std::size_t>(i) % r.estimate_c1.size()]);
+           do_not_optimize(f->value());
+         };
+       }},
+      {"detector", [&r, config] {
+         auto d = std::make_shared<FaultDetector>(config.v_threshold, config.confirm_steps);
+         return [&r, d](long i) {
+           d->update(r.raw_p1[r.at(i)], r.raw_p2[r.at(i)]);
+           do_not_optimize(d->v());
+         };
+       }},
+      {"supervisor", [&r, config] {
+         auto s = std::make_shared<Supervisor>(config);
+         return [&r, s](long i) {
+           const auto& in = r.inputs[r.at(i)];
+           do_not_optimize(s->update(r.time(i), in.desired - in.theta, r.measurement[r.at(i)].velocity,
+                                     false, r.estimates_produced[r.at(i)]));
+         };
+       }},
+  };
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 4 && std::strcmp(argv[1], "--calls") == 0) return run_calls(std::atol(argv[2]), argv[3]);
-  const long calls = 1000000;
-  Stats c{}, p{};
-  time_both(calls, c, p);
-  std::printf("%-22s %9s %9s %9s %9s\n", "call (ns)", "p50", "p99", "p99.9", "max");
-  std::printf("%-22s %9.0f %9.0f %9.0f %9.0f\n", "Controller::step", c.p50, c.p99, c.p999, c.max);
-  std::printf("%-22s %9.0f %9.0f %9.0f %9.0f\n", "Plant::step (4 sub)", p.p50, p.p99, p.p999, p.max);
-  std::printf("{\"calls\": %ld, \"sizeof_controller\": %zu, \"controller_ns\": {\"p50\": %.0f, \"p99\": %.0f, \"p999\": %.0f, \"max\": %.0f}, "
-              "\"plant_ns\": {\"p50\": %.0f, \"p99\": %.0f, \"p999\": %.0f, \"max\": %.0f}}\n",
-              calls, sizeof(anmpc::Controller), c.p50, c.p99, c.p999, c.max, p.p50, p.p99, p.p999, p.max);
+  long calls = 1000000;
+  int window = 200;
+  int stride = 1;
+  const char* only = nullptr;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (std::strcmp(argv[i], "--calls") == 0) {
+      calls = std::atol(argv[i + 1]);
+    } else if (std::strcmp(argv[i], "--window") == 0) {
+      window = std::atoi(argv[i + 1]);
+    } else if (std::strcmp(argv[i], "--stride") == 0) {
+      stride = std::atoi(argv[i + 1]);
+    } else if (std::strcmp(argv[i], "--only") == 0) {
+      only = argv[i + 1];
+    } else {
+      std::fprintf(stderr, "unknown option %s\n", argv[i]);
+      return 2;
+    }
+  }
+  if (calls < 1 || window < 1 || stride < 1 || stride > window) {
+    std::fprintf(stderr, "--calls, --window must be >= 1 and --stride in [1, window]\n");
+    return 2;
+  }
+  const long total = only ? calls : calls + warmup;
+  const ControllerConfig config = make_config(window, stride);
+  const Recording recording = record(config);
+  const auto list = components(recording, config);
+
+  if (only) {
+    for (const auto& [name, make] : list) {
+      if (name == only) {
+        run(calls, false, make());
+        return 0;
+      }
+    }
+    std::fprintf(stderr, "unknown component '%s'\n", only);
+    return 2;
+  }
+
+  std::printf("%-16s %9s %9s %9s %9s   (ns per call, %ld calls, window %d, stride %d)\n",
+              "component", "p50", "p99", "p99.9", "max", calls, window, stride);
+  std::string json = "{\"calls\": " + std::to_string(calls) + ", \"window\": " + std::to_string(window) +
+                     ", \"stride\": " + std::to_string(stride) +
+                     ", \"sizeof_controller\": " + std::to_string(sizeof(Controller)) + ", \"ns\": {";
+  bool first = true;
+  for (const auto& [name, make] : list) {
+    const Stats s = run(total, true, make());
+    std::printf("%-16s %9.0f %9.0f %9.0f %9.0f\n", name.c_str(), s.p50, s.p99, s.p999, s.max);
+    char entry[256];
+    std::snprintf(entry, sizeof entry, "%s\"%s\": {\"p50\": %.0f, \"p99\": %.0f, \"p999\": %.0f, \"max\": %.0f}",
+                  first ? "" : ", ", name.c_str(), s.p50, s.p99, s.p999, s.max);
+    json += entry;
+    first = false;
+  }
+  std::printf("sizeof(Controller) = %zu bytes, plus 7 mode-filter windows of 2 x %d doubles on the heap\n",
+              sizeof(Controller), window);
+  std::printf("%s}}\n", json.c_str());
   return 0;
 }

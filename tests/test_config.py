@@ -22,7 +22,7 @@ def test_defaults_are_spec_values():
     ("t_min", (-1.0, 0.0)), ("t_max", (10.0, -1.0)), ("t_max", (1.0,)), ("beta", (0.0, 0.1)),
     ("sigmoid", "relu"), ("differentiation", "central"), ("pairing", "lag2"),
     ("tau_min", -1.0), ("cond_max", 0.5), ("window", 0), ("min_fill", 300), ("min_fill", 0),
-    ("mode_trim", 0.5), ("mode_bins", 0), ("mode_levels", 0),
+    ("mode_trim", 0.5), ("mode_bins", 0), ("mode_levels", 0), ("mode_stride", 0), ("mode_stride", 201),
     ("v_threshold", (1.0, 0.0)), ("confirm_steps", 0), ("on_fault", "ignore"),
     ("trip_error", 0.0), ("trip_velocity", -1.0), ("excitation_amplitude", (math.inf, 1.0)),
     ("excitation_frequency", math.nan), ("excitation_duration", -1.0),

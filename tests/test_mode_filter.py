@@ -94,3 +94,17 @@ def test_rejects_bad_settings():
         _core.ModeFilter(trim=0.5)
     with pytest.raises(ValueError, match="^sample: "):
         _core.ModeFilter().push(float("nan"))
+
+
+@pytest.mark.parametrize("stride, phase", [(7, 0), (7, 3), (2, 1)])
+def test_stride_refreshes_the_mode_at_its_phase(stride, phase, rng):
+    """With mode_stride > 1 the value is the mode of the window as it stood at
+    the last sample of this filter's turn."""
+    f = _core.ModeFilter(window=60, min_fill=10, stride=stride, phase=phase, prior=-1.0)
+    stream = rng.normal(size=400)
+    expected = -1.0
+    for i, x in enumerate(stream):
+        f.push(x)
+        if i % stride == phase and i + 1 >= 10:
+            expected = brute_force_mode(stream[max(0, i - 59):i + 1])
+        assert f.value == expected

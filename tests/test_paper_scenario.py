@@ -68,3 +68,13 @@ def test_metrics_agree_with_direct_computation(paper_result):
     assert m["false_alarms"] == []
     assert [(p["start"], p["end"]) for p in m["estimate_phases"]] == [(0, 10), (10, 20), (20, 25)]
     assert m["max_abs_torque_after_flag"] == 0.0
+
+
+def test_paper_criteria_hold_with_filters_taking_turns():
+    """mode_stride = 7: each of the 7 filters recomputes its mode every 7th sample."""
+    cfg = anmpc.ControllerConfig(mode_stride=7)
+    r = anmpc.simulate(anmpc.scenarios.paper(controller=cfg))
+    check_criteria(r, 2, 25.0)
+    check_phase(r, 5, 10, NOM)
+    check_phase(r, 12, 20, PAY)
+    check_phase(r, 22, 25, NOM)

@@ -67,15 +67,18 @@ void expose_controller(py::module_& m) {
   expose_estimator<4>(m, "WindowEstimator4");
   expose_estimator<3>(m, "WindowEstimator3");
   py::class_<ModeFilter>(m, "ModeFilter", "Histogram mode of the last `window` samples (SPEC.md §6).")
-      .def(py::init([](int window, int min_fill, double trim, int bins, int levels, double prior) {
+      .def(py::init([](int window, int min_fill, double trim, int bins, int levels, int stride,
+                       int phase, double prior) {
              ControllerConfig c;
-             c.mode_filter = ModeFilterConfig{window, min_fill, trim, bins, levels};
+             c.mode_filter = ModeFilterConfig{window, min_fill, trim, bins, levels, stride};
              const std::string error = validation_error(c);
              require(error.empty(), error);
-             return ModeFilter(c.mode_filter, prior);
+             require(phase >= 0 && phase < stride, "phase: must be in [0, stride)");
+             return ModeFilter(c.mode_filter, prior, phase);
            }),
            py::arg("window") = 200, py::arg("min_fill") = 50, py::arg("trim") = 0.1,
-           py::arg("bins") = 8, py::arg("levels") = 3, py::arg("prior") = 0.0)
+           py::arg("bins") = 8, py::arg("levels") = 3, py::arg("stride") = 1, py::arg("phase") = 0,
+           py::arg("prior") = 0.0)
       .def("push", [](ModeFilter& f, double x) {
         require(std::isfinite(x), "sample: must be finite");
         f.push(x);
@@ -131,6 +134,9 @@ void expose_controller(py::module_& m) {
       .def_property(
           "mode_levels", [](const ControllerConfig& c) { return c.mode_filter.levels; },
           [](ControllerConfig& c, int v) { c.mode_filter.levels = v; })
+      .def_property(
+          "mode_stride", [](const ControllerConfig& c) { return c.mode_filter.stride; },
+          [](ControllerConfig& c, int v) { c.mode_filter.stride = v; })
       .def_readwrite("v_threshold", &ControllerConfig::v_threshold)
       .def_readwrite("confirm_steps", &ControllerConfig::confirm_steps)
       .def_readwrite("on_fault", &ControllerConfig::on_fault)

@@ -55,6 +55,8 @@ std::string validation_error(const ControllerConfig& c) {
   check.require(m.trim >= 0.0 && m.trim < 0.5, "mode_trim", "must be in [0, 0.5)", m.trim);
   check.require(m.bins >= 1 && m.bins <= 1024, "mode_bins", "must be in [1, 1024]", m.bins);
   check.require(m.levels >= 1 && m.levels <= 16, "mode_levels", "must be in [1, 16]", m.levels);
+  check.require(m.stride >= 1 && m.stride <= m.window, "mode_stride", "must be in [1, window]",
+                m.stride);
   check.require_pair(finite_positive(c.v_threshold(0)), finite_positive(c.v_threshold(1)),
                      "v_threshold", "must be finite and > 0", c.v_threshold);
   check.require(c.confirm_steps >= 1, "confirm_steps", "must be >= 1", c.confirm_steps);

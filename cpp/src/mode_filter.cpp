@@ -32,16 +32,18 @@ const double* first_greater(const double* first, std::ptrdiff_t n, double x) noe
 
 }  // namespace
 
-ModeFilter::ModeFilter(const ModeFilterConfig& config, double prior)
+ModeFilter::ModeFilter(const ModeFilterConfig& config, double prior, int phase)
     : config_(config), prior_(prior), mode_(prior),
       ring_(static_cast<std::size_t>(config.window)),
-      sorted_(static_cast<std::size_t>(config.window)) {}
+      sorted_(static_cast<std::size_t>(config.window)),
+      phase_(phase % config.stride) {}
 
 void ModeFilter::reset(double prior) noexcept {
   prior_ = prior;
   mode_ = prior;
   count_ = 0;
   oldest_ = 0;
+  tick_ = 0;
 }
 
 void ModeFilter::push(double sample) noexcept {
@@ -71,7 +73,9 @@ void ModeFilter::push(double sample) noexcept {
     *slot = sample;
     ++count_;
   }
-  if (count_ >= config_.min_fill) mode_ = compute_mode();
+  const bool my_turn = tick_ == phase_;
+  tick_ = tick_ + 1 == config_.stride ? 0 : tick_ + 1;
+  if (count_ >= config_.min_fill && my_turn) mode_ = compute_mode();
 }
 
 double ModeFilter::compute_mode() const noexcept {

@@ -23,7 +23,8 @@ _CORE_ENUMS = {
     "on_fault": _core.OnFault,
 }
 _PAIRS = ("t_max", "t_min", "beta", "v_threshold", "excitation_amplitude")
-_INTS = ("horizon", "window", "min_fill", "mode_bins", "mode_levels", "confirm_steps")
+_INTS = ("horizon", "window", "min_fill", "mode_bins", "mode_levels", "mode_stride",
+         "confirm_steps")
 
 
 def _as_pair(name: str, value) -> Pair:
@@ -67,6 +68,7 @@ class ControllerConfig:
     mode_trim: float = 0.1
     mode_bins: int = 8
     mode_levels: int = 3
+    mode_stride: int = 1
     v_threshold: Pair = (1.0, 0.5)
     confirm_steps: int = 1
     on_fault: str = "stop_all"

@@ -9,6 +9,9 @@
 //   2. `bins` equal bins over the range; the densest one (the first on ties)
 //      becomes the range of the next level, `levels` times;
 //   3. the value is the median of the samples in the final densest bin.
+// With stride > 1 the mode is recomputed only every `stride` samples (at the
+// filter's own phase), so that several filters can take turns: the window is
+// still updated with every sample.
 #pragma once
 
 #include <vector>
@@ -21,13 +24,15 @@ struct ModeFilterConfig {
   double trim = 0.1;    // quantile cut at each end of the sorted window
   int bins = 8;
   int levels = 3;
+  int stride = 1;       // recompute the mode every `stride` samples; 1 = every sample
 };
 
 class ModeFilter {
  public:
   // Allocates its two buffers here, never afterwards. The config must be valid
   // (ControllerConfig validation checks it).
-  ModeFilter(const ModeFilterConfig& config, double prior);
+  // `phase` in [0, stride) picks which of every `stride` samples refreshes the mode.
+  ModeFilter(const ModeFilterConfig& config, double prior, int phase = 0);
 
   void reset(double prior) noexcept;
   void push(double sample) noexcept;  // sample must be finite
@@ -45,6 +50,8 @@ class ModeFilter {
   std::vector<double> sorted_;  // the same samples, ascending
   int count_ = 0;
   int oldest_ = 0;
+  int phase_;
+  int tick_ = 0;  // samples since reset, modulo stride
 };
 
 }  // namespace anmpc
