@@ -34,7 +34,6 @@ constexpr long warmup = 20000;
 // One cycle of the paper loop: the desired path repeats every 10 s and the
 // payload schedule every 30 s, so the recording is replayed end to end.
 constexpr long cycle = 30000;
-constexpr double cycle_time = 30.0;
 
 template <class T>
 void do_not_optimize(const T& value) {
@@ -54,7 +53,6 @@ struct Recording {
   std::vector<std::int64_t> estimates_produced;
 
   static std::size_t at(long i) { return static_cast<std::size_t>(i % cycle); }
-  double time(long i) const { return inputs[at(i)].t + cycle_time * static_cast<double>(i / cycle); }
 };
 
 ControllerConfig make_config(int window, int stride) {
@@ -131,8 +129,12 @@ std::vector<std::pair<std::string, Component>> components(const Recording& r,
       {"controller", [&r, config] {
          auto c = std::make_shared<Controller>(config, ArmParams::nominal());
          return [&r, c](long i) {
+           // A fresh start at each pass reproduces the recorded closed loop exactly:
+           // a controller carried over would pair its own torques with motion that
+           // other torques produced, and rightly call that a fault.
+           if (i > 0 && r.at(i) == 0) c->reset();
            const auto& in = r.inputs[r.at(i)];
-           do_not_optimize(c->step(r.time(i), in.theta, in.desired, in.ahead));
+           do_not_optimize(c->step(in.t, in.theta, in.desired, in.ahead));
          };
        }},
       {"plant", [&r] {
@@ -207,8 +209,9 @@ std::vector<std::pair<std::string, Component>> components(const Recording& r,
       {"supervisor", [&r, config] {
          auto s = std::make_shared<Supervisor>(config);
          return [&r, s](long i) {
+           if (i > 0 && r.at(i) == 0) s->reset();
            const auto& in = r.inputs[r.at(i)];
-           do_not_optimize(s->update(r.time(i), in.desired - in.theta, r.measurement[r.at(i)].velocity,
+           do_not_optimize(s->update(in.t, in.desired - in.theta, r.measurement[r.at(i)].velocity,
                                      false, r.estimates_produced[r.at(i)]));
          };
        }},
