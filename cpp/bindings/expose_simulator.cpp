@@ -69,7 +69,8 @@ void expose_simulator(py::module_& m) {
          const ArmParams& initial_estimate, const ControllerConfig& controller,
          std::shared_ptr<Trajectory> desired,
          const std::vector<std::pair<double, ArmParams>>& param_changes,
-         const std::vector<std::tuple<double, int, double>>& faults) {
+         const std::vector<std::tuple<double, int, double>>& faults,
+         const std::vector<std::tuple<double, double, int, std::string>>& sensor_faults) {
         SimulationSetup setup;
         setup.steps = steps;
         setup.dt = dt;
@@ -80,6 +81,11 @@ void expose_simulator(py::module_& m) {
         setup.desired = std::move(desired);
         for (const auto& [t, p] : param_changes) setup.param_changes.push_back({t, p});
         for (const auto& [t, joint, gain] : faults) setup.faults.push_back({t, joint, gain});
+        for (const auto& [t, duration, joint, kind] : sensor_faults) {
+          require(kind == "stuck" || kind == "dropout", "kind: must be 'stuck' or 'dropout'");
+          setup.sensor_faults.push_back(
+              {t, duration, joint, kind == "stuck" ? SensorFault::stuck : SensorFault::dropout});
+        }
         SimulationLog log;
         {
           py::gil_scoped_release release;
@@ -89,6 +95,7 @@ void expose_simulator(py::module_& m) {
         py::dict out;
         out["t"] = to_array(std::move(log.t), n, 1);
         out["theta"] = to_array(std::move(log.theta), n, 2);
+        out["theta_measured"] = to_array(std::move(log.theta_measured), n, 2);
         out["theta_des"] = to_array(std::move(log.theta_des), n, 2);
         out["velocity"] = to_array(std::move(log.velocity), n, 2);
         out["tau"] = to_array(std::move(log.tau), n, 2);
@@ -105,7 +112,7 @@ void expose_simulator(py::module_& m) {
       },
       py::arg("steps"), py::arg("dt"), py::arg("substeps"), py::arg("plant_params"),
       py::arg("initial_estimate"), py::arg("controller"), py::arg("desired"),
-      py::arg("param_changes"), py::arg("faults"),
+      py::arg("param_changes"), py::arg("faults"), py::arg("sensor_faults"),
       "Low-level whole-run simulation; use anmpc.simulate(Scenario).");
 }
 

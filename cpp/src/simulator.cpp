@@ -50,7 +50,9 @@ Eigen::Matrix<double, 5, 1> as_vector(const ArmParams& p) {
 
 void SimulationLog::resize(std::int64_t steps) {
   const auto n = static_cast<std::size_t>(steps);
-  for (auto* column : {&theta, &theta_des, &velocity, &tau, &gains, &v}) column->assign(2 * n, 0.0);
+  for (auto* column : {&theta, &theta_measured, &theta_des, &velocity, &tau, &gains, &v}) {
+    column->assign(2 * n, 0.0);
+  }
   t.assign(n, 0.0);
   estimate.assign(5 * n, 0.0);
   true_params.assign(5 * n, 0.0);
@@ -70,6 +72,12 @@ SimulationLog simulate(const SimulationSetup& s) {
   for (const auto& f : s.faults) {
     if (f.joint != 1 && f.joint != 2) throw std::invalid_argument("joint: must be 1 or 2");
   }
+  for (const auto& f : s.sensor_faults) {
+    if (f.joint != 1 && f.joint != 2) throw std::invalid_argument("joint: must be 1 or 2");
+    if (!std::isfinite(f.time) || f.time < 0.0 || !std::isfinite(f.duration) || !(f.duration > 0.0)) {
+      throw std::invalid_argument("sensor_faults: time must be finite and >= 0, duration > 0");
+    }
+  }
 
   Plant plant(s.plant_params, s.dt, s.substeps);
   Controller controller(s.controller, s.initial_estimate);
@@ -85,6 +93,16 @@ SimulationLog simulate(const SimulationSetup& s) {
   log.resize(s.steps);
   std::size_t next_change = 0;
   std::size_t next_fault = 0;
+  // Per sensor fault: its first and one-past-last step, and the angle it froze at.
+  struct ActiveSensorFault {
+    std::int64_t begin, end;
+    double held = 0.0;
+  };
+  std::vector<ActiveSensorFault> sensor_windows;
+  for (const auto& f : s.sensor_faults) {
+    const std::int64_t begin = step_of(f, s.dt);
+    sensor_windows.push_back({begin, begin + static_cast<std::int64_t>(std::llround(f.duration / s.dt))});
+  }
   Vec2 last_tau = Vec2::Zero();
   for (std::int64_t k = 0; k < s.steps; ++k) {
     while (next_change < s.param_changes.size() &&
@@ -100,18 +118,27 @@ SimulationLog simulate(const SimulationSetup& s) {
     const double t = static_cast<double>(k) * s.dt;
     const Vec4& x = plant.state();
     const Vec2 theta = x.head<2>();
+    Vec2 measured = theta;
+    for (std::size_t i = 0; i < sensor_windows.size(); ++i) {
+      ActiveSensorFault& w = sensor_windows[i];
+      const int j = s.sensor_faults[i].joint - 1;
+      if (k == w.begin) w.held = theta(j);
+      if (k < w.begin || k >= w.end) continue;
+      measured(j) = s.sensor_faults[i].kind == SensorFault::stuck ? w.held : nan;
+    }
     const Vec2 des = desired.at(t);
     const Vec2 ahead = desired.at(t + horizon_time);
     Vec2 tau;
     if (exact) {
-      const Measurement m{theta, x.tail<2>(), plant.acceleration(x, last_tau)};
+      const Measurement m{measured, x.tail<2>(), plant.acceleration(x, last_tau)};
       tau = controller.step_exact(t, m, des, ahead);
     } else {
-      tau = controller.step(t, theta, des, ahead);
+      tau = controller.step(t, measured, des, ahead);
     }
 
     log.t[static_cast<std::size_t>(k)] = t;
     store(log.theta, k, theta);
+    store(log.theta_measured, k, measured);
     store(log.theta_des, k, des);
     store(log.velocity, k, Vec2(x.tail<2>()));
     store(log.tau, k, tau);

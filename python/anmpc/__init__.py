@@ -18,7 +18,7 @@ from ._core import (
 from .config import ControllerConfig
 from .controller import Controller
 from .results import SimResult
-from .scenario import ActuatorFault, ParamChange, Scenario, simulate
+from .scenario import ActuatorFault, ParamChange, Scenario, SensorFault, simulate
 
 __version__ = "0.1.0"
 
@@ -33,6 +33,7 @@ __all__ = [
     "Plant",
     "SampledTrajectory",
     "Scenario",
+    "SensorFault",
     "SimResult",
     "Trajectory",
     "coriolis",

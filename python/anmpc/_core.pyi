@@ -125,7 +125,7 @@ class ModeFilter:
     """
     Histogram mode of the last `window` samples (SPEC.md §6).
     """
-    def __init__(self, window: typing.SupportsInt | typing.SupportsIndex = 200, min_fill: typing.SupportsInt | typing.SupportsIndex = 50, trim: typing.SupportsFloat | typing.SupportsIndex = 0.1, bins: typing.SupportsInt | typing.SupportsIndex = 8, levels: typing.SupportsInt | typing.SupportsIndex = 3, prior: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    def __init__(self, window: typing.SupportsInt | typing.SupportsIndex = 200, min_fill: typing.SupportsInt | typing.SupportsIndex = 50, trim: typing.SupportsFloat | typing.SupportsIndex = 0.1, bins: typing.SupportsInt | typing.SupportsIndex = 8, levels: typing.SupportsInt | typing.SupportsIndex = 3, stride: typing.SupportsInt | typing.SupportsIndex = 1, phase: typing.SupportsInt | typing.SupportsIndex = 0, prior: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
     def push(self, sample: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -448,6 +448,12 @@ class CoreConfig:
     def mode_levels(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def mode_stride(self) -> int:
+        ...
+    @mode_stride.setter
+    def mode_stride(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def mode_trim(self) -> float:
         ...
     @mode_trim.setter
@@ -586,7 +592,7 @@ def regressor_joint2(theta2: typing.SupportsFloat | typing.SupportsIndex, veloci
     """
     D2 of (17).
     """
-def simulate(steps: typing.SupportsInt | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex, plant_params: ArmParams, initial_estimate: ArmParams, controller: CoreConfig, desired: Trajectory, param_changes: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, ArmParams]], faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]]) -> dict:
+def simulate(steps: typing.SupportsInt | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex, plant_params: ArmParams, initial_estimate: ArmParams, controller: CoreConfig, desired: Trajectory, param_changes: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, ArmParams]], faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]], sensor_faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, str]]) -> dict:
     """
     Low-level whole-run simulation; use anmpc.simulate(Scenario).
     """

@@ -18,6 +18,9 @@ MODE_NAMES = tuple(m.name for m in sorted(_core.Mode.__members__.values(), key=i
 class SimResult:
     """One row per control step. Joints are columns 0 (joint 1) and 1 (joint 2).
 
+    theta: the arm's true angle; theta_measured: what the controller was given
+    (they differ only under a SensorFault event).
+
     estimate: the parameters the law used (c1, c2, c3, mu1, mu2); raw_p1, raw_p2:
     unfiltered P1, P2 (NaN where the step skipped them); mode: anmpc.Mode values;
     fault_events: rows (t, joint, gain).
@@ -25,6 +28,7 @@ class SimResult:
 
     t: np.ndarray
     theta: np.ndarray
+    theta_measured: np.ndarray
     theta_des: np.ndarray
     velocity: np.ndarray
     tau: np.ndarray

@@ -34,7 +34,18 @@ class ActuatorFault:
     gain: float = 0.0
 
 
-Event = Union[ParamChange, ActuatorFault]
+@dataclasses.dataclass(frozen=True)
+class SensorFault:
+    """The encoder of `joint` (1 or 2) misreads over [t, t + duration):
+    kind "stuck" reports the angle it read at t; "dropout" reports NaN."""
+
+    t: float
+    duration: float
+    joint: int
+    kind: str = "stuck"
+
+
+Event = Union[ParamChange, ActuatorFault, SensorFault]
 
 
 def _steps(duration: float, dt: float) -> int:
@@ -45,15 +56,23 @@ def _steps(duration: float, dt: float) -> int:
 
 
 def _check_event(event: Event, duration: float) -> None:
-    if not isinstance(event, (ParamChange, ActuatorFault)):
-        raise ValueError(f"events: needs ParamChange or ActuatorFault, got {type(event).__name__}")
+    if not isinstance(event, (ParamChange, ActuatorFault, SensorFault)):
+        raise ValueError(
+            f"events: needs ParamChange, ActuatorFault or SensorFault, got {type(event).__name__}")
     if not (math.isfinite(event.t) and 0.0 <= event.t < duration):
         raise ValueError(f"events: time must be in [0, duration={duration}) (got {event.t})")
     if isinstance(event, ParamChange) and not isinstance(event.params, ArmParams):
         raise ValueError("events: ParamChange.params must be an ArmParams")
-    if isinstance(event, ActuatorFault):
+    if isinstance(event, (ActuatorFault, SensorFault)):
         if event.joint not in (1, 2) or isinstance(event.joint, bool):
-            raise ValueError(f"events: ActuatorFault.joint must be 1 or 2 (got {event.joint!r})")
+            name = type(event).__name__
+            raise ValueError(f"events: {name}.joint must be 1 or 2 (got {event.joint!r})")
+    if isinstance(event, SensorFault):
+        if not (math.isfinite(event.duration) and event.duration > 0):
+            raise ValueError(f"events: SensorFault.duration must be > 0 (got {event.duration})")
+        if event.kind not in ("stuck", "dropout"):
+            raise ValueError(f"events: SensorFault.kind must be 'stuck' or 'dropout' (got {event.kind!r})")
+    if isinstance(event, ActuatorFault):
         if not 0.0 <= event.gain <= 1.0:
             raise ValueError(f"events: ActuatorFault.gain must be in [0, 1] (got {event.gain})")
 
@@ -96,6 +115,7 @@ class Scenario:
             raise ValueError("desired: needs a CosineTrajectory or SampledTrajectory")
         events = tuple(self.events)
         previous: dict = {}
+        sensor_end: dict = {}
         for event in events:
             _check_event(event, self.duration)
             key = (type(event), getattr(event, "joint", None))
@@ -103,6 +123,13 @@ class Scenario:
                 raise ValueError(
                     f"events: must be sorted by time, without two of a kind at once (t={event.t})")
             previous[key] = event.t
+            if isinstance(event, SensorFault):
+                if event.t + event.duration > self.duration + 1e-12:
+                    raise ValueError(f"events: SensorFault must end by duration={self.duration}")
+                if key in sensor_end and event.t < sensor_end[key]:
+                    raise ValueError(
+                        f"events: SensorFault on joint {event.joint} at t={event.t} overlaps the previous one")
+                sensor_end[key] = event.t + event.duration
         times = [e.t for e in events]
         if times != sorted(times):
             raise ValueError("events: must be sorted by time")
@@ -119,10 +146,11 @@ def simulate(scenario: Scenario) -> SimResult:
         raise ValueError("scenario: needs an anmpc.Scenario")
     changes = [(e.t, e.params) for e in scenario.events if isinstance(e, ParamChange)]
     faults = [(e.t, e.joint, e.gain) for e in scenario.events if isinstance(e, ActuatorFault)]
+    sensors = [(e.t, e.duration, e.joint, e.kind) for e in scenario.events if isinstance(e, SensorFault)]
     arrays = _core.simulate(
         scenario.steps, scenario.dt, scenario.substeps, scenario.plant_params,
         scenario.initial_estimate, scenario.controller.to_core(), scenario.desired,
-        changes, faults)
+        changes, faults, sensors)
     return SimResult(
         **arrays,
         fault_events=np.array(faults, dtype=float).reshape(-1, 3),

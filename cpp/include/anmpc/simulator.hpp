@@ -1,6 +1,6 @@
 // A whole closed-loop run in C++: the plant, the controller and the desired
-// trajectory, with timed parameter changes and actuator faults, logged into
-// arrays sized once for the run.
+// trajectory, with timed parameter changes, actuator faults and sensor faults,
+// logged into arrays sized once for the run.
 #pragma once
 
 #include <cstdint>
@@ -24,6 +24,18 @@ struct ActuatorFaultEvent {
   double gain;
 };
 
+// What a faulty encoder reports over [time, time + duration).
+enum class SensorFault : std::uint8_t {
+  stuck,    // the angle it read at `time`, frozen
+  dropout,  // NaN: no sample
+};
+struct SensorFaultEvent {
+  double time;
+  double duration;
+  int joint;  // 1 or 2
+  SensorFault kind;
+};
+
 struct SimulationSetup {
   std::int64_t steps = 0;  // control periods to run
   double dt = 1e-3;
@@ -34,11 +46,13 @@ struct SimulationSetup {
   std::shared_ptr<const Trajectory> desired;
   std::vector<ParamChangeEvent> param_changes;  // sorted by time
   std::vector<ActuatorFaultEvent> faults;       // sorted by time
+  std::vector<SensorFaultEvent> sensor_faults;  // any order; may overlap
 };
 
 // One row per control step; 2-vectors are stored row-major (k * 2 + i).
 struct SimulationLog {
-  std::vector<double> t, theta, theta_des, velocity, tau, estimate /*k*5*/, true_params /*k*5*/,
+  // theta is the arm's true angle; theta_measured what the controller was given.
+  std::vector<double> t, theta, theta_measured, theta_des, velocity, tau, estimate /*k*5*/, true_params /*k*5*/,
       gains, v, raw_p1 /*k*4, NaN when skipped*/, raw_p2 /*k*3*/;
   std::vector<std::uint8_t> fault, mode, reason;
 
