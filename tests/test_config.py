@@ -21,7 +21,7 @@ def test_defaults_are_spec_values():
     ("dt", 0.0), ("dt", math.nan), ("dt", "fast"), ("horizon", 0), ("horizon", 2.5),
     ("t_min", (-1.0, 0.0)), ("t_max", (10.0, -1.0)), ("t_max", (1.0,)), ("beta", (0.0, 0.1)),
     ("sigmoid", "relu"), ("differentiation", "central"), ("pairing", "lag2"),
-    ("tau_min", -1.0), ("cond_max", 0.5), ("window", 0), ("min_fill", 300), ("min_fill", 0),
+    ("tau_min", -1.0), ("cond_max", 0.5), ("window", 0), ("window", 1_000_001), ("min_fill", 300), ("min_fill", 0),
     ("mode_trim", 0.5), ("mode_bins", 0), ("mode_levels", 0), ("mode_stride", 0), ("mode_stride", 201),
     ("v_threshold", (1.0, 0.0)), ("confirm_steps", 0), ("on_fault", "ignore"),
     ("trip_error", 0.0), ("trip_velocity", -1.0), ("excitation_amplitude", (math.inf, 1.0)),

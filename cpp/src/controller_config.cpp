@@ -49,7 +49,9 @@ std::string validation_error(const ControllerConfig& c) {
   check.require(c.cond_max >= 1.0 && !std::isnan(c.cond_max), "cond_max", "must be >= 1",
                 c.cond_max);
   const ModeFilterConfig& m = c.mode_filter;
-  check.require(m.window >= 1, "window", "must be >= 1", m.window);
+  // The bound keeps a typo from allocating gigabytes (7 filters x 2 x window doubles).
+  check.require(m.window >= 1 && m.window <= 1000000, "window", "must be in [1, 1000000]",
+                m.window);
   check.require(m.min_fill >= 1 && m.min_fill <= m.window, "min_fill",
                 "must be in [1, window]", m.min_fill);
   check.require(m.trim >= 0.0 && m.trim < 0.5, "mode_trim", "must be in [0, 0.5)", m.trim);

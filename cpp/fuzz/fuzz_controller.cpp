@@ -1,0 +1,91 @@
+// libFuzzer harness: a ControllerConfig and a sequence of Controller::step
+// inputs, both from raw bytes. Invalid configs must be rejected by
+// validation_error (never by a crash); for valid ones, every torque must be
+// finite and within tau_max, and SAFE_STOP must latch.
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include <fuzzer/FuzzedDataProvider.h>
+
+#include "anmpc/controller.hpp"
+
+namespace {
+
+using namespace anmpc;
+
+// Any bit pattern, NaN and infinities included.
+double raw_double(FuzzedDataProvider& in) {
+  const std::uint64_t bits = in.ConsumeIntegral<std::uint64_t>();
+  double x;
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
+}
+
+// Mostly plausible values, sometimes any bit pattern.
+double value(FuzzedDataProvider& in, double lo, double hi) {
+  return in.ConsumeBool() ? raw_double(in) : in.ConsumeFloatingPointInRange(lo, hi);
+}
+
+Vec2 pair(FuzzedDataProvider& in, double lo, double hi) {
+  const double a = value(in, lo, hi);
+  return Vec2(a, value(in, lo, hi));
+}
+
+void check(bool ok) {
+  if (!ok) __builtin_trap();
+}
+
+ControllerConfig make_config(FuzzedDataProvider& in) {
+  ControllerConfig c;
+  c.horizon = in.ConsumeIntegralInRange(-2, 40);
+  c.t_max = pair(in, -1.0, 20.0);
+  c.t_min = pair(in, -1.0, 5.0);
+  c.beta = pair(in, -0.1, 1.0);
+  c.sigmoid = in.ConsumeBool() ? Sigmoid::bipolar : Sigmoid::logistic;
+  c.pairing = in.ConsumeBool() ? Pairing::average : Pairing::lag1;
+  c.tau_min = value(in, -1.0, 1.0);
+  c.cond_max = value(in, 0.0, 1e20);
+  c.mode_filter.window = in.ConsumeIntegralInRange(-1, 64);
+  c.mode_filter.min_fill = in.ConsumeIntegralInRange(-1, 64);
+  c.mode_filter.trim = value(in, -0.1, 0.6);
+  c.mode_filter.bins = in.ConsumeIntegralInRange(-1, 40);
+  c.mode_filter.levels = in.ConsumeIntegralInRange(-1, 8);
+  c.mode_filter.stride = in.ConsumeIntegralInRange(-1, 9);
+  c.v_threshold = pair(in, -1.0, 2.0);
+  c.confirm_steps = in.ConsumeIntegralInRange(-1, 5);
+  c.on_fault = in.ConsumeBool() ? OnFault::stop_all : OnFault::stop_faulted;
+  c.trip_error = value(in, -1.0, 2.0);
+  c.trip_velocity = in.ConsumeBool() ? ControllerConfig::unbounded : value(in, -1.0, 100.0);
+  c.excitation_amplitude = pair(in, -20.0, 20.0);
+  c.excitation_frequency = value(in, -10.0, 10.0);
+  c.excitation_duration = value(in, -1.0, 0.2);
+  c.tau_max = in.ConsumeBool() ? Vec2::Constant(ControllerConfig::unbounded) : pair(in, -1.0, 5.0);
+  return c;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  FuzzedDataProvider in(data, size);
+  const ControllerConfig config = make_config(in);
+  const ArmParams estimate{value(in, -0.1, 0.2), value(in, -0.1, 0.1), value(in, -0.1, 0.1),
+                           value(in, -0.1, 0.1), value(in, -0.1, 0.1)};
+  if (!validation_error(config).empty() || !validation_error(estimate).empty()) return 0;
+
+  Controller controller(config, estimate);
+  double t = 0.0;
+  bool stopped = false;
+  while (in.remaining_bytes() > 0) {
+    t += in.ConsumeBool() ? config.dt : value(in, -1.0, 1.0);
+    const Vec2 theta = pair(in, -3.0, 3.0);
+    const Vec2 desired = pair(in, -3.0, 3.0);
+    const Vec2 ahead = pair(in, -3.0, 3.0);
+    const Vec2 tau = controller.step(t, theta, desired, ahead);
+    check(tau.allFinite());
+    check((tau.cwiseAbs().array() <= config.tau_max.array()).all());
+    if (stopped) check(controller.mode() == Mode::safe_stop && tau.isZero(0.0));
+    stopped = controller.mode() == Mode::safe_stop;
+  }
+  return 0;
+}

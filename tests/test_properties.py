@@ -1,0 +1,68 @@
+"""Property tests (hypothesis) on Controller.step: whatever the measurements and
+times, the torque is finite, saturation holds, and SAFE_STOP latches until reset.
+10^4 generated sequences per property run in CI."""
+
+import math
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import anmpc
+
+WILD = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.floats(-2.0, 2.0),
+    st.sampled_from([0.0, 1e3, -1e3, 1000.000001, 1e300, -1e-300, math.nan, math.inf]),
+)
+PAIR = st.tuples(WILD, WILD)
+# Mostly a regular clock, sometimes repeated, backwards, jumping or not a number.
+DT = st.one_of(st.just(1e-3), st.just(1e-3), st.floats(-1.0, 1.0), st.sampled_from([0.0, math.nan, math.inf, 1e9]))
+STEP = st.tuples(DT, PAIR, PAIR, PAIR)
+SEQUENCE = st.lists(STEP, min_size=1, max_size=40)
+
+CONFIGS = [
+    anmpc.ControllerConfig(),
+    anmpc.ControllerConfig(tau_max=(0.3, 0.1)),
+    # Small windows so that short sequences reach the estimators and filters.
+    anmpc.ControllerConfig(window=8, min_fill=4, tau_max=1.0, trip_velocity=50.0),
+    anmpc.ControllerConfig(window=8, min_fill=4, mode_stride=3, on_fault="stop_faulted", horizon=1),
+]
+RUN = settings(max_examples=10_000, deadline=None, database=None,
+               suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+
+
+def drive(controller, sequence):
+    t = 0.0
+    for dt, theta, des, ahead in sequence:
+        t += dt
+        yield t, controller.step(t, theta, des, ahead), controller.mode
+
+
+@RUN
+@given(config=st.sampled_from(CONFIGS), sequence=SEQUENCE)
+def test_torque_is_finite_and_saturated(config, sequence):
+    controller = anmpc.Controller(config)
+    limit = np.inf if config.tau_max is None else np.broadcast_to(config.tau_max, 2)
+    for _, tau, mode in drive(controller, sequence):
+        assert np.all(np.isfinite(tau))
+        assert np.all(np.abs(tau) <= limit)
+        if mode == anmpc.Mode.SAFE_STOP:
+            assert np.all(tau == 0.0)
+
+
+@RUN
+@given(config=st.sampled_from(CONFIGS), sequence=SEQUENCE, after=SEQUENCE)
+def test_safe_stop_latches_until_reset(config, sequence, after):
+    controller = anmpc.Controller(config)
+    stopped = False
+    for _, tau, mode in drive(controller, sequence + after):
+        stopped = stopped or mode == anmpc.Mode.SAFE_STOP
+        if stopped:
+            assert mode == anmpc.Mode.SAFE_STOP and controller.reason is not None
+            assert np.all(tau == 0.0)
+    controller.reset()
+    assert controller.mode == anmpc.Mode.ANMPC and controller.reason is None
+    assert not any(controller.fault)
+    tau = controller.step(0.0, [0.1, 0.2], [0.1, 0.2], [0.1, 0.2])
+    assert controller.mode == anmpc.Mode.ANMPC and np.all(np.isfinite(tau))
