@@ -115,6 +115,20 @@ Stats run(long calls, bool timed, const std::function<void(long)>& call) {
 
 using Component = std::function<std::function<void(long)>()>;
 
+// One joint's estimator: its regressor row, the push and the window solve.
+template <int N, class Regressor>
+std::function<void(long)> estimator_calls(const Recording& r, const ControllerConfig& config,
+                                          Regressor regressor, int joint) {
+  auto e = std::make_shared<WindowEstimator<N>>(config.tau_min, config.cond_max);
+  return [&r, e, regressor, joint](long i) {
+    const auto& m = r.measurement[r.at(i)];
+    e->push(regressor(ElbowAngle(m.theta(1)), m.velocity, m.acceleration), r.torque[r.at(i)](joint));
+    typename WindowEstimator<N>::Vector p;
+    do_not_optimize(e->solve(p));
+    do_not_optimize(p);
+  };
+}
+
 // Each entry builds fresh state and returns the per-call function over the recording.
 std::vector<std::pair<std::string, Component>> components(const Recording& r,
                                                           const ControllerConfig& config) {
@@ -170,28 +184,8 @@ std::vector<std::pair<std::string, Component>> components(const Recording& r,
            do_not_optimize(predictive_torque(ArmParams::nominal(), m, ElbowAngle(m.theta(1)), reference, 0.01));
          };
        }},
-      {"estimator1", [&r, config] {
-         auto e = std::make_shared<WindowEstimator<4>>(config.tau_min, config.cond_max);
-         return [&r, e](long i) {
-           const auto& m = r.measurement[r.at(i)];
-           e->push(regressor_joint1(ElbowAngle(m.theta(1)), m.velocity, m.acceleration),
-                   r.torque[r.at(i)](0));
-           Vec4 p;
-           do_not_optimize(e->solve(p));
-           do_not_optimize(p);
-         };
-       }},
-      {"estimator2", [&r, config] {
-         auto e = std::make_shared<WindowEstimator<3>>(config.tau_min, config.cond_max);
-         return [&r, e](long i) {
-           const auto& m = r.measurement[r.at(i)];
-           e->push(regressor_joint2(ElbowAngle(m.theta(1)), m.velocity, m.acceleration),
-                   r.torque[r.at(i)](1));
-           Vec3 p;
-           do_not_optimize(e->solve(p));
-           do_not_optimize(p);
-         };
-       }},
+      {"estimator1", [&r, config] { return estimator_calls<4>(r, config, regressor_joint1, 0); }},
+      {"estimator2", [&r, config] { return estimator_calls<3>(r, config, regressor_joint2, 1); }},
       {"mode_filter", [&r, config] {
          auto f = std::make_shared<ModeFilter>(config.mode_filter, 0.0711);
          return [&r, f](long i) {
