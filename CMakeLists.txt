@@ -40,6 +40,7 @@ add_library(anmpc_core STATIC
   cpp/src/supervisor.cpp
   cpp/src/controller.cpp
   cpp/src/trajectory.cpp
+  cpp/src/encoder.cpp
   cpp/src/simulator.cpp)
 target_include_directories(anmpc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include)
 target_link_libraries(anmpc_core PUBLIC Eigen3::Eigen)

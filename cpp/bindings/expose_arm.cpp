@@ -81,12 +81,12 @@ void expose_arm(py::module_& m) {
              return py::hash(py::make_tuple(p.c1, p.c2, p.c3, p.mu1, p.mu2));
            })
       .def("__repr__", &repr)
-      .def(py::pickle(
-          [](const ArmParams& p) { return py::make_tuple(p.c1, p.c2, p.c3, p.mu1, p.mu2); },
-          [](const py::tuple& t) {
-            return make_params(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
-                               t[3].cast<double>(), t[4].cast<double>());
-          }));
+      // __reduce__ (constructor and arguments) pickles under every protocol;
+      // pybind11's __getstate__/__setstate__ pair aborts under 0 and 1.
+      .def("__reduce__", [](const py::object& self) {
+        const auto& p = self.cast<const ArmParams&>();
+        return py::make_tuple(py::type::of(self), py::make_tuple(p.c1, p.c2, p.c3, p.mu1, p.mu2));
+      });
 
   m.def("mass_matrix", [](const ArmParams& p, double theta2) { return mass_matrix(p, ElbowAngle(theta2)); },
         py::arg("params"), py::arg("theta2"));

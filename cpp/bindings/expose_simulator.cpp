@@ -25,12 +25,43 @@ py::array_t<T> to_array(std::vector<T>&& column, py::ssize_t rows, py::ssize_t c
   return py::array_t<T>({rows, cols}, owned->data(), release);
 }
 
-SampledTrajectory make_sampled(const Eigen::VectorXd& t, const RowMatrix& theta) {
-  require(theta.cols() == 2, "theta: needs shape (n, 2), got (" + std::to_string(theta.rows()) +
-                                 ", " + std::to_string(theta.cols()) + ")");
-  std::vector<Vec2> rows(static_cast<std::size_t>(theta.rows()));
-  for (Eigen::Index i = 0; i < theta.rows(); ++i) rows[static_cast<std::size_t>(i)] = theta.row(i);
-  return SampledTrajectory(std::vector<double>(t.data(), t.data() + t.size()), std::move(rows));
+std::vector<Vec2> as_rows(const char* name, const RowMatrix& table) {
+  require(table.cols() == 2, std::string(name) + ": needs shape (n, 2), got (" +
+                                 std::to_string(table.rows()) + ", " +
+                                 std::to_string(table.cols()) + ")");
+  std::vector<Vec2> rows(static_cast<std::size_t>(table.rows()));
+  for (Eigen::Index i = 0; i < table.rows(); ++i) rows[static_cast<std::size_t>(i)] = table.row(i);
+  return rows;
+}
+
+RowMatrix as_table(const std::vector<Vec2>& rows) {
+  RowMatrix table(static_cast<Eigen::Index>(rows.size()), 2);
+  for (std::size_t i = 0; i < rows.size(); ++i) table.row(static_cast<Eigen::Index>(i)) = rows[i];
+  return table;
+}
+
+template <class Knotted>
+Knotted make_knotted(const Eigen::VectorXd& t, const RowMatrix& theta) {
+  return Knotted(std::vector<double>(t.data(), t.data() + t.size()), as_rows("theta", theta));
+}
+
+// Pickling through __reduce__ (constructor and its arguments) works with every
+// pickle protocol; pybind11's __getstate__/__setstate__ pair fails under 0 and 1.
+template <class Knotted>
+py::tuple reduce_knotted(const py::object& self) {
+  const KnotTable& knots = self.cast<const Knotted&>().knots();
+  const Eigen::VectorXd t = Eigen::Map<const Eigen::VectorXd>(
+      knots.times().data(), static_cast<Eigen::Index>(knots.times().size()));
+  return py::make_tuple(py::type::of(self), py::make_tuple(t, as_table(knots.theta())));
+}
+
+template <class Knotted>
+void expose_knotted(py::module_& m, const char* name, const char* doc) {
+  py::class_<Knotted, Trajectory, std::shared_ptr<Knotted>>(m, name, doc)
+      .def(py::init(&make_knotted<Knotted>), py::arg("t"), py::arg("theta"))
+      .def_property_readonly("t", [](const Knotted& k) { return k.knots().times(); })
+      .def_property_readonly("theta", [](const Knotted& k) { return as_table(k.knots().theta()); })
+      .def("__reduce__", &reduce_knotted<Knotted>);
 }
 
 Eigen::VectorXd evaluate(const Trajectory& trajectory, const Eigen::VectorXd& t) {
@@ -58,16 +89,56 @@ void expose_simulator(py::module_& m) {
            py::arg("offset") = Vec2(0.0, 0.0))
       .def_property_readonly("amplitude", [](const CosineTrajectory& c) { return Vec2(c.amplitude()); })
       .def_property_readonly("frequency", [](const CosineTrajectory& c) { return Vec2(c.frequency()); })
-      .def_property_readonly("offset", [](const CosineTrajectory& c) { return Vec2(c.offset()); });
-  py::class_<SampledTrajectory, Trajectory, std::shared_ptr<SampledTrajectory>>(
-      m, "SampledTrajectory", "Linear interpolation in (t, theta) samples, held outside their span.")
-      .def(py::init(&make_sampled), py::arg("t"), py::arg("theta"));
+      .def_property_readonly("offset", [](const CosineTrajectory& c) { return Vec2(c.offset()); })
+      .def("__reduce__", [](const py::object& self) {
+        const auto& c = self.cast<const CosineTrajectory&>();
+        return py::make_tuple(py::type::of(self),
+                              py::make_tuple(Vec2(c.amplitude()), Vec2(c.frequency()), Vec2(c.offset())));
+      });
+  expose_knotted<SampledTrajectory>(
+      m, "SampledTrajectory", "Linear interpolation in (t, theta) samples, held outside their span.");
+  expose_knotted<WaypointTrajectory>(
+      m, "WaypointTrajectory",
+      "Minimum-jerk moves from knot to knot, at rest at every knot; two equal knots make a rest.");
+  py::class_<SineSumTrajectory, Trajectory, std::shared_ptr<SineSumTrajectory>>(
+      m, "SineSumTrajectory",
+      "theta_s(t) = offset + r(t) sum_k A_k (sin(2 pi f_k t + phi_k) - sin phi_k), r a\n"
+      "minimum-jerk ramp from 0 to 1 over ramp_time; tables of shape (sines, 2).")
+      .def(py::init([](const Vec2& offset, const RowMatrix& amplitude, const RowMatrix& frequency,
+                       const RowMatrix& phase, double ramp_time) {
+             return SineSumTrajectory(offset, as_rows("amplitude", amplitude),
+                                      as_rows("frequency", frequency), as_rows("phase", phase),
+                                      ramp_time);
+           }),
+           py::arg("offset"), py::arg("amplitude"), py::arg("frequency"), py::arg("phase"),
+           py::arg("ramp_time") = 1.0)
+      .def_property_readonly("offset", [](const SineSumTrajectory& s) { return Vec2(s.offset()); })
+      .def_property_readonly("amplitude", [](const SineSumTrajectory& s) { return as_table(s.amplitude()); })
+      .def_property_readonly("frequency", [](const SineSumTrajectory& s) { return as_table(s.frequency()); })
+      .def_property_readonly("phase", [](const SineSumTrajectory& s) { return as_table(s.phase()); })
+      .def_property_readonly("ramp_time", &SineSumTrajectory::ramp_time)
+      .def("__reduce__", [](const py::object& self) {
+        const auto& s = self.cast<const SineSumTrajectory&>();
+        return py::make_tuple(py::type::of(self),
+                              py::make_tuple(Vec2(s.offset()), as_table(s.amplitude()),
+                                             as_table(s.frequency()), as_table(s.phase()),
+                                             s.ramp_time()));
+      });
+
+  py::class_<EncoderConfig>(m, "CoreEncoderConfig", "Plain C++ sensor config; build it with anmpc.Encoder.")
+      .def(py::init<>())
+      .def_readwrite("counts_per_rev", &EncoderConfig::counts_per_rev)
+      .def_readwrite("noise_std", &EncoderConfig::noise_std)
+      .def_readwrite("delay_periods", &EncoderConfig::delay_periods)
+      .def_readwrite("seed", &EncoderConfig::seed)
+      .def("validation_error", [](const EncoderConfig& c) { return validation_error(c); },
+           "Empty when valid, else 'field: rule (got value)'.");
 
   m.def(
       "simulate",
       [](std::int64_t steps, double dt, int substeps, const ArmParams& plant_params,
          const ArmParams& initial_estimate, const ControllerConfig& controller,
-         std::shared_ptr<Trajectory> desired,
+         const EncoderConfig& sensor, std::shared_ptr<Trajectory> desired,
          const std::vector<std::pair<double, ArmParams>>& param_changes,
          const std::vector<std::tuple<double, int, double>>& faults,
          const std::vector<std::tuple<double, double, int, std::string>>& sensor_faults) {
@@ -78,6 +149,7 @@ void expose_simulator(py::module_& m) {
         setup.plant_params = plant_params;
         setup.initial_estimate = initial_estimate;
         setup.controller = controller;
+        setup.sensor = sensor;
         setup.desired = std::move(desired);
         for (const auto& [t, p] : param_changes) setup.param_changes.push_back({t, p});
         for (const auto& [t, joint, gain] : faults) setup.faults.push_back({t, joint, gain});
@@ -111,7 +183,7 @@ void expose_simulator(py::module_& m) {
         return out;
       },
       py::arg("steps"), py::arg("dt"), py::arg("substeps"), py::arg("plant_params"),
-      py::arg("initial_estimate"), py::arg("controller"), py::arg("desired"),
+      py::arg("initial_estimate"), py::arg("controller"), py::arg("sensor"), py::arg("desired"),
       py::arg("param_changes"), py::arg("faults"), py::arg("sensor_faults"),
       "Low-level whole-run simulation; use anmpc.simulate(Scenario).");
 }

@@ -11,10 +11,15 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
+// The first control period k with k dt >= time, tolerating the rounding of a
+// time given as a multiple of dt.
+std::int64_t first_step_at(double time, double dt) {
+  return static_cast<std::int64_t>(std::ceil(time / dt - 1e-9));
+}
+
 template <class Event>
 std::int64_t step_of(const Event& e, double dt) {
-  // Tolerate the rounding of a time given as a multiple of dt.
-  return static_cast<std::int64_t>(std::ceil(e.time / dt - 1e-9));
+  return first_step_at(e.time, dt);
 }
 
 template <class Event>
@@ -80,6 +85,7 @@ SimulationLog simulate(const SimulationSetup& s) {
   }
 
   Plant plant(s.plant_params, s.dt, s.substeps);
+  Encoder encoder(s.sensor);
   Controller controller(s.controller, s.initial_estimate);
   const Trajectory& desired = *s.desired;
   const double horizon_time = s.controller.horizon_time();
@@ -100,8 +106,7 @@ SimulationLog simulate(const SimulationSetup& s) {
   };
   std::vector<ActiveSensorFault> sensor_windows;
   for (const auto& f : s.sensor_faults) {
-    const std::int64_t begin = step_of(f, s.dt);
-    sensor_windows.push_back({begin, begin + static_cast<std::int64_t>(std::llround(f.duration / s.dt))});
+    sensor_windows.push_back({step_of(f, s.dt), first_step_at(f.time + f.duration, s.dt)});
   }
   Vec2 last_tau = Vec2::Zero();
   for (std::int64_t k = 0; k < s.steps; ++k) {
@@ -118,11 +123,11 @@ SimulationLog simulate(const SimulationSetup& s) {
     const double t = static_cast<double>(k) * s.dt;
     const Vec4& x = plant.state();
     const Vec2 theta = x.head<2>();
-    Vec2 measured = theta;
+    Vec2 measured = encoder.read(k, theta);
     for (std::size_t i = 0; i < sensor_windows.size(); ++i) {
       ActiveSensorFault& w = sensor_windows[i];
       const int j = s.sensor_faults[i].joint - 1;
-      if (k == w.begin) w.held = theta(j);
+      if (k == w.begin) w.held = measured(j);
       if (k < w.begin || k >= w.end) continue;
       measured(j) = s.sensor_faults[i].kind == SensorFault::stuck ? w.held : nan;
     }

@@ -8,7 +8,9 @@ from ._core import (
     Mode,
     Plant,
     SampledTrajectory,
+    SineSumTrajectory,
     Trajectory,
+    WaypointTrajectory,
     coriolis,
     inverse_dynamics,
     mass_matrix,
@@ -18,6 +20,8 @@ from ._core import (
 from .config import ControllerConfig
 from .controller import Controller
 from .results import SimResult
+from .sensor import Encoder
+from .sweeps import sweep
 from .scenario import ActuatorFault, ParamChange, Scenario, SensorFault, simulate
 
 __version__ = "0.1.0"
@@ -26,6 +30,7 @@ __all__ = [
     "ActuatorFault",
     "ArmParams",
     "Controller",
+    "Encoder",
     "ControllerConfig",
     "CosineTrajectory",
     "Mode",
@@ -35,7 +40,9 @@ __all__ = [
     "Scenario",
     "SensorFault",
     "SimResult",
+    "SineSumTrajectory",
     "Trajectory",
+    "WaypointTrajectory",
     "coriolis",
     "inverse_dynamics",
     "mass_matrix",
@@ -43,4 +50,5 @@ __all__ = [
     "regressor_joint2",
     "scenarios",
     "simulate",
+    "sweep",
 ]

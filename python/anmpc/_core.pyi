@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CosineTrajectory', 'Differentiation', 'Mode', 'ModeFilter', 'OnFault', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'Trajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'inverse_dynamics', 'mass_matrix', 'regressor_joint1', 'regressor_joint2', 'simulate', 'stop_reason_names']
+__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Differentiation', 'Mode', 'ModeFilter', 'OnFault', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SineSumTrajectory', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'inverse_dynamics', 'mass_matrix', 'regressor_joint1', 'regressor_joint2', 'simulate', 'stop_reason_names']
 class ArmParams:
     """
     Lumped parameters of the two-link arm (SPEC.md §1); immutable.
@@ -26,17 +26,15 @@ class ArmParams:
         """
     def __eq__(self, arg0: ArmParams) -> bool:
         ...
-    def __getstate__(self) -> tuple[float, float, float, float, float]:
-        ...
     def __hash__(self) -> int:
         ...
     def __init__(self, c1: typing.SupportsFloat | typing.SupportsIndex, c2: typing.SupportsFloat | typing.SupportsIndex, c3: typing.SupportsFloat | typing.SupportsIndex, mu1: typing.SupportsFloat | typing.SupportsIndex, mu2: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     def __ne__(self, arg0: ArmParams) -> bool:
         ...
-    def __repr__(self) -> str:
+    def __reduce__(self) -> tuple[type, tuple[float, float, float, float, float]]:
         ...
-    def __setstate__(self, arg0: tuple) -> None:
+    def __repr__(self) -> str:
         ...
     def to_array(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[5, 1]"]:
         """
@@ -561,6 +559,8 @@ class CosineTrajectory(Trajectory):
     """
     def __init__(self, amplitude: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ..., frequency: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ..., offset: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ...) -> None:
         ...
+    def __reduce__(self) -> tuple[type, tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]]:
+        ...
     @property
     def amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
@@ -575,6 +575,86 @@ class SampledTrajectory(Trajectory):
     Linear interpolation in (t, theta) samples, held outside their span.
     """
     def __init__(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    @property
+    def t(self) -> list[float]:
+        ...
+    @property
+    def theta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+class WaypointTrajectory(Trajectory):
+    """
+    Minimum-jerk moves from knot to knot, at rest at every knot; two equal knots make a rest.
+    """
+    def __init__(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    @property
+    def t(self) -> list[float]:
+        ...
+    @property
+    def theta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+class SineSumTrajectory(Trajectory):
+    """
+    theta_s(t) = offset + r(t) sum_k A_k (sin(2 pi f_k t + phi_k) - sin phi_k), r a
+    minimum-jerk ramp from 0 to 1 over ramp_time; tables of shape (sines, 2).
+    """
+    def __init__(self, offset: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], amplitude: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], frequency: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], phase: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], ramp_time: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+        ...
+    def __reduce__(self) -> tuple[type, tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], float]]:
+        ...
+    @property
+    def amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def frequency(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def offset(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def phase(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def ramp_time(self) -> float:
+        ...
+class CoreEncoderConfig:
+    """
+    Plain C++ sensor config; build it with anmpc.Encoder.
+    """
+    def __init__(self) -> None:
+        ...
+    def validation_error(self) -> str:
+        """
+        Empty when valid, else 'field: rule (got value)'.
+        """
+    @property
+    def counts_per_rev(self) -> float:
+        ...
+    @counts_per_rev.setter
+    def counts_per_rev(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def delay_periods(self) -> int:
+        ...
+    @delay_periods.setter
+    def delay_periods(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def noise_std(self) -> float:
+        ...
+    @noise_std.setter
+    def noise_std(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        ...
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 def coriolis(params: ArmParams, theta2: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
     ...
@@ -592,7 +672,7 @@ def regressor_joint2(theta2: typing.SupportsFloat | typing.SupportsIndex, veloci
     """
     D2 of (17).
     """
-def simulate(steps: typing.SupportsInt | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex, plant_params: ArmParams, initial_estimate: ArmParams, controller: CoreConfig, desired: Trajectory, param_changes: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, ArmParams]], faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]], sensor_faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, str]]) -> dict:
+def simulate(steps: typing.SupportsInt | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex, plant_params: ArmParams, initial_estimate: ArmParams, controller: CoreConfig, sensor: CoreEncoderConfig, desired: Trajectory, param_changes: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, ArmParams]], faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]], sensor_faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, str]]) -> dict:
     """
     Low-level whole-run simulation; use anmpc.simulate(Scenario).
     """

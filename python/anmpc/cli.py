@@ -1,4 +1,5 @@
-"""Command line: `anmpc run paper --out DIR [...]` (also `python -m anmpc`)."""
+"""Command line: `anmpc run paper --out DIR [...]` and `anmpc sweep --runs N
+--out DIR [...]` (also `python -m anmpc`)."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ from typing import List, Optional
 
 from . import scenarios
 from .scenario import simulate
+from .sensor import Encoder
 
 
 def _fault_time(text: str) -> Optional[float]:
@@ -33,7 +35,42 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--horizon", type=int, default=10, help="prediction horizon H in periods")
     run.add_argument("--duration", type=float, default=30.0, help="seconds")
     run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+
+    sweep = commands.add_parser(
+        "sweep", help="Monte Carlo sweep of random scenarios (needs the 'sweep' extra)",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    sweep.add_argument("--runs", type=_positive_int, required=True, help="number of scenarios")
+    sweep.add_argument("--seed", type=_non_negative_int, default=0, help="seed of the first run; run i uses seed + i")
+    sweep.add_argument("--family", default="mixed", choices=[*scenarios.FAMILIES, "mixed"])
+    sweep.add_argument("--fault", default="any", choices=[*scenarios.FAULT_KINDS, "any"])
+    sweep.add_argument("--duration", type=float, default=30.0, help="seconds per run")
+    sweep.add_argument("--counts-per-rev", type=_positive_int, default=None,
+                       help="encoder resolution (default: not quantized)")
+    sweep.add_argument("--noise-std", type=float, default=0.0, help="angle noise, rad")
+    sweep.add_argument("--delay", type=_non_negative_int, default=0, help="measurement delay, periods")
+    sweep.add_argument("--scheduler", default=None,
+                       help="address of a Dask scheduler (default: this machine's cores)")
+    sweep.add_argument("--out", required=True, type=pathlib.Path, help="output directory")
+    sweep.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    sweep.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser
+
+
+def _positive_int(text: str) -> int:
+    value = _non_negative_int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"needs a whole number >= 1, got {text!r}")
+    return value
+
+
+def _non_negative_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"needs a whole number, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"needs a whole number >= 0, got {text!r}")
+    return value
 
 
 def _table(metrics: dict) -> str:
@@ -50,8 +87,32 @@ def _table(metrics: dict) -> str:
     return "\n".join(lines)
 
 
+def _sweep(args) -> int:
+    try:
+        from . import sweeps
+        scenario_list = [
+            scenarios.random(args.seed + i, family=args.family, fault=args.fault, duration=args.duration,
+                             sensor=Encoder(counts_per_rev=args.counts_per_rev, noise_std=args.noise_std,
+                                            delay_periods=args.delay, seed=args.seed + i))
+            for i in range(args.runs)]
+        client = None
+        if args.scheduler is not None:
+            from distributed import Client
+            client = Client(args.scheduler)
+    except (ValueError, ImportError, OSError) as error:
+        print(f"anmpc: error: {error}", file=sys.stderr)
+        return 2
+    table = sweeps.sweep(scenario_list, client=client, progress=not args.no_progress)
+    written = sweeps.write(table, args.out, figures=not args.no_figures)
+    print(sweeps.describe(table))
+    print("wrote " + ", ".join(str(path) for path in written))
+    return 0
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     args = _parser().parse_args(argv)
+    if args.command == "sweep":
+        return _sweep(args)
     try:
         scenario = scenarios.paper(fault_joint=args.fault_joint, fault_time=args.fault_time,
                                    horizon=args.horizon, duration=args.duration)

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 from typing import Optional, Tuple, Union
+
+import numpy as np
 
 from . import _core
 
@@ -38,8 +41,9 @@ def _as_pair(name: str, value) -> Pair:
 
 
 def _as_int(name: str, value) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) and not (
-        isinstance(value, float) and value.is_integer()
+    """A whole number: an int (numpy's too) or a float with no fraction; not a bool."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral) and not (
+        isinstance(value, numbers.Real) and float(value).is_integer()
     ):
         raise ValueError(f"{name}: needs a whole number, got {value!r}")
     return int(value)

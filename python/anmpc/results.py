@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import math
 from typing import Dict, List, Optional
 
 import numpy as np
 
-from . import _core
-
-PARAM_NAMES = ("c1", "c2", "c3", "mu1", "mu2")
+from . import _core, metrics as run_metrics
+from .metrics import PARAM_NAMES
 MODE_NAMES = tuple(m.name for m in sorted(_core.Mode.__members__.values(), key=int))
 
 
@@ -48,6 +48,16 @@ class SimResult:
         self.fault = np.asarray(self.fault, dtype=bool)
 
     @property
+    def dt(self) -> float:
+        return float(self.t[1] - self.t[0]) if len(self.t) > 1 else math.nan
+
+    @property
+    def detection_statistic(self) -> np.ndarray:
+        """The fault detector's statistic per joint, in units of its threshold
+        (a joint is flagged when it exceeds 1): V_i / V_i^s, shape (n, 2)."""
+        return self.v / self.v_threshold
+
+    @property
     def error(self) -> np.ndarray:
         """Tracking error theta_s - theta, shape (n, 2)."""
         return self.theta_des - self.theta
@@ -56,11 +66,12 @@ class SimResult:
         """The first time the controller flagged `joint` (1 or 2), or None."""
         if joint not in (1, 2):
             raise ValueError(f"joint: must be 1 or 2 (got {joint!r})")
-        flagged = np.flatnonzero(self.fault[:, joint - 1])
-        return float(self.t[flagged[0]]) if flagged.size else None
+        return run_metrics.flag_times(self.fault, self.t)[joint]
 
     def first_fault_event(self) -> Optional[float]:
-        return float(self.fault_events[:, 0].min()) if len(self.fault_events) else None
+        """The time of the first event that lowered a gain, or None."""
+        faults = run_metrics.actuator_faults(self.fault_events)
+        return min((t for t, _gain in faults.values()), default=None)
 
     def phases(self) -> List[tuple]:
         """(start, end) of the intervals with constant true parameters and healthy actuators."""
@@ -78,16 +89,12 @@ class SimResult:
         first_fault = self.first_fault_event()
         before = self.t < first_fault if first_fault is not None else np.ones_like(self.t, bool)
         rms = np.sqrt(np.mean(self.error[before] ** 2, axis=0))
-        detection: Dict[str, Optional[float]] = {}
-        false_alarms: List[int] = []
-        for joint in (1, 2):
-            flagged = self.fault_time(joint)
-            failures = self.fault_events[self.fault_events[:, 1] == joint, 0]
-            failed_at = float(failures.min()) if failures.size else None
-            if flagged is not None and (failed_at is None or flagged < failed_at):
-                false_alarms.append(joint)
-            ok = flagged is not None and failed_at is not None and flagged >= failed_at
-            detection[f"joint{joint}"] = flagged - failed_at if ok else None
+        per_joint = run_metrics.detection(self)
+        detection: Dict[str, Optional[float]] = {
+            f"joint{j}": None if math.isnan(row["delay_raw"]) else row["delay_raw"]
+            for j, row in per_joint.items()}
+        false_alarms = [j for j, row in per_joint.items() if row["false_alarm"]]
+        isolation_errors = [j for j, row in per_joint.items() if row["isolation_error"]]
         phases = []
         for start, end in self.phases():
             window = (self.t >= start + settle) & (self.t < end)
@@ -104,6 +111,7 @@ class SimResult:
             "rms_until_s": first_fault if first_fault is not None else float(self.t[-1]),
             "detection_delay_s": detection,
             "false_alarms": false_alarms,
+            "isolation_errors": isolation_errors,
             "estimate_phases": phases,
             "max_abs_torque_after_flag": self._torque_after_flag(),
         }

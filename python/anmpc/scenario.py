@@ -4,17 +4,20 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Optional, Sequence, Union
+from typing import Any, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
 from . import _core
 from .config import ControllerConfig
 from .results import SimResult
+from .sensor import Encoder
 
 ArmParams = _core.ArmParams
 CosineTrajectory = _core.CosineTrajectory
 SampledTrajectory = _core.SampledTrajectory
+WaypointTrajectory = _core.WaypointTrajectory
+SineSumTrajectory = _core.SineSumTrajectory
 
 
 @dataclasses.dataclass(frozen=True)
@@ -81,8 +84,12 @@ def _check_event(event: Event, duration: float) -> None:
 class Scenario:
     """A closed-loop run: plant, controller, desired trajectory and timed events.
 
-    `controller=None` means ControllerConfig(dt=dt). Events must be sorted by
-    time; two events of one kind (same joint for faults) may not share a time.
+    `controller=None` means ControllerConfig(dt=dt); `sensor=None` gives the
+    controller the exact angle, an `Encoder` what a real encoder would read.
+    Events must be sorted by time; two events of one kind (same joint for
+    faults) may not share a time. `meta` is a plain dict of whatever the
+    scenario's author wants carried along (`scenarios.random` puts its draws
+    there); it takes no part in the run.
     """
 
     duration: float
@@ -93,6 +100,8 @@ class Scenario:
     controller: Optional[ControllerConfig] = None
     desired: _core.Trajectory = dataclasses.field(default_factory=CosineTrajectory)
     events: Sequence[Event] = ()
+    sensor: Optional[Encoder] = None
+    meta: Mapping[str, Any] = dataclasses.field(default_factory=dict, hash=False)
 
     def __post_init__(self) -> None:
         if not (isinstance(self.dt, (int, float)) and math.isfinite(self.dt) and self.dt > 0):
@@ -112,7 +121,13 @@ class Scenario:
             raise ValueError(f"controller.dt: must equal dt={self.dt} (got {controller.dt})")
         object.__setattr__(self, "controller", controller)
         if not isinstance(self.desired, _core.Trajectory):
-            raise ValueError("desired: needs a CosineTrajectory or SampledTrajectory")
+            raise ValueError("desired: needs an anmpc trajectory (CosineTrajectory, SampledTrajectory, "
+                             "WaypointTrajectory or SineSumTrajectory)")
+        if self.sensor is not None and not isinstance(self.sensor, Encoder):
+            raise ValueError("sensor: needs an anmpc.Encoder or None")
+        if not isinstance(self.meta, Mapping):
+            raise ValueError("meta: needs a dict")
+        object.__setattr__(self, "meta", dict(self.meta))
         events = tuple(self.events)
         previous: dict = {}
         sensor_end: dict = {}
@@ -149,7 +164,8 @@ def simulate(scenario: Scenario) -> SimResult:
     sensors = [(e.t, e.duration, e.joint, e.kind) for e in scenario.events if isinstance(e, SensorFault)]
     arrays = _core.simulate(
         scenario.steps, scenario.dt, scenario.substeps, scenario.plant_params,
-        scenario.initial_estimate, scenario.controller.to_core(), scenario.desired,
+        scenario.initial_estimate, scenario.controller.to_core(),
+        (scenario.sensor or Encoder()).to_core(), scenario.desired,
         changes, faults, sensors)
     return SimResult(
         **arrays,

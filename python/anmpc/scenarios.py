@@ -1,12 +1,16 @@
-"""Ready-made scenarios. `paper()` is section IV of the paper as SPEC.md §9 fixes it."""
+"""Ready-made scenarios: `paper()`, section IV of the paper (docs/design.md,
+"The paper scenario"), and `random()`, the seeded families the sweeps run."""
 
 from __future__ import annotations
 
 from typing import Optional, Tuple
 
+import numpy as np
+
 from . import _core
-from .config import ControllerConfig
+from .config import ControllerConfig, _as_int
 from .scenario import ActuatorFault, ParamChange, Scenario
+from .sensor import Encoder
 
 ArmParams = _core.ArmParams
 
@@ -46,3 +50,124 @@ def paper(
         desired=desired if desired is not None else _core.CosineTrajectory((0.5, 0.4), (0.5, 0.7)),
         events=tuple(events),
     )
+
+
+# The arm of Table II as physical quantities: the random payloads are point
+# masses added to its second link.
+TABLE_II = dict(m1=0.990, m2=0.687, l1=0.243, l2=0.266, lc1=0.0404, lc2=0.0911,
+                I1=0.0116, I2=0.0116, mu1=0.0390, mu2=0.0350)
+
+FAMILIES = ("cosine", "sines", "point_to_point")
+FAULT_KINDS = ("none", "total", "partial")
+PAYLOAD_KINDS = ("none", "paper", "point_mass")
+# The earliest fault time, and how long before the end the last one may come.
+FAULT_WINDOW = (5.0, 2.0)
+
+
+def with_point_mass(mass: float, position: float) -> ArmParams:
+    """The arm of Table II holding a point mass `mass` (kg) on link 2 at
+    `position` (m) from joint 2: link 2's mass, centre of mass and inertia
+    about it are combined, then mapped by ArmParams.from_physical."""
+    p = TABLE_II
+    m2 = p["m2"] + mass
+    lc2 = (p["m2"] * p["lc2"] + mass * position) / m2
+    I2 = p["I2"] + p["m2"] * (p["lc2"] - lc2) ** 2 + mass * (position - lc2) ** 2
+    return ArmParams.from_physical(p["m1"], m2, p["l1"], p["l2"], p["lc1"], lc2, p["I1"], I2,
+                                   p["mu1"], p["mu2"])
+
+
+def _cosine(rng: np.random.Generator, duration: float) -> _core.Trajectory:
+    return _core.CosineTrajectory(rng.uniform(0.2, 1.0, 2), rng.uniform(0.2, 1.0, 2), (0.0, 0.0))
+
+
+def _sines(rng: np.random.Generator, duration: float) -> _core.Trajectory:
+    shape = (3, 2)
+    return _core.SineSumTrajectory(rng.uniform(-0.5, 0.5, 2), rng.uniform(0.05, 0.3, shape),
+                                   rng.uniform(0.1, 1.0, shape), rng.uniform(0, 2 * np.pi, shape),
+                                   ramp_time=1.0)
+
+
+def _point_to_point(rng: np.random.Generator, duration: float) -> _core.Trajectory:
+    target = rng.uniform(-1.0, 1.0, 2)
+    times, targets = [0.0], [target]
+    t = 0.0
+    while t < duration:
+        t += rng.uniform(0.2, 2.0)  # rest
+        times.append(t)
+        targets.append(target)
+        t += rng.uniform(0.4, 2.0)  # move
+        target = rng.uniform(-1.0, 1.0, 2)
+        times.append(t)
+        targets.append(target)
+    return _core.WaypointTrajectory(np.array(times), np.array(targets))
+
+
+_TRAJECTORIES = {"cosine": _cosine, "sines": _sines, "point_to_point": _point_to_point}
+
+
+def _choice(name: str, value: str, options: Tuple[str, ...]) -> None:
+    if value not in options:
+        raise ValueError(f"{name}: must be one of {options}, got {value!r}")
+
+
+def random(
+    seed: int,
+    family: str = "mixed",
+    fault: str = "any",
+    sensor: Optional[Encoder] = None,
+    duration: float = 30.0,
+    controller: Optional[ControllerConfig] = None,
+) -> Scenario:
+    """A random scenario, a pure function of its arguments; `scenario.meta`
+    records what was drawn.
+
+    family: "cosine" (A_i in [0.2, 1] rad, f_i in [0.2, 1] Hz), "sines" (3
+    sines per joint, ramped in from rest over 1 s), "point_to_point"
+    (minimum-jerk moves of 0.4-2 s between targets in +-1 rad, rests of
+    0.2-2 s, starting at rest) or "mixed" (one of them, equally likely).
+    Payload, equally likely: none, the paper's, or a point mass of 0.2-1.5 kg
+    on link 2, on over a random interval. fault: "none", "total" (h = 0),
+    "partial" (h in [0.1, 0.9]) or "any" (one of them, equally likely), on a
+    random joint at a random time in [5, duration - 2] s.
+    """
+    seed = _as_int("seed", seed)
+    if seed < 0:
+        raise ValueError(f"seed: must be >= 0 (got {seed})")
+    _choice("family", family, FAMILIES + ("mixed",))
+    _choice("fault", fault, FAULT_KINDS + ("any",))
+    earliest, margin = FAULT_WINDOW
+    if fault != "none" and not duration - margin > earliest:
+        raise ValueError(f"duration: a fault needs duration > {earliest + margin} s (got {duration})")
+    config = controller if controller is not None else ControllerConfig()
+    rng = np.random.default_rng(seed)
+    if family == "mixed":
+        family = FAMILIES[rng.integers(len(FAMILIES))]
+    desired = _TRAJECTORIES[family](rng, duration)
+    meta = dict(seed=seed, family=family, payload="none", payload_mass=0.0, payload_position=0.0,
+                payload_start=None, payload_end=None,
+                fault="none", fault_joint=0, fault_time=None, fault_gain=1.0)
+
+    events = []
+    payload = PAYLOAD_KINDS[rng.integers(len(PAYLOAD_KINDS))]
+    start = rng.uniform(0.05, 0.8) * duration
+    end = min(start + rng.uniform(2.0, 10.0), duration)
+    mass, position = rng.uniform(0.2, 1.5), rng.uniform(0.1, TABLE_II["l2"])
+    if payload != "none":
+        held = ArmParams.payload() if payload == "paper" else with_point_mass(mass, position)
+        events.append(ParamChange(start, held))
+        if end < duration:
+            events.append(ParamChange(end, ArmParams.nominal()))
+        meta.update(payload=payload, payload_start=start, payload_end=end)
+        if payload == "point_mass":
+            meta.update(payload_mass=mass, payload_position=position)
+
+    kind = FAULT_KINDS[rng.integers(len(FAULT_KINDS))] if fault == "any" else fault
+    joint = int(rng.integers(1, 3))
+    fault_time = rng.uniform(earliest, duration - margin) if duration - margin > earliest else np.nan
+    gain = 0.0 if kind == "total" else rng.uniform(0.1, 0.9)
+    if kind != "none":
+        events.append(ActuatorFault(fault_time, joint, gain))
+        meta.update(fault=kind, fault_joint=joint, fault_time=fault_time, fault_gain=gain)
+    events.sort(key=lambda e: e.t)
+    return Scenario(duration=duration, dt=config.dt, controller=config, desired=desired,
+                    events=tuple(events), sensor=sensor, meta=meta)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "anmpc/controller.hpp"
+#include "anmpc/encoder.hpp"
 #include "anmpc/plant.hpp"
 #include "anmpc/trajectory.hpp"
 
@@ -24,7 +25,7 @@ struct ActuatorFaultEvent {
   double gain;
 };
 
-// What a faulty encoder reports over [time, time + duration).
+// What a faulty encoder reports at the periods k with time <= k dt < time + duration.
 enum class SensorFault : std::uint8_t {
   stuck,    // the angle it read at `time`, frozen
   dropout,  // NaN: no sample
@@ -43,6 +44,7 @@ struct SimulationSetup {
   ArmParams plant_params = ArmParams::nominal();
   ArmParams initial_estimate = ArmParams::nominal();
   ControllerConfig controller{};
+  EncoderConfig sensor{};  // the default reads the exact angle
   std::shared_ptr<const Trajectory> desired;
   std::vector<ParamChangeEvent> param_changes;  // sorted by time
   std::vector<ActuatorFaultEvent> faults;       // sorted by time
@@ -51,7 +53,8 @@ struct SimulationSetup {
 
 // One row per control step; 2-vectors are stored row-major (k * 2 + i).
 struct SimulationLog {
-  // theta is the arm's true angle; theta_measured what the controller was given.
+  // theta is the arm's true angle; theta_measured what the controller was given
+  // (the encoder's reading, then any sensor fault).
   std::vector<double> t, theta, theta_measured, theta_des, velocity, tau, estimate /*k*5*/, true_params /*k*5*/,
       gains, v, raw_p1 /*k*4, NaN when skipped*/, raw_p2 /*k*3*/;
   std::vector<std::uint8_t> fault, mode, reason;

@@ -1,6 +1,7 @@
 // Desired joint trajectories theta_s(t).
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "anmpc/types.hpp"
@@ -28,12 +29,16 @@ class CosineTrajectory final : public Trajectory {
   Vec2 amplitude_, frequency_, offset_;
 };
 
-// Linear interpolation in a table of samples; held constant outside its span.
-class SampledTrajectory final : public Trajectory {
+// A table of (time, theta) knots: times finite, strictly increasing, at
+// least 2; rows finite. Shared by the trajectories that pass through knots.
+class KnotTable {
  public:
-  // times strictly increasing and finite, at least 2; theta rows (theta1, theta2) finite.
-  SampledTrajectory(std::vector<double> times, std::vector<Vec2> theta);
-  Vec2 at(double t) const noexcept override;
+  // Throws std::invalid_argument naming `t` or `theta`.
+  KnotTable(std::vector<double> times, std::vector<Vec2> theta);
+
+  // The knot interval holding t, as its first index i and the fraction w in
+  // [0, 1] of the way to knot i + 1; held at the ends outside the span.
+  void locate(double t, std::size_t& i, double& w) const noexcept;
 
   const std::vector<double>& times() const noexcept { return times_; }
   const std::vector<Vec2>& theta() const noexcept { return theta_; }
@@ -41,6 +46,55 @@ class SampledTrajectory final : public Trajectory {
  private:
   std::vector<double> times_;
   std::vector<Vec2> theta_;
+};
+
+// Linear interpolation in a table of samples; held constant outside its span.
+class SampledTrajectory final : public Trajectory {
+ public:
+  SampledTrajectory(std::vector<double> times, std::vector<Vec2> theta)
+      : knots_(std::move(times), std::move(theta)) {}
+  Vec2 at(double t) const noexcept override;
+  const KnotTable& knots() const noexcept { return knots_; }
+
+ private:
+  KnotTable knots_;
+};
+
+// Point-to-point motion: from each knot to the next by a minimum-jerk move
+// (5th-order polynomial, zero velocity and acceleration at both ends), so the
+// arm is at rest at every knot; two equal knots make a rest.
+class WaypointTrajectory final : public Trajectory {
+ public:
+  WaypointTrajectory(std::vector<double> times, std::vector<Vec2> theta)
+      : knots_(std::move(times), std::move(theta)) {}
+  Vec2 at(double t) const noexcept override;
+  const KnotTable& knots() const noexcept { return knots_; }
+
+ private:
+  KnotTable knots_;
+};
+
+// theta_s_i(t) = offset_i + r(t) sum_k A_ki (sin(2 pi f_ki t + phi_ki) - sin phi_ki),
+// r a minimum-jerk ramp from 0 to 1 over [0, ramp_time]: the motion starts at
+// rest at `offset`. Row k of each table holds sine k for (joint 1, joint 2).
+class SineSumTrajectory final : public Trajectory {
+ public:
+  // Throws std::invalid_argument naming the field: tables of equal, nonzero
+  // length, finite; frequencies >= 0; ramp_time finite and >= 0.
+  SineSumTrajectory(const Vec2& offset, std::vector<Vec2> amplitude, std::vector<Vec2> frequency,
+                    std::vector<Vec2> phase, double ramp_time);
+  Vec2 at(double t) const noexcept override;
+
+  const Vec2& offset() const noexcept { return offset_; }
+  const std::vector<Vec2>& amplitude() const noexcept { return amplitude_; }
+  const std::vector<Vec2>& frequency() const noexcept { return frequency_; }
+  const std::vector<Vec2>& phase() const noexcept { return phase_; }
+  double ramp_time() const noexcept { return ramp_time_; }
+
+ private:
+  Vec2 offset_;
+  std::vector<Vec2> amplitude_, frequency_, phase_;
+  double ramp_time_;
 };
 
 }  // namespace anmpc

@@ -1,0 +1,66 @@
+"""The fault-detection table over random scenarios, per sensor (README, "Sweeps").
+
+    python bench/sweep_table.py --runs 1000 --out bench/out/sweeps [--controller '{"window": 100}']
+
+For each sensor (ideal, 2^16 and 2^12 counts/rev, sigma = 1e-6 rad of noise) it
+sweeps seeds 0..runs-1 of scenarios.random(family="mixed", fault="any"), writes
+each sweep's files into OUT/<sensor>/ and prints one Markdown table.
+"""
+
+import argparse
+import json
+import pathlib
+
+import anmpc
+from anmpc import sweeps
+
+SENSORS = {
+    "ideal": {},
+    "2^16 counts/rev": {"counts_per_rev": 2**16},
+    "2^12 counts/rev": {"counts_per_rev": 2**12},
+    "noise 1e-6 rad": {"noise_std": 1e-6},
+}
+
+
+def _cell(q, scale=1e3):
+    """Milliseconds by default; 3 significant digits for other units."""
+    if q is None or q != q:
+        return "-"
+    return f"{scale * q:.0f}" if scale == 1e3 else f"{scale * q:.3g}"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--runs", type=int, default=1000)
+    parser.add_argument("--out", type=pathlib.Path, required=True)
+    parser.add_argument("--controller", default="{}", help="ControllerConfig fields as JSON")
+    args = parser.parse_args()
+    config = anmpc.ControllerConfig(**json.loads(args.controller))
+    print("| sensor | false alarms | isolation errors | missed (faulted runs) | total delay median / p95 [ms] "
+          "| partial delay median / p95 [ms] | torque at rest, median RMS j1 / j2 [N m] |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    for name, sensor in SENSORS.items():
+        runs = [anmpc.scenarios.random(seed, controller=config,
+                                       sensor=anmpc.Encoder(seed=seed, **sensor))
+                for seed in range(args.runs)]
+        table = sweeps.sweep(runs, progress=False)
+        folder = args.out / name.replace(" ", "_").replace("/", "_").replace("^", "")
+        sweeps.write(table, folder)
+        s = sweeps.summary(table)
+        ok = table[table["error"] == ""]
+        faulted = ok[ok["fault"] != "none"]
+        delays = {}
+        for kind in ("total", "partial"):
+            rows = faulted[faulted["fault"] == kind]
+            values = rows["j1_delay"].where(rows["fault_joint"] == 1, rows["j2_delay"]).dropna()
+            delays[kind] = (values.median(), values.quantile(0.95)) if len(values) else (None, None)
+        rest = s["rest_torque_rms_median"]
+        print(f"| {name} | {s['false_alarms']} / {s['runs']} ({100 * s['false_alarm_rate']:.1f} %) "
+              f"| {s['isolation_errors']} | {s['missed']} / {s['faulted_runs']} "
+              f"| {_cell(delays['total'][0])} / {_cell(delays['total'][1])} "
+              f"| {_cell(delays['partial'][0])} / {_cell(delays['partial'][1])} "
+              f"| {_cell(rest['joint1'], 1)} / {_cell(rest['joint2'], 1)} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,242 @@
+"""Monte Carlo sweeps on Dask: one table row per scenario, in input order.
+
+Needs the `sweep` extra (dask[distributed], pandas, tqdm; pyarrow for
+parquet files), imported only when a sweep runs.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import importlib
+import json
+import math
+import os
+import pathlib
+import tempfile
+import time
+import traceback
+from typing import Any, Dict, Iterable, List, Optional
+
+import numpy as np
+
+from .metrics import ROC_SCALES, run_row
+from .scenario import Scenario, simulate
+
+EXTRA_HINT = "sweeps need the 'sweep' extra: pip install 'anmpc[sweep]'"
+
+
+def _require(module: str):
+    try:
+        return importlib.import_module(module)
+    except ImportError as error:
+        raise ImportError(f"{EXTRA_HINT} ({module} is missing)") from error
+
+
+def run_one(scenario: Scenario) -> Dict[str, Any]:
+    """The table row of one scenario: its meta, then the run's metrics; a run
+    that raises becomes a row with its error text."""
+    row: Dict[str, Any] = dict(scenario.meta)
+    start = time.perf_counter()
+    try:
+        row.update(run_row(simulate(scenario)))
+        row["error"] = ""
+    except Exception:  # a failed run is a row of the table, never a lost sweep
+        row["error"] = traceback.format_exc(limit=3)
+    row["run_time_s"] = time.perf_counter() - start
+    return row
+
+
+def _progress_callback(tqdm, total: int):
+    from dask.callbacks import Callback
+
+    class TqdmCallback(Callback):
+        """Advances a tqdm bar as the local scheduler finishes each run."""
+
+        def _start(self, dsk):
+            self._bar = tqdm(total=total, unit="run")
+
+        def _posttask(self, key, result, dsk, state, worker_id):
+            if isinstance(result, dict):
+                self._bar.update(1)
+
+        def _finish(self, dsk, state, errored):
+            self._bar.close()
+
+    return TqdmCallback()
+
+
+def sweep(scenarios: Iterable[Scenario], *, client=None, progress: bool = True):
+    """Run every scenario and return a pandas.DataFrame, one row each, in order.
+
+    client=None runs on this machine's cores with Dask's local scheduler
+    (processes, no server); a dask.distributed.Client runs the same tasks on
+    its cluster unchanged. progress shows a tqdm bar.
+    """
+    dask = _require("dask")
+    pandas = _require("pandas")
+    tqdm = _require("tqdm").tqdm
+    scenarios = list(scenarios)
+    for i, scenario in enumerate(scenarios):
+        if not isinstance(scenario, Scenario):
+            raise ValueError(f"scenarios: item {i} is a {type(scenario).__name__}, not an anmpc.Scenario")
+    if not scenarios:
+        return pandas.DataFrame()
+    if client is None:
+        tasks = [dask.delayed(run_one, pure=False)(s) for s in scenarios]
+        with _progress_callback(tqdm, len(tasks)) if progress else contextlib.nullcontext():
+            rows = list(dask.compute(*tasks, scheduler="processes", num_workers=os.cpu_count()))
+    else:
+        distributed = _require("distributed")
+        futures = client.map(run_one, scenarios, pure=False)
+        index = {future.key: i for i, future in enumerate(futures)}
+        rows = [None] * len(futures)
+        done = distributed.as_completed(futures, with_results=True)
+        for future, row in tqdm(done, total=len(futures), unit="run", disable=not progress):
+            rows[index[future.key]] = row
+    return pandas.DataFrame(rows)
+
+
+def _quantiles(values: np.ndarray) -> Dict[str, Optional[float]]:
+    values = values[np.isfinite(values)]
+    if not values.size:
+        return {"n": 0, "median": None, "p95": None, "max": None}
+    return {"n": int(values.size), "median": float(np.median(values)),
+            "p95": float(np.percentile(values, 95)), "max": float(values.max())}
+
+
+def summary(table) -> Dict[str, Any]:
+    """Rates and delay statistics of a sweep table (the `summary.json`)."""
+    ok = table[table["error"] == ""]
+    n = len(ok)
+    false_alarm = ok["j1_false_alarm"] | ok["j2_false_alarm"]
+    isolation = ok["j1_isolation_error"] | ok["j2_isolation_error"]
+    faulted = ok[ok["fault"] != "none"]
+    missed = faulted["j1_missed"] | faulted["j2_missed"]
+    out: Dict[str, Any] = {
+        "runs": int(len(table)),
+        "failed_runs": int(len(table) - n),
+        "false_alarm_rate": float(false_alarm.mean()) if n else None,
+        "false_alarms": int(false_alarm.sum()),
+        "isolation_errors": int(isolation.sum()),
+        "faulted_runs": int(len(faulted)),
+        "missed_rate": float(missed.mean()) if len(faulted) else None,
+        "missed": int(missed.sum()),
+        "rest_torque_rms_median": {f"joint{j}": _finite_median(ok[f"rest_torque_rms_j{j}"]) for j in (1, 2)},
+        "rest_torque_rms_p95": {f"joint{j}": _finite_quantile(ok[f"rest_torque_rms_j{j}"], 95) for j in (1, 2)},
+        "rms_error_median": {f"joint{j}": _finite_median(ok[f"rms_error_j{j}"]) for j in (1, 2)},
+        "delay": {},
+        "delay_raw": {},
+    }
+    for kind in sorted(set(faulted["fault"])):
+        for joint in (1, 2):
+            rows = faulted[(faulted["fault"] == kind) & (faulted["fault_joint"] == joint)]
+            key = f"{kind}_joint{joint}"
+            out["delay"][key] = _quantiles(rows[f"j{joint}_delay"].to_numpy(float))
+            out["delay_raw"][key] = _quantiles(rows[f"j{joint}_delay_raw"].to_numpy(float))
+    out["roc"] = roc(ok)
+    return out
+
+
+def describe(table) -> str:
+    """A few lines for the terminal: the headline rates and delays."""
+    s = summary(table)
+    lines = [f"{s['runs']} runs ({s['failed_runs']} failed), {s['faulted_runs']} with a fault",
+             f"false alarms: {s['false_alarms']} ({100 * (s['false_alarm_rate'] or 0):.1f} %), "
+             f"isolation errors: {s['isolation_errors']}, missed faults: {s['missed']}"]
+    for key, q in s["delay"].items():
+        if q["n"]:
+            lines.append(f"delay {key}: median {1e3 * q['median']:.0f} ms, p95 {1e3 * q['p95']:.0f} ms "
+                         f"({q['n']} flagged)")
+    rest = s["rest_torque_rms_median"]
+    lines.append(f"torque at rest, median RMS: joint 1 {_fmt(rest['joint1'])} N m, "
+                 f"joint 2 {_fmt(rest['joint2'])} N m")
+    return "\n".join(lines)
+
+
+def _fmt(value: Optional[float]) -> str:
+    return "-" if value is None else f"{value:.3g}"
+
+
+def _finite_median(column) -> Optional[float]:
+    return _finite_quantile(column, 50)
+
+
+def _finite_quantile(column, q: float) -> Optional[float]:
+    values = column.to_numpy(float)
+    values = values[np.isfinite(values)]
+    return float(np.percentile(values, q)) if values.size else None
+
+
+def roc(table) -> List[Dict[str, float]]:
+    """False-alarm and detection rates and the median delay against the
+    threshold scale (1 = the configured threshold), from the per-run columns
+    that metrics.roc_row writes; no run is repeated.
+
+    A run that false-alarmed at scale 1 is counted as false-alarming at every
+    higher scale too: its healthy trace after the flag does not exist."""
+    points = []
+    peak = np.fmax(table["stat_peak_j1"].to_numpy(float), table["stat_peak_j2"].to_numpy(float))
+    flagged_falsely = (table["j1_false_alarm"] | table["j2_false_alarm"]).to_numpy(bool)
+    faulted = (table["fault"] != "none").to_numpy(bool)
+    for scale in ROC_SCALES:
+        false_alarm = (peak > scale) | (flagged_falsely & (scale >= 1.0))
+        delays = table[f"roc_delay_x{scale:.3g}"].to_numpy(float)[faulted]
+        detected = np.isfinite(delays)
+        points.append({
+            "scale": scale,
+            "false_alarm_rate": float(false_alarm.mean()) if len(table) else math.nan,
+            "detection_rate": float(detected.mean()) if faulted.any() else math.nan,
+            "median_delay": float(np.median(delays[detected])) if detected.any() else math.nan,
+        })
+    return points
+
+
+def write(table, out: pathlib.Path, *, figures: bool = True) -> List[pathlib.Path]:
+    """Write runs.parquet (runs.csv without pyarrow), summary.json and the
+    figures into `out`, each file through a temporary name then renamed, so
+    an interrupted write never leaves a truncated file."""
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    try:
+        importlib.import_module("pyarrow")
+        name, writer = "runs.parquet", lambda path: table.to_parquet(path, index=False)
+    except ImportError:
+        name, writer = "runs.csv", lambda path: table.to_csv(path, index=False)
+    written.append(_atomic(out / name, writer))
+    text = json.dumps(_strict(summary(table)), indent=2) + "\n"
+    written.append(_atomic(out / "summary.json", lambda path: pathlib.Path(path).write_text(text)))
+    if figures:
+        from .plotting import sweep_figures
+        for fig_name, fig in sweep_figures(table).items():
+            written.append(_atomic(out / fig_name, lambda path, f=fig: f.savefig(path, dpi=110, format="png")))
+    return written
+
+
+def _atomic(path: pathlib.Path, write_to) -> pathlib.Path:
+    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    os.close(handle)
+    try:
+        write_to(temporary)
+        os.chmod(temporary, 0o666 & ~_umask())  # mkstemp's 0600 is not what a plain write gives
+        os.replace(temporary, path)
+    except BaseException:
+        os.unlink(temporary)
+        raise
+    return path
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _strict(value):
+    """JSON without NaN: non-finite numbers become null."""
+    if isinstance(value, dict):
+        return {k: _strict(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_strict(v) for v in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
