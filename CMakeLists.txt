@@ -41,6 +41,8 @@ add_library(anmpc_core STATIC
   cpp/src/controller.cpp
   cpp/src/trajectory.cpp
   cpp/src/encoder.cpp
+  cpp/src/momentum_estimator.cpp
+  cpp/src/residual_detector.cpp
   cpp/src/simulator.cpp)
 target_include_directories(anmpc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include)
 target_link_libraries(anmpc_core PUBLIC Eigen3::Eigen)

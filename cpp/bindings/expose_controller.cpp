@@ -41,6 +41,8 @@ const char* status_name(EstimateStatus s) {
     case EstimateStatus::low_torque: return "low_torque";
     case EstimateStatus::ill_conditioned: return "ill_conditioned";
     case EstimateStatus::non_finite: return "non_finite";
+    case EstimateStatus::low_excitation: return "low_excitation";
+    case EstimateStatus::uncertain: return "uncertain";
   }
   return "ok";
 }
@@ -95,6 +97,15 @@ void expose_controller(py::module_& m) {
   py::enum_<Differentiation>(m, "Differentiation")
       .value("backward", Differentiation::backward)
       .value("exact", Differentiation::exact);
+  py::enum_<Estimator>(m, "Estimator").value("paper", Estimator::paper).value("momentum", Estimator::momentum);
+  py::enum_<Detector>(m, "Detector").value("paper", Detector::paper).value("residual", Detector::residual);
+  py::enum_<OnPartial>(m, "OnPartial")
+      .value("compensate", OnPartial::compensate)
+      .value("stop", OnPartial::stop);
+  py::enum_<FaultKind>(m, "FaultKind")
+      .value("none", FaultKind::none)
+      .value("partial", FaultKind::partial)
+      .value("total", FaultKind::total);
   py::enum_<Pairing>(m, "Pairing").value("average", Pairing::average).value("lag1", Pairing::lag1);
   py::enum_<OnFault>(m, "OnFault")
       .value("stop_all", OnFault::stop_all)
@@ -146,6 +157,91 @@ void expose_controller(py::module_& m) {
       .def_readwrite("excitation_frequency", &ControllerConfig::excitation_frequency)
       .def_readwrite("excitation_duration", &ControllerConfig::excitation_duration)
       .def_readwrite("tau_max", &ControllerConfig::tau_max)
+      .def_readwrite("hold_horizon", &ControllerConfig::hold_horizon)
+      .def_readwrite("estimator", &ControllerConfig::estimator)
+      .def_readwrite("detector", &ControllerConfig::detector)
+      .def_readwrite("on_partial", &ControllerConfig::on_partial)
+      .def_property(
+          "velocity_bandwidth", [](const ControllerConfig& c) { return double(c.momentum.velocity_bandwidth); },
+          [](ControllerConfig& c, double v) { c.momentum.velocity_bandwidth = v; })
+      .def_property(
+          "momentum_span", [](const ControllerConfig& c) { return double(c.momentum.span); },
+          [](ControllerConfig& c, double v) { c.momentum.span = v; })
+      .def_property(
+          "momentum_block", [](const ControllerConfig& c) { return double(c.momentum.block); },
+          [](ControllerConfig& c, double v) { c.momentum.block = v; })
+      .def_property(
+          "momentum_memory", [](const ControllerConfig& c) { return double(c.momentum.memory); },
+          [](ControllerConfig& c, double v) { c.momentum.memory = v; })
+      .def_property(
+          "momentum_min_pivot", [](const ControllerConfig& c) { return double(c.momentum.min_pivot); },
+          [](ControllerConfig& c, double v) { c.momentum.min_pivot = v; })
+      .def_property(
+          "momentum_min_speed", [](const ControllerConfig& c) { return double(c.momentum.min_speed); },
+          [](ControllerConfig& c, double v) { c.momentum.min_speed = v; })
+      .def_property(
+          "momentum_min_rows", [](const ControllerConfig& c) { return double(c.momentum.min_rows); },
+          [](ControllerConfig& c, double v) { c.momentum.min_rows = v; })
+      .def_property(
+          "change_window", [](const ControllerConfig& c) { return double(c.momentum.change_window); },
+          [](ControllerConfig& c, double v) { c.momentum.change_window = v; })
+      .def_property(
+          "change_threshold", [](const ControllerConfig& c) { return double(c.momentum.change_threshold); },
+          [](ControllerConfig& c, double v) { c.momentum.change_threshold = v; })
+      .def_property(
+          "max_relative_error", [](const ControllerConfig& c) { return double(c.momentum.max_relative_error); },
+          [](ControllerConfig& c, double v) { c.momentum.max_relative_error = v; })
+      .def_property(
+          "change_floor", [](const ControllerConfig& c) { return double(c.momentum.change_floor); },
+          [](ControllerConfig& c, double v) { c.momentum.change_floor = v; })
+      .def_property(
+          "change_ratio", [](const ControllerConfig& c) { return double(c.momentum.change_ratio); },
+          [](ControllerConfig& c, double v) { c.momentum.change_ratio = v; })
+      .def_property(
+          "change_history", [](const ControllerConfig& c) { return double(c.momentum.change_history); },
+          [](ControllerConfig& c, double v) { c.momentum.change_history = v; })
+      .def_property(
+          "model_error", [](const ControllerConfig& c) { return double(c.residual.model_error); },
+          [](ControllerConfig& c, double v) { c.residual.model_error = v; })
+      .def_property(
+          "noise_time", [](const ControllerConfig& c) { return double(c.residual.noise_time); },
+          [](ControllerConfig& c, double v) { c.residual.noise_time = v; })
+      .def_property(
+          "residual_bandwidth", [](const ControllerConfig& c) { return double(c.residual.bandwidth); },
+          [](ControllerConfig& c, double v) { c.residual.bandwidth = v; })
+      .def_property(
+          "residual_window", [](const ControllerConfig& c) { return double(c.residual.window); },
+          [](ControllerConfig& c, double v) { c.residual.window = v; })
+      .def_property(
+          "confirm_time", [](const ControllerConfig& c) { return double(c.residual.confirm_time); },
+          [](ControllerConfig& c, double v) { c.residual.confirm_time = v; })
+      .def_property(
+          "partial_threshold", [](const ControllerConfig& c) { return double(c.residual.partial_threshold); },
+          [](ControllerConfig& c, double v) { c.residual.partial_threshold = v; })
+      .def_property(
+          "total_threshold", [](const ControllerConfig& c) { return double(c.residual.total_threshold); },
+          [](ControllerConfig& c, double v) { c.residual.total_threshold = v; })
+      .def_property(
+          "residual_min_torque", [](const ControllerConfig& c) { return double(c.residual.min_torque); },
+          [](ControllerConfig& c, double v) { c.residual.min_torque = v; })
+      .def_property(
+          "residual_noise", [](const ControllerConfig& c) { return Vec2(c.residual.noise); },
+          [](ControllerConfig& c, const Vec2& v) { c.residual.noise = v; })
+      .def_property(
+          "residual_significance", [](const ControllerConfig& c) { return double(c.residual.significance); },
+          [](ControllerConfig& c, double v) { c.residual.significance = v; })
+      .def_property(
+          "residual_explained", [](const ControllerConfig& c) { return double(c.residual.explained); },
+          [](ControllerConfig& c, double v) { c.residual.explained = v; })
+      .def_property(
+          "residual_quiet", [](const ControllerConfig& c) { return double(c.residual.quiet); },
+          [](ControllerConfig& c, double v) { c.residual.quiet = v; })
+      .def_property(
+          "payload_margin", [](const ControllerConfig& c) { return double(c.residual.payload_margin); },
+          [](ControllerConfig& c, double v) { c.residual.payload_margin = v; })
+      .def_property(
+          "refine_time", [](const ControllerConfig& c) { return double(c.residual.refine_time); },
+          [](ControllerConfig& c, double v) { c.residual.refine_time = v; })
       .def("validation_error",
            [](const ControllerConfig& c) { return validation_error(c); },
            "Empty when valid, else 'field: rule (got value)'.");
@@ -195,6 +291,14 @@ void expose_controller(py::module_& m) {
                                return py::make_tuple(c.filtered_p1(), c.filtered_p2());
                              })
       .def_property_readonly("v", [](const Controller& c) { return Vec2(c.v()); })
+      .def_property_readonly("statistic", &Controller::statistic,
+                             "The detector's statistic per joint; a joint is flagged above 1.")
+      .def_property_readonly("h_hat", &Controller::h_hat, "Believed fault gain per joint (1: healthy).")
+      .def_property_readonly("residual", [](const Controller& c) { return Vec2(c.residual()); },
+                             "Momentum residual per joint, N m (momentum chain).")
+      .def_property_readonly("fault_kind", [](const Controller& c) {
+        return py::make_tuple(c.fault_kind(0), c.fault_kind(1));
+      })
       .def_property_readonly("fault", [](const Controller& c) {
         return py::make_tuple(c.fault(0), c.fault(1));
       });

@@ -178,6 +178,10 @@ void expose_simulator(py::module_& m) {
         out["raw_p1"] = to_array(std::move(log.raw_p1), n, 4);
         out["raw_p2"] = to_array(std::move(log.raw_p2), n, 3);
         out["fault"] = to_array(std::move(log.fault), n, 2);
+        out["fault_kind"] = to_array(std::move(log.fault_kind), n, 2);
+        out["statistic"] = to_array(std::move(log.statistic), n, 2);
+        out["h_hat"] = to_array(std::move(log.h_hat), n, 2);
+        out["residual"] = to_array(std::move(log.residual), n, 2);
         out["mode"] = to_array(std::move(log.mode), n, 1);
         out["reason"] = to_array(std::move(log.reason), n, 1);
         return out;

@@ -11,6 +11,9 @@ namespace anmpc {
 
 namespace {
 
+// rad: a desired path that moves less than this over the horizon is still.
+constexpr double hold_tolerance = 1e-12;
+
 const ControllerConfig& validated(const ControllerConfig& config) {
   const std::string error = validation_error(config);
   if (!error.empty()) throw std::invalid_argument(error);
@@ -40,8 +43,15 @@ Controller::Controller(const ControllerConfig& config, const ArmParams& initial_
                 ModeFilter(config.mode_filter, initial_estimate.c3, 5),
                 ModeFilter(config.mode_filter, initial_estimate.mu2, 6)},
       detector_(config.v_threshold, config.confirm_steps),
+      velocity_filter_(config.momentum.velocity_bandwidth, config.dt),
+      torque_filter_(config.momentum.velocity_bandwidth, config.dt),
+      momentum_(config.dt, config.momentum),
+      // l1 of Table II: it fixes the payload directions of the residual test.
+      residual_(config.dt, 0.243, config.residual),
       supervisor_(config),
-      law_estimate_(initial_estimate) {}
+      law_estimate_(initial_estimate),
+      fitted_p1_(initial_estimate.c1, initial_estimate.c2, initial_estimate.c3, initial_estimate.mu1),
+      fitted_p2_(initial_estimate.c2, initial_estimate.c3, initial_estimate.mu2) {}
 
 void Controller::reset() noexcept {
   const ArmParams& p = initial_estimate_;
@@ -53,6 +63,12 @@ void Controller::reset() noexcept {
   for (int i = 0; i < 4; ++i) filters1_[i].reset(priors1[i]);
   for (int i = 0; i < 3; ++i) filters2_[i].reset(priors2[i]);
   detector_.reset();
+  velocity_filter_.reset();
+  torque_filter_.reset();
+  momentum_.reset();
+  residual_.reset();
+  fitted_p1_ << p.c1, p.c2, p.c3, p.mu1;
+  fitted_p2_ << p.c2, p.c3, p.mu2;
   supervisor_.reset();
   measurement_ = Measurement{};
   law_estimate_ = p;
@@ -67,12 +83,34 @@ void Controller::reset() noexcept {
 }
 
 Vec4 Controller::filtered_p1() const noexcept {
+  if (config_.estimator == Estimator::momentum) return fitted_p1_;
   return Vec4(filters1_[0].value(), filters1_[1].value(), filters1_[2].value(),
               filters1_[3].value());
 }
 
 Vec3 Controller::filtered_p2() const noexcept {
+  if (config_.estimator == Estimator::momentum) return fitted_p2_;
   return Vec3(filters2_[0].value(), filters2_[1].value(), filters2_[2].value());
+}
+
+Vec2 Controller::statistic() const noexcept {
+  if (config_.detector == Detector::residual) return residual_.statistic();
+  return detector_.v().cwiseQuotient(config_.v_threshold);
+}
+
+bool Controller::fault(int joint_index) const noexcept {
+  if (config_.detector == Detector::residual) return residual_.fault(joint_index);
+  return detector_.fault(joint_index);
+}
+
+FaultKind Controller::fault_kind(int joint_index) const noexcept {
+  if (config_.detector == Detector::residual) return residual_.kind(joint_index);
+  return detector_.fault(joint_index) ? FaultKind::total : FaultKind::none;
+}
+
+Vec2 Controller::h_hat() const noexcept {
+  if (config_.detector == Detector::residual) return residual_.h_hat();
+  return Vec2(detector_.fault(0) ? 0.0 : 1.0, detector_.fault(1) ? 0.0 : 1.0);
 }
 
 bool Controller::accept_input(double t, const Vec2& theta, const Vec2& desired,
@@ -93,7 +131,8 @@ bool Controller::accept_input(double t, const Vec2& theta, const Vec2& desired,
 Vec2 Controller::step(double t, const Vec2& theta, const Vec2& desired,
                       const Vec2& desired_ahead) noexcept {
   if (!accept_input(t, theta, desired, desired_ahead)) return finish(Vec2::Zero());
-  measurement_ = differentiator_.update(theta);
+  measurement_ = config_.estimator == Estimator::momentum ? velocity_filter_.update(theta)
+                                                          : differentiator_.update(theta);
   return run(t, desired, desired_ahead);
 }
 
@@ -115,22 +154,69 @@ Vec2 Controller::run(double t, const Vec2& desired, const Vec2& desired_ahead) n
   estimate_parameters(elbow);
   const Vec4 p1 = filtered_p1();
   const Vec3 p2 = filtered_p2();
-  detector_.update(p1, p2);
   // The law takes c1, mu1 from P1 and c2, c3, mu2 from the better-conditioned
   // P2, but only as a set that is physical: joints' filters settle at different
   // steps after a change, and a mixed set can have an indefinite mass matrix.
   const ArmParams candidate{p1(0), p2(0), p2(1), p1(3), p2(2)};
   if (candidate.is_physical()) law_estimate_ = candidate;
+  detect();
 
-  const bool fault_stop =
-      config_.on_fault == OnFault::stop_all ? detector_.any_fault()
-                                            : detector_.fault(0) && detector_.fault(1);
   const Vec2 error = desired - measurement_.theta;
-  supervisor_.update(t, error, measurement_.velocity, fault_stop, estimates_produced_);
+  supervisor_.update(t, error, measurement_.velocity, fault_stop(), estimates_produced_);
   return finish(control_torque(t, desired, desired_ahead, elbow));
 }
 
 void Controller::estimate_parameters(const ElbowAngle& elbow) noexcept {
+  if (config_.estimator == Estimator::momentum) {
+    estimate_momentum();
+  } else {
+    estimate_paper(elbow);
+  }
+  if (status_p1_ == EstimateStatus::ok && status_p2_ == EstimateStatus::ok) ++estimates_produced_;
+}
+
+void Controller::estimate_momentum() noexcept {
+  // The rows pair the motion with the torque the joints were believed to
+  // receive: after a compensated partial fault, h_hat times the command.
+  const Vec2& torque = torque_filter_.update(torque_lag1_).theta;
+  if (momentum_.update(measurement_, h_hat().cwiseProduct(torque))) {
+    // The arm changed (a payload taken or dropped). Until the fits hold new
+    // rows, the law uses the initial estimate: overestimated inertia makes the
+    // law's loop gain too high, so a stale heavier model must not linger.
+    const ArmParams& p = initial_estimate_;
+    fitted_p1_ << p.c1, p.c2, p.c3, p.mu1;
+    fitted_p2_ << p.c2, p.c3, p.mu2;
+  }
+  status_p1_ = momentum_.status_p1();
+  status_p2_ = momentum_.status_p2();
+  if (status_p1_ == EstimateStatus::ok) raw_p1_ = momentum_.p1();
+  if (status_p2_ == EstimateStatus::ok) raw_p2_ = momentum_.p2();
+  // A flagged joint's row no longer describes the arm alone: keep its last fit.
+  if (status_p1_ == EstimateStatus::ok && !fault(0)) fitted_p1_ = raw_p1_;
+  if (status_p2_ == EstimateStatus::ok && !fault(1)) fitted_p2_ = raw_p2_;
+}
+
+void Controller::detect() noexcept {
+  if (config_.detector == Detector::residual) {
+    residual_.update(measurement_, fitted_p1_, fitted_p2_, torque_filter_.estimate().theta);
+  } else {
+    detector_.update(filtered_p1(), filtered_p2());
+  }
+}
+
+bool Controller::fault_stop() const noexcept {
+  // A joint must stop when its fault is total, or partial without compensation.
+  bool must_stop[2];
+  for (int i = 0; i < 2; ++i) {
+    const FaultKind kind = fault_kind(i);
+    must_stop[i] = kind == FaultKind::total ||
+                   (kind == FaultKind::partial && config_.on_partial == OnPartial::stop);
+  }
+  return config_.on_fault == OnFault::stop_all ? must_stop[0] || must_stop[1]
+                                               : must_stop[0] && must_stop[1];
+}
+
+void Controller::estimate_paper(const ElbowAngle& elbow) noexcept {
   const Measurement& m = measurement_;
   // Row j pairs with the torque that drove the samples behind its differences
   // (SPEC.md §5): tau(j-1) for exact derivatives, else the chosen pairing.
@@ -147,7 +233,6 @@ void Controller::estimate_parameters(const ElbowAngle& elbow) noexcept {
   if (status_p2_ == EstimateStatus::ok) {
     for (int i = 0; i < 3; ++i) filters2_[i].push(raw_p2_(i));
   }
-  if (status_p1_ == EstimateStatus::ok && status_p2_ == EstimateStatus::ok) ++estimates_produced_;
 }
 
 Vec2 Controller::control_torque(double t, const Vec2& desired, const Vec2& desired_ahead,
@@ -160,7 +245,11 @@ Vec2 Controller::control_torque(double t, const Vec2& desired, const Vec2& desir
     case Mode::anmpc:
       break;
   }
-  const double horizon_time = config_.horizon_time();
+  // Holding still, the law may look further ahead: a softer hold does not
+  // hunt between encoder counts (docs/design.md, "Holding still").
+  const bool holding = config_.hold_horizon > 0.0 &&
+                       (desired_ahead - desired).cwiseAbs().maxCoeff() <= hold_tolerance;
+  const double horizon_time = holding ? config_.hold_horizon : config_.horizon_time();
   const Vec2 error = desired - measurement_.theta;
   Vec2 reference;
   for (int i = 0; i < 2; ++i) {
@@ -172,9 +261,13 @@ Vec2 Controller::control_torque(double t, const Vec2& desired, const Vec2& desir
 }
 
 Vec2 Controller::finish(Vec2 torque) noexcept {
-  if (config_.on_fault == OnFault::stop_faulted) {
-    for (int i = 0; i < 2; ++i) {
-      if (detector_.fault(i)) torque(i) = 0.0;
+  const Vec2 h = h_hat();
+  for (int i = 0; i < 2; ++i) {
+    const FaultKind kind = fault_kind(i);
+    if (kind == FaultKind::partial && config_.on_partial == OnPartial::compensate && h(i) > 0.0) {
+      torque(i) /= h(i);  // the joint delivers h times the command
+    } else if (kind != FaultKind::none && config_.on_fault == OnFault::stop_faulted) {
+      torque(i) = 0.0;
     }
   }
   torque = torque.cwiseMax(-config_.tau_max).cwiseMin(config_.tau_max);

@@ -75,6 +75,68 @@ std::string validation_error(const ControllerConfig& c) {
                 "excitation_duration", "must be finite and >= 0", c.excitation_duration);
   check.require_pair(positive_or_unbounded(c.tau_max(0)), positive_or_unbounded(c.tau_max(1)),
                      "tau_max", "must be > 0 (inf for none)", c.tau_max);
+  check.require(std::isfinite(c.hold_horizon) && c.hold_horizon >= 0.0, "hold_horizon",
+                "must be finite and >= 0", c.hold_horizon);
+  const bool momentum_chain = c.estimator == Estimator::momentum;
+  check.require(momentum_chain == (c.detector == Detector::residual), "detector",
+                "'residual' goes with estimator='momentum', 'paper' with estimator='paper'",
+                static_cast<double>(c.detector));
+  check.require(!momentum_chain || c.differentiation == Differentiation::backward,
+                "differentiation", "the momentum chain estimates velocity itself: needs 'backward'",
+                static_cast<double>(c.differentiation));
+  const MomentumConfig& mo = c.momentum;
+  check.require(finite_positive(mo.velocity_bandwidth) && mo.velocity_bandwidth * c.dt < 20.0,
+                "velocity_bandwidth", "must be finite, > 0 and below 20 / dt", mo.velocity_bandwidth);
+  check.require(finite_positive(mo.block) && mo.block >= c.dt, "momentum_block",
+                "must be finite and >= dt", mo.block);
+  check.require(finite_positive(mo.span) && mo.span >= mo.block &&
+                    mo.span <= MomentumConfig::max_blocks * mo.block,
+                "momentum_span", "must be finite, >= momentum_block and <= 64 blocks", mo.span);
+  check.require(finite_positive(mo.memory), "momentum_memory", "must be finite and > 0", mo.memory);
+  check.require(mo.min_pivot > 0.0 && mo.min_pivot < 1.0, "momentum_min_pivot", "must be in (0, 1)",
+                mo.min_pivot);
+  check.require(finite_positive(mo.max_relative_error), "max_relative_error",
+                "must be finite and > 0", mo.max_relative_error);
+  check.require(std::isfinite(mo.min_speed) && mo.min_speed >= 0.0, "momentum_min_speed",
+                "must be finite and >= 0", mo.min_speed);
+  check.require(std::isfinite(mo.min_rows) && mo.min_rows >= 0.0, "momentum_min_rows",
+                "must be finite and >= 0", mo.min_rows);
+  check.require(finite_positive(mo.change_window), "change_window", "must be finite and > 0",
+                mo.change_window);
+  check.require(finite_positive(mo.change_threshold), "change_threshold", "must be finite and > 0",
+                mo.change_threshold);
+  check.require(std::isfinite(mo.change_floor) && mo.change_floor >= 0.0, "change_floor",
+                "must be finite and >= 0", mo.change_floor);
+  check.require(finite_positive(mo.change_ratio) && mo.change_ratio >= 1.0, "change_ratio",
+                "must be finite and >= 1", mo.change_ratio);
+  check.require(finite_positive(mo.change_history), "change_history", "must be finite and > 0",
+                mo.change_history);
+  const ResidualConfig& r = c.residual;
+  check.require(finite_positive(r.bandwidth), "residual_bandwidth", "must be finite and > 0",
+                r.bandwidth);
+  check.require(finite_positive(r.window), "residual_window", "must be finite and > 0", r.window);
+  check.require(std::isfinite(r.confirm_time) && r.confirm_time >= 0.0, "confirm_time",
+                "must be finite and >= 0", r.confirm_time);
+  check.require(r.partial_threshold > 0.0 && r.partial_threshold < 1.0, "partial_threshold",
+                "must be in (0, 1)", r.partial_threshold);
+  check.require(r.total_threshold >= 0.0 && r.total_threshold <= r.partial_threshold,
+                "total_threshold", "must be in [0, partial_threshold]", r.total_threshold);
+  check.require(std::isfinite(r.min_torque) && r.min_torque >= 0.0, "residual_min_torque",
+                "must be finite and >= 0", r.min_torque);
+  check.require_pair(finite_positive(r.noise(0)), finite_positive(r.noise(1)), "residual_noise",
+                     "must be finite and > 0", r.noise);
+  check.require(finite_positive(r.noise_time), "noise_time", "must be finite and > 0", r.noise_time);
+  check.require(std::isfinite(r.model_error) && r.model_error >= 0.0, "model_error",
+                "must be finite and >= 0", r.model_error);
+  check.require(std::isfinite(r.significance) && r.significance >= 0.0, "residual_significance",
+                "must be finite and >= 0", r.significance);
+  check.require(r.explained >= 0.0 && r.explained <= 1.0, "residual_explained", "must be in [0, 1]",
+                r.explained);
+  check.require(finite_positive(r.quiet), "residual_quiet", "must be finite and > 0", r.quiet);
+  check.require(std::isfinite(r.payload_margin) && r.payload_margin >= 1.0, "payload_margin",
+                "must be finite and >= 1", r.payload_margin);
+  check.require(finite_positive(r.refine_time), "refine_time", "must be finite and > 0",
+                r.refine_time);
   return check.error();
 }
 

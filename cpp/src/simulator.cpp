@@ -55,7 +55,8 @@ Eigen::Matrix<double, 5, 1> as_vector(const ArmParams& p) {
 
 void SimulationLog::resize(std::int64_t steps) {
   const auto n = static_cast<std::size_t>(steps);
-  for (auto* column : {&theta, &theta_measured, &theta_des, &velocity, &tau, &gains, &v}) {
+  for (auto* column : {&theta, &theta_measured, &theta_des, &velocity, &tau, &gains, &v, &statistic,
+                       &h_hat, &residual}) {
     column->assign(2 * n, 0.0);
   }
   t.assign(n, 0.0);
@@ -64,6 +65,7 @@ void SimulationLog::resize(std::int64_t steps) {
   raw_p1.assign(4 * n, 0.0);
   raw_p2.assign(3 * n, 0.0);
   fault.assign(2 * n, 0);
+  fault_kind.assign(2 * n, 0);
   mode.assign(n, 0);
   reason.assign(n, 0);
 }
@@ -151,9 +153,16 @@ SimulationLog simulate(const SimulationSetup& s) {
     store<5>(log.true_params, k, as_vector(plant.params()), true);
     store(log.gains, k, plant.fault_gains());
     store(log.v, k, controller.v());
+    store(log.statistic, k, controller.statistic());
+    store(log.h_hat, k, controller.h_hat());
+    store(log.residual, k, controller.residual());
     store<4>(log.raw_p1, k, controller.raw_p1(), controller.status_p1() == EstimateStatus::ok);
     store<3>(log.raw_p2, k, controller.raw_p2(), controller.status_p2() == EstimateStatus::ok);
-    for (int i = 0; i < 2; ++i) log.fault[static_cast<std::size_t>(2 * k + i)] = controller.fault(i);
+    for (int i = 0; i < 2; ++i) {
+      log.fault[static_cast<std::size_t>(2 * k + i)] = controller.fault(i);
+      log.fault_kind[static_cast<std::size_t>(2 * k + i)] =
+          static_cast<std::uint8_t>(controller.fault_kind(i));
+    }
     log.mode[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(controller.mode());
     log.reason[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(controller.reason());
 

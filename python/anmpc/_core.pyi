@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Differentiation', 'Mode', 'ModeFilter', 'OnFault', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SineSumTrajectory', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'inverse_dynamics', 'mass_matrix', 'regressor_joint1', 'regressor_joint2', 'simulate', 'stop_reason_names']
+__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SineSumTrajectory', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'inverse_dynamics', 'mass_matrix', 'regressor_joint1', 'regressor_joint2', 'simulate', 'stop_reason_names']
 class ArmParams:
     """
     Lumped parameters of the two-link arm (SPEC.md §1); immutable.
@@ -275,6 +275,189 @@ class Differentiation:
     @property
     def value(self) -> int:
         ...
+class Estimator:
+    """
+    Members:
+    
+      paper
+    
+      momentum
+    """
+    __members__: typing.ClassVar[dict[str, Estimator]]
+    momentum: typing.ClassVar[Estimator]
+    paper: typing.ClassVar[Estimator]
+    @typing.overload
+    def __eq__(self, other: Estimator) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Estimator) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Detector:
+    """
+    Members:
+    
+      paper
+    
+      residual
+    """
+    __members__: typing.ClassVar[dict[str, Detector]]
+    paper: typing.ClassVar[Detector]
+    residual: typing.ClassVar[Detector]
+    @typing.overload
+    def __eq__(self, other: Detector) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Detector) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class OnPartial:
+    """
+    Members:
+    
+      compensate
+    
+      stop
+    """
+    __members__: typing.ClassVar[dict[str, OnPartial]]
+    compensate: typing.ClassVar[OnPartial]
+    stop: typing.ClassVar[OnPartial]
+    @typing.overload
+    def __eq__(self, other: OnPartial) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: OnPartial) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class FaultKind:
+    """
+    Members:
+    
+      none
+    
+      partial
+    
+      total
+    """
+    __members__: typing.ClassVar[dict[str, FaultKind]]
+    none: typing.ClassVar[FaultKind]
+    partial: typing.ClassVar[FaultKind]
+    total: typing.ClassVar[FaultKind]
+    @typing.overload
+    def __eq__(self, other: FaultKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FaultKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class Pairing:
     """
     Members:
@@ -369,8 +552,11 @@ class CoreConfig:
     """
     Plain C++ config; build it with anmpc.ControllerConfig.
     """
+    detector: Detector
     differentiation: Differentiation
+    estimator: Estimator
     on_fault: OnFault
+    on_partial: OnPartial
     pairing: Pairing
     sigmoid: Sigmoid
     def __init__(self) -> None:
@@ -386,6 +572,36 @@ class CoreConfig:
     def beta(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
+    def change_floor(self) -> float:
+        ...
+    @change_floor.setter
+    def change_floor(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def change_history(self) -> float:
+        ...
+    @change_history.setter
+    def change_history(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def change_ratio(self) -> float:
+        ...
+    @change_ratio.setter
+    def change_ratio(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def change_threshold(self) -> float:
+        ...
+    @change_threshold.setter
+    def change_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def change_window(self) -> float:
+        ...
+    @change_window.setter
+    def change_window(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def cond_max(self) -> float:
         ...
     @cond_max.setter
@@ -396,6 +612,12 @@ class CoreConfig:
         ...
     @confirm_steps.setter
     def confirm_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def confirm_time(self) -> float:
+        ...
+    @confirm_time.setter
+    def confirm_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def dt(self) -> float:
@@ -422,10 +644,22 @@ class CoreConfig:
     def excitation_frequency(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def hold_horizon(self) -> float:
+        ...
+    @hold_horizon.setter
+    def hold_horizon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def horizon(self) -> int:
         ...
     @horizon.setter
     def horizon(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_relative_error(self) -> float:
+        ...
+    @max_relative_error.setter
+    def max_relative_error(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def min_fill(self) -> int:
@@ -458,6 +692,114 @@ class CoreConfig:
     def mode_trim(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def model_error(self) -> float:
+        ...
+    @model_error.setter
+    def model_error(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def momentum_block(self) -> float:
+        ...
+    @momentum_block.setter
+    def momentum_block(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def momentum_memory(self) -> float:
+        ...
+    @momentum_memory.setter
+    def momentum_memory(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def momentum_min_pivot(self) -> float:
+        ...
+    @momentum_min_pivot.setter
+    def momentum_min_pivot(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def momentum_min_rows(self) -> float:
+        ...
+    @momentum_min_rows.setter
+    def momentum_min_rows(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def momentum_min_speed(self) -> float:
+        ...
+    @momentum_min_speed.setter
+    def momentum_min_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def momentum_span(self) -> float:
+        ...
+    @momentum_span.setter
+    def momentum_span(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def noise_time(self) -> float:
+        ...
+    @noise_time.setter
+    def noise_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def partial_threshold(self) -> float:
+        ...
+    @partial_threshold.setter
+    def partial_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def payload_margin(self) -> float:
+        ...
+    @payload_margin.setter
+    def payload_margin(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def refine_time(self) -> float:
+        ...
+    @refine_time.setter
+    def refine_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def residual_bandwidth(self) -> float:
+        ...
+    @residual_bandwidth.setter
+    def residual_bandwidth(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def residual_explained(self) -> float:
+        ...
+    @residual_explained.setter
+    def residual_explained(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def residual_min_torque(self) -> float:
+        ...
+    @residual_min_torque.setter
+    def residual_min_torque(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def residual_noise(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @residual_noise.setter
+    def residual_noise(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def residual_quiet(self) -> float:
+        ...
+    @residual_quiet.setter
+    def residual_quiet(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def residual_significance(self) -> float:
+        ...
+    @residual_significance.setter
+    def residual_significance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def residual_window(self) -> float:
+        ...
+    @residual_window.setter
+    def residual_window(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def t_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @t_max.setter
@@ -482,6 +824,12 @@ class CoreConfig:
     def tau_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def total_threshold(self) -> float:
+        ...
+    @total_threshold.setter
+    def total_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def trip_error(self) -> float:
         ...
     @trip_error.setter
@@ -498,6 +846,12 @@ class CoreConfig:
         ...
     @v_threshold.setter
     def v_threshold(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def velocity_bandwidth(self) -> float:
+        ...
+    @velocity_bandwidth.setter
+    def velocity_bandwidth(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def window(self) -> int:
@@ -528,8 +882,16 @@ class Controller:
     def fault(self) -> tuple[bool, bool]:
         ...
     @property
+    def fault_kind(self) -> tuple[FaultKind, FaultKind]:
+        ...
+    @property
     def filtered_estimate(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
         ...
+    @property
+    def h_hat(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        Believed fault gain per joint (1: healthy).
+        """
     @property
     def mode(self) -> Mode:
         ...
@@ -541,6 +903,16 @@ class Controller:
     @property
     def reason(self) -> typing.Any:
         ...
+    @property
+    def residual(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        Momentum residual per joint, N m (momentum chain).
+        """
+    @property
+    def statistic(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        The detector's statistic per joint; a joint is flagged above 1.
+        """
     @property
     def v(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...

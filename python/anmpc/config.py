@@ -12,20 +12,27 @@ import numpy as np
 from . import _core
 
 Pair = Tuple[float, float]
+_CORE = _core.CoreConfig()  # the core's defaults
 
 _CHOICES = {
     "pairing": ("average", "lag1"),
     "differentiation": ("backward", "exact"),
     "sigmoid": ("bipolar", "logistic"),
     "on_fault": ("stop_all", "stop_faulted"),
+    "estimator": ("paper", "momentum"),
+    "detector": ("paper", "residual"),
+    "on_partial": ("compensate", "stop"),
 }
 _CORE_ENUMS = {
     "pairing": _core.Pairing,
     "differentiation": _core.Differentiation,
     "sigmoid": _core.Sigmoid,
     "on_fault": _core.OnFault,
+    "estimator": _core.Estimator,
+    "detector": _core.Detector,
+    "on_partial": _core.OnPartial,
 }
-_PAIRS = ("t_max", "t_min", "beta", "v_threshold", "excitation_amplitude")
+_PAIRS = ("t_max", "t_min", "beta", "v_threshold", "excitation_amplitude", "residual_noise")
 _INTS = ("horizon", "window", "min_fill", "mode_bins", "mode_levels", "mode_stride",
          "confirm_steps")
 
@@ -83,6 +90,42 @@ class ControllerConfig:
     excitation_duration: float = 1.0
     tau_max: Union[None, float, Pair] = None
 
+    # The estimation and detection chain: ("paper", "paper") or ("momentum",
+    # "residual"); docs/design.md describes both. The momentum chain's
+    # settings below take their defaults from the C++ core; times are in
+    # seconds, so they hold for any dt.
+    hold_horizon: float = _CORE.hold_horizon
+    estimator: str = "paper"
+    detector: str = "paper"
+    on_partial: str = "compensate"
+    velocity_bandwidth: float = _CORE.velocity_bandwidth
+    momentum_span: float = _CORE.momentum_span
+    momentum_block: float = _CORE.momentum_block
+    momentum_memory: float = _CORE.momentum_memory
+    momentum_min_pivot: float = _CORE.momentum_min_pivot
+    max_relative_error: float = _CORE.max_relative_error
+    momentum_min_speed: float = _CORE.momentum_min_speed
+    momentum_min_rows: float = _CORE.momentum_min_rows
+    change_window: float = _CORE.change_window
+    change_threshold: float = _CORE.change_threshold
+    change_floor: float = _CORE.change_floor
+    change_ratio: float = _CORE.change_ratio
+    change_history: float = _CORE.change_history
+    residual_bandwidth: float = _CORE.residual_bandwidth
+    residual_window: float = _CORE.residual_window
+    confirm_time: float = _CORE.confirm_time
+    partial_threshold: float = _CORE.partial_threshold
+    total_threshold: float = _CORE.total_threshold
+    residual_min_torque: float = _CORE.residual_min_torque
+    residual_noise: Pair = tuple(_CORE.residual_noise)  # type: ignore[assignment]
+    noise_time: float = _CORE.noise_time
+    model_error: float = _CORE.model_error
+    residual_significance: float = _CORE.residual_significance
+    residual_explained: float = _CORE.residual_explained
+    residual_quiet: float = _CORE.residual_quiet
+    payload_margin: float = _CORE.payload_margin
+    refine_time: float = _CORE.refine_time
+
     def __post_init__(self) -> None:
         for name in _PAIRS:
             object.__setattr__(self, name, _as_pair(name, getattr(self, name)))
@@ -117,3 +160,14 @@ class ControllerConfig:
 
     def replace(self, **changes) -> "ControllerConfig":
         return dataclasses.replace(self, **changes)
+
+    @classmethod
+    def momentum_chain(cls, **changes) -> "ControllerConfig":
+        """The momentum estimator with the residual detector, for real encoders,
+        with a softer hold at standstill (MOMENTUM_CHAIN; docs/design.md)."""
+        return cls(**{**MOMENTUM_CHAIN, **changes})
+
+
+# The settings that make the momentum chain: its estimator and detector, and
+# the law's horizon while holding still.
+MOMENTUM_CHAIN = dict(estimator="momentum", detector="residual", hold_horizon=0.15)

@@ -23,7 +23,11 @@ class SimResult:
 
     estimate: the parameters the law used (c1, c2, c3, mu1, mu2); raw_p1, raw_p2:
     unfiltered P1, P2 (NaN where the step skipped them); mode: anmpc.Mode values;
-    fault_events: rows (t, joint, gain).
+    fault_kind: anmpc FaultKind values per joint (0 none, 1 partial, 2 total);
+    statistic: the detector's statistic per joint (flagged above 1; V_i / V_i^s
+    for the paper's detector); h_hat: the believed fault gain per joint;
+    residual: the momentum residual (N m, momentum chain); fault_events: rows
+    (t, joint, gain).
     """
 
     t: np.ndarray
@@ -39,6 +43,10 @@ class SimResult:
     raw_p1: np.ndarray
     raw_p2: np.ndarray
     fault: np.ndarray
+    fault_kind: np.ndarray
+    statistic: np.ndarray
+    h_hat: np.ndarray
+    residual: np.ndarray
     mode: np.ndarray
     reason: np.ndarray
     fault_events: np.ndarray
@@ -54,8 +62,8 @@ class SimResult:
     @property
     def detection_statistic(self) -> np.ndarray:
         """The fault detector's statistic per joint, in units of its threshold
-        (a joint is flagged when it exceeds 1): V_i / V_i^s, shape (n, 2)."""
-        return self.v / self.v_threshold
+        (a joint is flagged when it exceeds 1), shape (n, 2)."""
+        return self.statistic
 
     @property
     def error(self) -> np.ndarray:

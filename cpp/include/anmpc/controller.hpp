@@ -1,6 +1,9 @@
 // The ANMPC controller: one real-time step composes every stage in the data
-// flow order measurement -> differentiator -> (reference; estimators -> mode
-// filters -> fault detector) -> supervisor -> torque.
+// flow order measurement -> velocity (backward differences or kinematic
+// filter) -> (reference; estimators -> [mode filters] -> fault detector) ->
+// supervisor -> torque. The paper's chain and the momentum chain share the
+// reference, the law and the supervisor; they differ in estimate_parameters()
+// and detect() only.
 #pragma once
 
 #include <array>
@@ -10,7 +13,10 @@
 #include "anmpc/controller_config.hpp"
 #include "anmpc/differentiator.hpp"
 #include "anmpc/fault_detector.hpp"
+#include "anmpc/kinematic_filter.hpp"
 #include "anmpc/mode_filter.hpp"
+#include "anmpc/momentum_estimator.hpp"
+#include "anmpc/residual_detector.hpp"
 #include "anmpc/supervisor.hpp"
 #include "anmpc/window_estimator.hpp"
 
@@ -44,11 +50,20 @@ class Controller {
   const Vec3& raw_p2() const noexcept { return raw_p2_; }
   EstimateStatus status_p1() const noexcept { return status_p1_; }
   EstimateStatus status_p2() const noexcept { return status_p2_; }
-  // Mode-filtered P1, P2.
+  // The P1, P2 the law and the paper's detector use: mode-filtered (paper
+  // chain) or the least-squares fit's latest accepted solution (momentum chain).
   Vec4 filtered_p1() const noexcept;
   Vec3 filtered_p2() const noexcept;
   const Vec2& v() const noexcept { return detector_.v(); }
-  bool fault(int joint_index) const noexcept { return detector_.fault(joint_index); }
+  // The detector's statistic per joint in units of its threshold: a joint is
+  // flagged when it exceeds 1 (V_i / V_i^s for the paper's detector).
+  Vec2 statistic() const noexcept;
+  bool fault(int joint_index) const noexcept;
+  FaultKind fault_kind(int joint_index) const noexcept;
+  // The believed fault gain per joint (1 while healthy; the paper's detector: 0 once flagged).
+  Vec2 h_hat() const noexcept;
+  // The momentum residual per joint (N m; zero for the paper's chain).
+  const Vec2& residual() const noexcept { return residual_.residual(); }
   const Measurement& measurement() const noexcept { return measurement_; }
 
  private:
@@ -56,6 +71,10 @@ class Controller {
   bool accept_input(double t, const Vec2& theta, const Vec2& desired,
                     const Vec2& desired_ahead) noexcept;
   void estimate_parameters(const ElbowAngle& elbow) noexcept;
+  void estimate_paper(const ElbowAngle& elbow) noexcept;
+  void estimate_momentum() noexcept;
+  void detect() noexcept;
+  bool fault_stop() const noexcept;
   Vec2 control_torque(double t, const Vec2& desired, const Vec2& desired_ahead,
                       const ElbowAngle& elbow) const noexcept;
   Vec2 finish(Vec2 torque) noexcept;
@@ -68,6 +87,12 @@ class Controller {
   std::array<ModeFilter, 4> filters1_;  // c1, c2, c3, mu1 over h1
   std::array<ModeFilter, 3> filters2_;  // c2, c3, mu2 over h2
   FaultDetector detector_;
+  KinematicFilter velocity_filter_;
+  // The applied torque through the same filter as the angle, so that the
+  // momentum rows and the residual compare like with like.
+  KinematicFilter torque_filter_;
+  MomentumEstimator momentum_;
+  ResidualDetector residual_;
   Supervisor supervisor_;
 
   Measurement measurement_;
@@ -76,6 +101,8 @@ class Controller {
   Vec3 raw_p2_ = Vec3::Zero();
   EstimateStatus status_p1_ = EstimateStatus::filling;
   EstimateStatus status_p2_ = EstimateStatus::filling;
+  Vec4 fitted_p1_;  // momentum chain: the last accepted solutions
+  Vec3 fitted_p2_;
   std::int64_t estimates_produced_ = 0;
   Vec2 torque_lag1_ = Vec2::Zero();  // tau(k-1)
   Vec2 torque_lag2_ = Vec2::Zero();  // tau(k-2)

@@ -5,7 +5,9 @@
 #include <string>
 
 #include "anmpc/mode_filter.hpp"
+#include "anmpc/momentum_estimator.hpp"
 #include "anmpc/reference.hpp"
+#include "anmpc/residual_detector.hpp"
 #include "anmpc/types.hpp"
 
 namespace anmpc {
@@ -14,6 +16,13 @@ enum class Differentiation { backward, exact };
 // Which torque is paired with regressor row j (SPEC.md §5).
 enum class Pairing { average, lag1 };
 enum class OnFault { stop_all, stop_faulted };
+// The two estimation and detection chains (docs/design.md): the paper's
+// (backward differences, window solve, mode filter, V test) and the momentum
+// chain (kinematic filter, momentum regressor, residual test).
+enum class Estimator { paper, momentum };
+enum class Detector { paper, residual };
+// What a partial fault (residual detector) leads to.
+enum class OnPartial { compensate, stop };
 
 struct ControllerConfig {
   static constexpr double unbounded = std::numeric_limits<double>::infinity();
@@ -42,6 +51,16 @@ struct ControllerConfig {
   double excitation_duration = 1.0;   // s
 
   Vec2 tau_max{unbounded, unbounded};  // per-joint saturation; unbounded = none
+
+  // s; > 0: while the desired path is still, the law's horizon is this long
+  // instead of horizon * dt. 0 (the paper's law) keeps one horizon.
+  double hold_horizon = 0.0;
+
+  Estimator estimator = Estimator::paper;
+  Detector detector = Detector::paper;
+  OnPartial on_partial = OnPartial::compensate;
+  MomentumConfig momentum{};
+  ResidualConfig residual{};
 
   double horizon_time() const noexcept { return horizon * dt; }
 };

@@ -56,8 +56,8 @@ struct SimulationLog {
   // theta is the arm's true angle; theta_measured what the controller was given
   // (the encoder's reading, then any sensor fault).
   std::vector<double> t, theta, theta_measured, theta_des, velocity, tau, estimate /*k*5*/, true_params /*k*5*/,
-      gains, v, raw_p1 /*k*4, NaN when skipped*/, raw_p2 /*k*3*/;
-  std::vector<std::uint8_t> fault, mode, reason;
+      gains, v, raw_p1 /*k*4, NaN when skipped*/, raw_p2 /*k*3*/, statistic, h_hat, residual;
+  std::vector<std::uint8_t> fault, fault_kind, mode, reason;
 
   void resize(std::int64_t steps);
 };

@@ -16,6 +16,8 @@ enum class EstimateStatus {
   low_torque,       // every |u| in the window below tau_min
   ill_conditioned,  // singular, or the Hadamard proxy of the condition number above cond_max
   non_finite,
+  low_excitation,   // momentum chain: the fit's rows hold too little motion
+  uncertain,        // momentum chain: some parameter's standard error is too large
 };
 
 template <int N>

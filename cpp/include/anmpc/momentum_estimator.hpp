@@ -1,0 +1,265 @@
+// The momentum regressor: parameter estimation without acceleration.
+//
+// The generalized momentum p = M(theta) dtheta obeys, for this arm,
+//   dp1/dt = h1 tau1 - mu1 dtheta1
+//   dp2/dt = h2 tau2 - c3 sin(theta2) dtheta1 (dtheta1 + dtheta2) - mu2 dtheta2,
+// so over any interval [a, b] one row per joint is linear in
+// P1 = (c1, c2, c3, mu1) / h1 and P2 = (c2, c3, mu2) / h2:
+//   [D dth1, D dth2, D(cos th2 (2 dth1 + dth2)), D th1] P1 = int tau1 dt
+//   [D(dth1 + dth2), D(cos th2 dth1) + int sin th2 dth1 (dth1 + dth2) dt, D th2] P2 = int tau2 dt
+// (D: value at b minus value at a). Only velocities appear, at the ends of
+// the interval and in one integral (trapezoidal rule); see docs/design.md.
+//
+// Intervals end at the current sample and start at the oldest of a ring of
+// block boundaries, so every sum is rebuilt from stored block sums: nothing is
+// accumulated and subtracted, and no round-off drifts however long it runs.
+// The velocities come from the kinematic filter, which smooths what the arm
+// really did; the caller passes the torque through the same filter, so both
+// sides of a row see the same smoothing and the identity still holds
+// (filtering both sides of a linear relation).
+//
+// Each row enters an exponentially weighted least-squares fit whose normal
+// equations are solved by a Jacobi-scaled Cholesky factorization; a solution
+// is produced only when the fit's information is well conditioned and it
+// holds enough rows. When both joints' rows stop agreeing with the current
+// solution at once, the arm has changed (a payload: a fault moves one joint's
+// row only), and the fits restart from the rows that begin after the change.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "anmpc/arm_model.hpp"
+#include "anmpc/differentiator.hpp"
+#include "anmpc/window_estimator.hpp"
+
+namespace anmpc {
+
+struct MomentumConfig {
+  static constexpr int max_blocks = 64;
+
+  double velocity_bandwidth = 250.0;  // rad/s, the kinematic filter's poles
+  double span = 0.2;                  // s, the length of a row's interval
+  double block = 0.01;                // s, the interval's granularity
+  double memory = 1.0;                // s, time constant of the least-squares forgetting
+  double min_pivot = 1e-4;            // smallest Jacobi-scaled Cholesky pivot accepted
+  double max_relative_error = 0.1;    // largest standard error of an accepted parameter, relative
+  double min_speed = 0.05;            // rad/s: RMS row norm below which a fit is not trusted (rows of a still arm)
+  double min_rows = 0.1;              // s of rows a fit needs after a (re)start
+  double change_window = 0.05;        // s, time constant of the rows' prediction-error test
+  double change_threshold = 0.2;      // relative RMS prediction error, on both joints, that restarts the fits
+  double change_ratio = 10.0;         // and how many times its usual (slow) mean square it must be
+  double change_history = 2.0;        // s, time constant of that usual level
+  double change_floor = 0.05;         // N m: a row's torque integral counts as at least this times its span
+};
+
+// An exponentially weighted least-squares fit of N parameters.
+template <int N>
+class ForgettingLeastSquares {
+ public:
+  using Row = Eigen::Matrix<double, 1, N>;
+  using Vector = Eigen::Matrix<double, N, 1>;
+  using Matrix = Eigen::Matrix<double, N, N>;
+
+  // `correlated_rows`: how many consecutive rows share their information (rows
+  // overlap along an interval), which inflates the naive standard errors.
+  ForgettingLeastSquares(double forgetting, double min_pivot, double max_relative_error,
+                         double correlated_rows) noexcept
+      : forgetting_(forgetting),
+        min_pivot_(min_pivot),
+        max_relative_error_(max_relative_error),
+        correlated_rows_(correlated_rows) {}
+
+  void reset() noexcept {
+    information_.setZero();
+    moment_.setZero();
+    target_energy_ = 0.0;
+    row_energy_ = 0.0;
+    weight_ = 0.0;
+  }
+
+  double weight() const noexcept { return weight_; }
+
+  // Each row enters scaled to unit norm (rows shorter than `floor` are not
+  // scaled up): a burst of large rows, as after a fault, then weighs as many
+  // rows as it holds, not as its size.
+  void add(const Row& row, double target, double floor) noexcept {
+    const double scale = 1.0 / std::max(row.norm(), floor);
+    const Row unit = scale * row;
+    information_ = forgetting_ * information_ + unit.transpose() * unit;
+    row_energy_ = forgetting_ * row_energy_ + row.squaredNorm();
+    moment_ = forgetting_ * moment_ + unit.transpose() * (scale * target);
+    target_energy_ = forgetting_ * target_energy_ + scale * scale * target * target;
+    weight_ = forgetting_ * weight_ + 1.0;
+  }
+
+  // RMS norm of the rows as they came, before scaling.
+  double row_rms() const noexcept { return weight_ > 0.0 ? std::sqrt(row_energy_ / weight_) : 0.0; }
+
+  // Solves the normal equations into `estimate` when well conditioned and
+  // every parameter's standard error (from the fit's own residual) is within
+  // max_relative_error of its value: rows that pin down only a combination
+  // of the parameters, as one straight point-to-point move does, give none.
+  EstimateStatus solve(Vector& estimate) const noexcept {
+    if (!information_.allFinite() || !moment_.allFinite()) return EstimateStatus::non_finite;
+    Vector scale;
+    for (int i = 0; i < N; ++i) {
+      if (!(information_(i, i) > 0.0)) return EstimateStatus::filling;
+      scale(i) = 1.0 / std::sqrt(information_(i, i));
+    }
+    // Cholesky of the scaled (unit-diagonal) matrix; its pivots lie in (0, 1]
+    // and the smallest measures how nearly dependent the columns are.
+    Matrix l = Matrix::Zero();
+    for (int j = 0; j < N; ++j) {
+      double pivot = information_(j, j) * scale(j) * scale(j);
+      for (int k = 0; k < j; ++k) pivot -= l(j, k) * l(j, k);
+      if (!(pivot > min_pivot_)) return EstimateStatus::ill_conditioned;
+      l(j, j) = std::sqrt(pivot);
+      for (int i = j + 1; i < N; ++i) {
+        double v = information_(i, j) * scale(i) * scale(j);
+        for (int k = 0; k < j; ++k) v -= l(i, k) * l(j, k);
+        l(i, j) = v / l(j, j);
+      }
+    }
+    Vector y;
+    for (int i = 0; i < N; ++i) {
+      double v = moment_(i) * scale(i);
+      for (int k = 0; k < i; ++k) v -= l(i, k) * y(k);
+      y(i) = v / l(i, i);
+    }
+    Vector x;
+    for (int i = N - 1; i >= 0; --i) {
+      double v = y(i);
+      for (int k = i + 1; k < N; ++k) v -= l(k, i) * x(k);
+      x(i) = v / l(i, i);
+    }
+    const Vector solution = x.cwiseProduct(scale);
+    if (!solution.allFinite()) return EstimateStatus::non_finite;
+    // Residual mean square of the weighted rows, then diag((L L^T)^-1) via L^-1.
+    const double residual = target_energy_ - 2.0 * solution.dot(moment_) +
+                            solution.dot(information_ * solution);
+    const double variance = std::max(residual, 0.0) / weight_ * correlated_rows_;
+    Matrix inverse_l = Matrix::Zero();
+    for (int i = 0; i < N; ++i) {
+      inverse_l(i, i) = 1.0 / l(i, i);
+      for (int j = 0; j < i; ++j) {
+        double v = 0.0;
+        for (int k = j; k < i; ++k) v -= l(i, k) * inverse_l(k, j);
+        inverse_l(i, j) = v / l(i, i);
+      }
+    }
+    for (int i = 0; i < N; ++i) {
+      const double spread = std::sqrt(variance * inverse_l.col(i).squaredNorm()) * scale(i);
+      if (!(spread <= max_relative_error_ * std::fabs(solution(i)))) return EstimateStatus::uncertain;
+    }
+    estimate = solution;
+    return EstimateStatus::ok;
+  }
+
+ private:
+  double forgetting_;
+  double min_pivot_;
+  double max_relative_error_;
+  double correlated_rows_;
+  Matrix information_ = Matrix::Zero();
+  Vector moment_ = Vector::Zero();
+  double target_energy_ = 0.0;
+  double row_energy_ = 0.0;
+  double weight_ = 0.0;
+};
+
+// The quantities of one sample whose differences make the momentum rows.
+struct MomentumSample {
+  Eigen::Matrix<double, 7, 1> ends;  // dth1, dth2, cos th2 (2 dth1 + dth2), th1, dth1 + dth2, cos th2 dth1, th2
+  double coriolis = 0.0;             // sin th2 dth1 (dth1 + dth2), integrated along the interval
+
+  static MomentumSample of(const Measurement& m) noexcept;
+};
+
+class MomentumRows {
+ public:
+  MomentumRows(double dt, const MomentumConfig& config) noexcept;
+
+  void reset() noexcept;
+
+  // Adds sample k; `torque` is the effective torque applied since sample k - 1.
+  // Returns true when a full-length interval ends at this sample, and fills
+  // its rows and torque integrals.
+  bool update(const MomentumSample& sample, const Vec2& torque, Regressor1& row1, Regressor2& row2,
+              Vec2& torque_integral) noexcept;
+
+ private:
+  struct Block {
+    MomentumSample start;
+    Vec2 torque_sum = Vec2::Zero();  // torques applied from its start sample on
+    double coriolis_sum = 0.0;       // coriolis at its samples
+  };
+
+  double dt_;
+  int block_length_;  // samples per block
+  int blocks_;        // blocks per interval
+  std::array<Block, MomentumConfig::max_blocks> ring_{};
+  int oldest_ = 0;
+  int stored_ = 0;
+  Block current_;
+  int current_length_ = 0;
+  bool primed_ = false;
+  MomentumSample previous_;
+  // Sums over the stored blocks, rebuilt whenever the ring changes.
+  Vec2 stored_torque_ = Vec2::Zero();
+  double stored_coriolis_ = 0.0;
+};
+
+// Both joints' rows, the two fits and their latest solutions.
+class MomentumEstimator {
+ public:
+  MomentumEstimator(double dt, const MomentumConfig& config) noexcept;
+
+  void reset() noexcept;
+
+  // One sample of the velocity estimate and the effective torque applied since
+  // the previous one (the commanded torque times the believed fault gain),
+  // through the same kinematic filter as the angle. Returns true when the
+  // fits restarted at this sample (a model change).
+  bool update(const Measurement& estimate, const Vec2& effective_torque) noexcept;
+
+  // The solutions of this step, valid when the status is ok.
+  const Vec4& p1() const noexcept { return p1_; }
+  const Vec3& p2() const noexcept { return p2_; }
+  EstimateStatus status_p1() const noexcept { return status1_; }
+  EstimateStatus status_p2() const noexcept { return status2_; }
+
+ private:
+  EstimateStatus gate(double weight, double speed) const noexcept;
+  bool changed(const Regressor1& row1, const Regressor2& row2, const Vec2& integral) noexcept;
+  void restart() noexcept;
+
+  MomentumRows rows_;
+  ForgettingLeastSquares<4> fit1_;
+  ForgettingLeastSquares<3> fit2_;
+  double min_speed_;
+  double min_weight_;
+  double change_decay_;
+  double change_threshold_;
+  double change_floor_;  // N m s
+  double history_decay_;
+  double change_ratio_;
+  int skip_rows_;  // rows to drop after a restart: those that span the change
+  int skipping_ = 0;
+  Vec2 error_energy_ = Vec2::Zero();   // EW sums of squared prediction errors
+  Vec2 target_energy_ = Vec2::Zero();  // and of squared targets
+  Vec2 usual_error_ = Vec2::Zero();    // slow EW means of the relative squared error
+  Vec2 usual_weight_ = Vec2::Zero();
+  Vec4 p1_ = Vec4::Zero();
+  Vec3 p2_ = Vec3::Zero();
+  EstimateStatus status1_ = EstimateStatus::filling;
+  EstimateStatus status2_ = EstimateStatus::filling;
+  bool solved1_ = false;  // p1_, p2_ hold a solution of the current fits
+  bool solved2_ = false;
+};
+
+}  // namespace anmpc

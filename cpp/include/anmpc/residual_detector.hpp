@@ -1,0 +1,110 @@
+// Fault detection from the generalized-momentum residual (De Luca and
+// Mattone, 2003), with the fault size and a test that tells a payload from
+// an actuator fault.
+//
+// Per joint, r_i = K (p_i - p_i(0) - int (tau_i - beta_i + r_i) dt) on the
+// current model: it follows (h_i - 1) tau_i with lag 1/K, from velocities
+// only. A payload also moves r, but on both joints at once and in a pattern
+// fixed by the dynamics: a point mass m at distance s on link 2 adds
+// m (l1^2 + s^2, s^2, l1 s) to (c1, c2, c3), so r = -m (w0 + s^2 w1 + s w2),
+// where w_a is the same filter run on the momentum of the basis direction a.
+// Over a short exponentially weighted window the detector fits both
+// hypotheses by least squares: a fault on joint i (r_i = g tau_i filtered,
+// the other joint quiet) and a payload (one m, the best s on a grid). A
+// joint is flagged when its fault hypothesis is significant against the
+// noise, explains its residual, beats every payload, and the fitted gain
+// 1 + g lies below partial_threshold, for confirm_time. See docs/design.md.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "anmpc/arm_model.hpp"
+#include "anmpc/differentiator.hpp"
+
+namespace anmpc {
+
+enum class FaultKind : std::uint8_t { none, partial, total };
+
+struct ResidualConfig {
+  double bandwidth = 100.0;        // 1/s, the observer gain K
+  double window = 0.04;            // s, time constant of the hypothesis test's weighting
+  double confirm_time = 0.01;      // s the test must hold before a flag
+  double partial_threshold = 0.8;  // a fitted gain below it is a fault
+  double total_threshold = 0.2;    // and below this one a total fault
+  double min_torque = 0.1;         // N m, filtered torque below which a joint is not tested
+  Vec2 noise{0.01, 0.004};         // N m, the residual's noise floor per joint (see docs/design.md)
+  double noise_time = 2.0;         // s, time constant of the residual's measured noise level
+  double model_error = 0.03;       // relative model error: the residual's expected spread grows by this times |tau|
+  double significance = 9.0;       // fault fit's mean square, in units of the noise
+  double explained = 0.6;          // share of the joint's residual energy the fault must explain
+  double quiet = 16.0;             // the other joint's residual mean square allowed, in units of its noise
+  double payload_margin = 4.0;     // the fault fit must leave this many times less energy than a payload
+  double refine_time = 0.5;        // s, time constant of the fault-size fit after a flag
+};
+
+class ResidualDetector {
+ public:
+  ResidualDetector(double dt, double link1_length, const ResidualConfig& config) noexcept;
+
+  void reset() noexcept;
+
+  // One sample of the velocity estimate, each joint's own current estimate
+  // (P1 = (c1, c2, c3, mu1) for joint 1, P2 = (c2, c3, mu2) for joint 2: a
+  // fault on one joint then leaves the other's residual alone), and the
+  // commanded torque applied since the previous sample.
+  void update(const Measurement& estimate, const Vec4& p1, const Vec3& p2, const Vec2& commanded) noexcept;
+
+  const Vec2& residual() const noexcept { return residual_; }
+  const Vec2& h_hat() const noexcept { return h_hat_; }
+  // The test statistic per joint, in units of its threshold (flag above 1).
+  const Vec2& statistic() const noexcept { return statistic_; }
+  // The residual's noise level per joint used to scale the test (N m).
+  Vec2 noise() const noexcept;
+  bool fault(int joint_index) const noexcept { return kind_[joint_index] != FaultKind::none; }
+  bool any_fault() const noexcept { return fault(0) || fault(1); }
+  FaultKind kind(int joint_index) const noexcept { return kind_[joint_index]; }
+
+ private:
+  static constexpr int basis = 3;    // payload directions (l1^2, 0, 0), (1, 1, 0), (0, 0, l1)
+  static constexpr int positions = 9;  // grid of payload positions s on link 2
+
+  // Exponentially weighted sums of one joint's test.
+  struct Sums {
+    double rr = 0.0, rt = 0.0, tt = 0.0;
+    Eigen::Matrix<double, basis, 1> rw = Eigen::Matrix<double, basis, 1>::Zero();
+    Eigen::Matrix<double, basis, basis> ww = Eigen::Matrix<double, basis, basis>::Zero();
+    double weight = 0.0;
+  };
+
+  void test(int joint) noexcept;
+
+  double dt_;
+  double decay_;         // exp(-K dt): the observer's filter
+  double window_decay_;  // exp(-dt / window)
+  double refine_decay_;
+  double noise_decay_;
+  int confirm_steps_;
+  ResidualConfig config_;
+  double link1_;
+  std::array<Vec3, positions> position_weights_;  // (1, s^2, s) per grid point
+
+  bool primed_ = false;
+  Measurement previous_;
+  Vec2 previous_torque_ = Vec2::Zero();
+  Vec2 residual_ = Vec2::Zero();
+  Vec2 filtered_torque_ = Vec2::Zero();
+  Eigen::Matrix<double, 2, basis> payload_ = Eigen::Matrix<double, 2, basis>::Zero();  // w_a per joint
+  std::array<Sums, 2> sums_{};
+  Vec2 h_hat_ = Vec2::Ones();
+  Vec2 statistic_ = Vec2::Zero();
+  std::array<int, 2> streak_{0, 0};
+  std::array<FaultKind, 2> kind_{FaultKind::none, FaultKind::none};
+  std::array<double, 2> refine_rt_{0.0, 0.0}, refine_tt_{0.0, 0.0};
+  Vec2 noise_energy_ = Vec2::Zero();  // slow EW of r^2 while healthy
+  double noise_weight_ = 0.0;
+};
+
+}  // namespace anmpc

@@ -1,0 +1,167 @@
+#include "anmpc/momentum_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace anmpc {
+
+namespace {
+
+int at_least_one(double periods) { return std::max(1, static_cast<int>(std::lround(periods))); }
+
+}  // namespace
+
+MomentumSample MomentumSample::of(const Measurement& m) noexcept {
+  const ElbowAngle elbow(m.theta(1));
+  const Vec2& v = m.velocity;
+  MomentumSample s;
+  s.ends << v(0), v(1), elbow.cos * (2.0 * v(0) + v(1)), m.theta(0), v(0) + v(1),
+      elbow.cos * v(0), m.theta(1);
+  s.coriolis = elbow.sin * v(0) * (v(0) + v(1));
+  return s;
+}
+
+MomentumRows::MomentumRows(double dt, const MomentumConfig& c) noexcept
+    : dt_(dt),
+      block_length_(at_least_one(c.block / dt)),
+      blocks_(std::min(MomentumConfig::max_blocks,
+                       at_least_one(c.span / (at_least_one(c.block / dt) * dt)))) {}
+
+void MomentumRows::reset() noexcept {
+  oldest_ = stored_ = current_length_ = 0;
+  primed_ = false;
+  stored_torque_.setZero();
+  stored_coriolis_ = 0.0;
+}
+
+bool MomentumRows::update(const MomentumSample& sample, const Vec2& torque, Regressor1& row1,
+                          Regressor2& row2, Vec2& torque_integral) noexcept {
+  if (!primed_) {
+    current_ = Block{sample};
+    current_length_ = 0;
+    previous_ = sample;
+    primed_ = true;
+    return false;
+  }
+  // The period just ended belongs to the open block.
+  current_.torque_sum += torque;
+  current_.coriolis_sum += previous_.coriolis;
+  previous_ = sample;
+  if (++current_length_ == block_length_) {
+    const int slot = (oldest_ + stored_) % blocks_;
+    ring_[static_cast<std::size_t>(slot)] = current_;
+    if (stored_ < blocks_) {
+      ++stored_;
+    } else {
+      oldest_ = (oldest_ + 1) % blocks_;
+    }
+    stored_torque_.setZero();
+    stored_coriolis_ = 0.0;
+    for (int i = 0; i < stored_; ++i) {
+      const Block& b = ring_[static_cast<std::size_t>(i)];
+      stored_torque_ += b.torque_sum;
+      stored_coriolis_ += b.coriolis_sum;
+    }
+    current_ = Block{sample};
+    current_length_ = 0;
+  }
+  if (stored_ < blocks_) return false;
+
+  const MomentumSample& a = ring_[static_cast<std::size_t>(oldest_)].start;
+  const Eigen::Matrix<double, 7, 1> d = sample.ends - a.ends;
+  // Trapezoidal rule over the samples a..b.
+  const double coriolis_integral =
+      dt_ * (stored_coriolis_ + current_.coriolis_sum + 0.5 * (sample.coriolis - a.coriolis));
+  row1 << d(0), d(1), d(2), d(3);
+  row2 << d(4), d(5) + coriolis_integral, d(6);
+  torque_integral = dt_ * (stored_torque_ + current_.torque_sum);
+  return true;
+}
+
+MomentumEstimator::MomentumEstimator(double dt, const MomentumConfig& c) noexcept
+    : rows_(dt, c),
+      fit1_(std::exp(-dt / c.memory), c.min_pivot, c.max_relative_error, c.span / dt),
+      fit2_(std::exp(-dt / c.memory), c.min_pivot, c.max_relative_error, c.span / dt),
+      min_speed_(c.min_speed),
+      // The weight of rows arriving steadily for min_rows seconds.
+      min_weight_((1.0 - std::exp(-c.min_rows / c.memory)) / (1.0 - std::exp(-dt / c.memory))),
+      change_decay_(std::exp(-dt / c.change_window)),
+      change_threshold_(c.change_threshold),
+      change_floor_(c.change_floor * c.span),
+      history_decay_(std::exp(-dt / c.change_history)),
+      change_ratio_(c.change_ratio),
+      skip_rows_(at_least_one((c.span + c.block) / dt)) {}
+
+void MomentumEstimator::reset() noexcept {
+  rows_.reset();
+  restart();
+  skipping_ = 0;
+}
+
+void MomentumEstimator::restart() noexcept {
+  fit1_.reset();
+  fit2_.reset();
+  error_energy_.setZero();
+  target_energy_.setZero();
+  usual_error_.setZero();
+  usual_weight_.setZero();
+  status1_ = status2_ = EstimateStatus::filling;
+  solved1_ = solved2_ = false;
+}
+
+bool MomentumEstimator::changed(const Regressor1& row1, const Regressor2& row2,
+                                const Vec2& integral) noexcept {
+  if (!solved1_ || !solved2_) return false;
+  const Vec2 error(integral(0) - row1.dot(p1_), integral(1) - row2.dot(p2_));
+  error_energy_ = change_decay_ * error_energy_ + error.cwiseProduct(error);
+  // Judged against the targets, floored: rows near a velocity reversal carry
+  // small torque integrals, and a relative error there means nothing.
+  const Vec2 target = integral.cwiseAbs().cwiseMax(change_floor_);
+  target_energy_ = change_decay_ * target_energy_ + target.cwiseProduct(target);
+  // The recent relative mean square error, against a fixed floor and against
+  // its usual level: a noisy encoder raises the usual level, a change of the
+  // arm raises the recent one far above it.
+  const Vec2 recent = error_energy_.cwiseQuotient(target_energy_);
+  const double floor = change_threshold_ * change_threshold_;
+  bool both = true;
+  for (int i = 0; i < 2; ++i) {
+    const double usual = usual_weight_(i) > 0.0 ? usual_error_(i) / usual_weight_(i) : 0.0;
+    both = both && recent(i) > floor && recent(i) > change_ratio_ * usual;
+    usual_error_(i) = history_decay_ * usual_error_(i) + recent(i);
+    usual_weight_(i) = history_decay_ * usual_weight_(i) + 1.0;
+  }
+  return both;
+}
+
+bool MomentumEstimator::update(const Measurement& estimate, const Vec2& effective_torque) noexcept {
+  Regressor1 row1;
+  Regressor2 row2;
+  Vec2 integral;
+  if (!rows_.update(MomentumSample::of(estimate), effective_torque, row1, row2, integral)) return false;
+  if (skipping_ > 0) {
+    --skipping_;
+    return false;
+  }
+  if (changed(row1, row2, integral)) {
+    restart();
+    skipping_ = skip_rows_;
+    return true;
+  }
+  fit1_.add(row1, integral(0), min_speed_);
+  fit2_.add(row2, integral(1), min_speed_);
+  status1_ = gate(fit1_.weight(), fit1_.row_rms());
+  if (status1_ == EstimateStatus::ok) status1_ = fit1_.solve(p1_);
+  status2_ = gate(fit2_.weight(), fit2_.row_rms());
+  if (status2_ == EstimateStatus::ok) status2_ = fit2_.solve(p2_);
+  solved1_ = solved1_ || status1_ == EstimateStatus::ok;
+  solved2_ = solved2_ || status2_ == EstimateStatus::ok;
+  return false;
+}
+
+EstimateStatus MomentumEstimator::gate(double weight, double speed) const noexcept {
+  if (weight < min_weight_) return EstimateStatus::filling;
+  if (speed < min_speed_) return EstimateStatus::low_excitation;
+  return EstimateStatus::ok;
+}
+
+}  // namespace anmpc

@@ -1,0 +1,172 @@
+#include "anmpc/residual_detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace anmpc {
+
+namespace {
+
+// Row i of M(theta) dtheta and the non-torque terms beta of dp/dt = h tau - beta.
+struct Momentum {
+  Vec2 p;
+  Vec2 beta;
+};
+
+Momentum momentum(const ArmParams& c, const Measurement& m) noexcept {
+  const ElbowAngle elbow(m.theta(1));
+  const Vec2& v = m.velocity;
+  return {mass_matrix(c, elbow) * v,
+          Vec2(c.mu1 * v(0), c.c3 * elbow.sin * v(0) * (v(0) + v(1)) + c.mu2 * v(1))};
+}
+
+// dp/dt + beta by finite difference over one period (beta by the trapezoidal rule).
+Vec2 momentum_rate(const ArmParams& c, const Measurement& before, const Measurement& now,
+                   double dt) noexcept {
+  const Momentum a = momentum(c, before);
+  const Momentum b = momentum(c, now);
+  return (b.p - a.p) / dt + 0.5 * (a.beta + b.beta);
+}
+
+}  // namespace
+
+ResidualDetector::ResidualDetector(double dt, double link1_length, const ResidualConfig& c) noexcept
+    : dt_(dt),
+      decay_(std::exp(-c.bandwidth * dt)),
+      window_decay_(std::exp(-dt / c.window)),
+      refine_decay_(std::exp(-dt / c.refine_time)),
+      noise_decay_(std::exp(-dt / c.noise_time)),
+      confirm_steps_(std::max(1, static_cast<int>(std::lround(c.confirm_time / dt)))),
+      config_(c),
+      link1_(link1_length) {
+  // Positions s of a point mass on link 2, from near the joint to past its tip.
+  for (int i = 0; i < positions; ++i) {
+    const double s = 0.05 + 0.3 * i / (positions - 1);
+    position_weights_[static_cast<std::size_t>(i)] = Vec3(1.0, s * s, s);
+  }
+}
+
+void ResidualDetector::reset() noexcept {
+  primed_ = false;
+  residual_.setZero();
+  filtered_torque_.setZero();
+  payload_.setZero();
+  sums_ = {};
+  h_hat_.setOnes();
+  statistic_.setZero();
+  streak_ = {0, 0};
+  kind_ = {FaultKind::none, FaultKind::none};
+  refine_rt_ = {0.0, 0.0};
+  refine_tt_ = {0.0, 0.0};
+  noise_energy_.setZero();
+  noise_weight_ = 0.0;
+}
+
+Vec2 ResidualDetector::noise() const noexcept {
+  if (!(noise_weight_ > 0.0)) return config_.noise;
+  return (noise_energy_ / noise_weight_).cwiseSqrt().cwiseMax(config_.noise);
+}
+
+void ResidualDetector::update(const Measurement& m, const Vec4& p1, const Vec3& p2,
+                              const Vec2& commanded) noexcept {
+  if (!primed_) {
+    previous_ = m;
+    primed_ = true;
+    return;
+  }
+  const double gain = 1.0 - decay_;
+  // With h = 1: r follows (h - 1) tau.
+  // Row 1 of the dynamics needs c1, c2, c3, mu1; row 2 needs c2, c3, mu2.
+  const ArmParams model1{p1(0), p1(1), p1(2), p1(3), 0.0};
+  const ArmParams model2{0.0, p2(0), p2(1), 0.0, p2(2)};
+  const Vec2 rate(momentum_rate(model1, previous_, m, dt_)(0), momentum_rate(model2, previous_, m, dt_)(1));
+  residual_ = decay_ * residual_ + gain * (rate - commanded);
+  filtered_torque_ = decay_ * filtered_torque_ + gain * commanded;
+  const ArmParams directions[basis] = {{link1_ * link1_, 0.0, 0.0, 0.0, 0.0},
+                                       {1.0, 1.0, 0.0, 0.0, 0.0},
+                                       {0.0, 0.0, link1_, 0.0, 0.0}};
+  for (int a = 0; a < basis; ++a) {
+    payload_.col(a) = decay_ * payload_.col(a) + gain * momentum_rate(directions[a], previous_, m, dt_);
+  }
+  previous_ = m;
+
+  // The residual's usual level, measured while no joint is flagged; the test
+  // reads everything in its units, so a coarser encoder needs no retuning.
+  const Vec2 noise_level = noise();
+  if (!any_fault()) {
+    // Winsorized at 4 sigma: a fault's residual may raise the level by
+    // under 1 % per period, while a noisier sensor is learned within seconds.
+    const Vec2 capped = residual_.cwiseProduct(residual_).cwiseMin(16.0 * noise_level.cwiseProduct(noise_level));
+    noise_energy_ = noise_decay_ * noise_energy_ + capped;
+    noise_weight_ = noise_decay_ * noise_weight_ + 1.0;
+  }
+  for (int j = 0; j < 2; ++j) {
+    Sums& s = sums_[static_cast<std::size_t>(j)];
+    // The expected spread: sensor noise, and a model error that grows with the torque.
+    const double spread = std::hypot(noise_level(j), config_.model_error * filtered_torque_(j));
+    const double inv_noise = 1.0 / spread;
+    const double r = residual_(j) * inv_noise;
+    const double t = filtered_torque_(j) * inv_noise;
+    const Vec3 w = payload_.row(j).transpose() * inv_noise;
+    s.rr = window_decay_ * s.rr + r * r;
+    s.rt = window_decay_ * s.rt + r * t;
+    s.tt = window_decay_ * s.tt + t * t;
+    s.rw = window_decay_ * s.rw + r * w;
+    s.ww = window_decay_ * s.ww + w * w.transpose();
+    s.weight = window_decay_ * s.weight + 1.0;
+  }
+  for (int j = 0; j < 2; ++j) {
+    if (kind_[static_cast<std::size_t>(j)] == FaultKind::none) {
+      test(j);
+    } else {
+      // After a flag: refine the fault size h = 1 + g from a longer fit.
+      refine_rt_[j] = refine_decay_ * refine_rt_[j] + residual_(j) * filtered_torque_(j);
+      refine_tt_[j] = refine_decay_ * refine_tt_[j] + filtered_torque_(j) * filtered_torque_(j);
+      if (refine_tt_[j] > 0.0) {
+        h_hat_(j) = std::clamp(1.0 + refine_rt_[j] / refine_tt_[j], 0.0, 1.0);
+      }
+      // A partial fault whose refined size falls below the total threshold
+      // becomes total (never the other way: a stop is not undone).
+      if (h_hat_(j) < config_.total_threshold) kind_[static_cast<std::size_t>(j)] = FaultKind::total;
+    }
+  }
+}
+
+void ResidualDetector::test(int j) noexcept {
+  const auto i = static_cast<std::size_t>(j);
+  const Sums& own = sums_[i];
+  const Sums& other = sums_[1 - i];
+  statistic_(j) = 0.0;
+  bool holds = false;
+  if (std::fabs(filtered_torque_(j)) >= config_.min_torque && own.tt > 0.0) {
+    const double g = own.rt / own.tt;
+    const double explained = own.rt * g;  // energy the fault fit removes, noise units
+    const double total = own.rr + other.rr;
+    double payload_best = 0.0;
+    const Vec3 rw = own.rw + other.rw;
+    const Eigen::Matrix3d ww = own.ww + other.ww;
+    for (const Vec3& alpha : position_weights_) {
+      const double den = alpha.dot(ww * alpha);
+      if (den > 0.0) payload_best = std::max(payload_best, alpha.dot(rw) * alpha.dot(rw) / den);
+    }
+    const bool significant = explained >= config_.significance * own.weight;  // mean square
+    const bool explains = explained >= config_.explained * own.rr;
+    const bool quiet = other.rr <= config_.quiet * other.weight;
+    const bool not_payload = total - payload_best >= config_.payload_margin * (total - explained);
+    const double h = 1.0 + g;
+    if (significant && explains && quiet && not_payload) {
+      statistic_(j) = (1.0 - h) / (1.0 - config_.partial_threshold);
+      holds = h < config_.partial_threshold;
+    }
+  }
+  streak_[i] = holds ? streak_[i] + 1 : 0;
+  if (streak_[i] >= confirm_steps_) {
+    const double h = std::clamp(1.0 + own.rt / own.tt, 0.0, 1.0);
+    h_hat_(j) = h;
+    kind_[i] = h < config_.total_threshold ? FaultKind::total : FaultKind::partial;
+    refine_rt_[i] = residual_(j) * filtered_torque_(j);
+    refine_tt_[i] = filtered_torque_(j) * filtered_torque_(j);
+  }
+}
+
+}  // namespace anmpc
