@@ -11,13 +11,18 @@
 //
 // Components: loop (one closed-loop period: trajectory, controller, plant),
 // controller, plant, differentiator, reference, law, estimator1, estimator2,
-// mode_filter, detector, supervisor. --window sets the mode filters' N,
-// --stride their mode_stride.
+// mode_filter, detector, supervisor; and the momentum chain's controller_momentum
+// and loop_momentum, on a stream recorded from its own closed loop. --window
+// sets the mode filters' N, --stride their mode_stride. Each controller
+// component reports how many of its calls ran in ANMPC mode: a benchmark of
+// SAFE_STOP returns would time nothing.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -61,6 +66,23 @@ ControllerConfig make_config(int window, int stride) {
   config.mode_filter.stride = stride;
   config.mode_filter.min_fill = std::min(config.mode_filter.min_fill, window);
   return config;
+}
+
+// The momentum chain as ControllerConfig.momentum_chain() makes it.
+ControllerConfig momentum_config() {
+  ControllerConfig config;
+  config.estimator = Estimator::momentum;
+  config.detector = Detector::residual;
+  config.hold_horizon = 0.15;
+  return config;
+}
+
+// Calls per mode of the controller components, filled while they run.
+std::deque<std::pair<std::string, std::array<long, 3>>> mode_counts;  // stable references
+
+std::array<long, 3>& modes_of(const std::string& name) {
+  mode_counts.push_back({name, {0, 0, 0}});
+  return mode_counts.back().second;
 }
 
 Recording record(const ControllerConfig& config) {
@@ -129,28 +151,44 @@ std::function<void(long)> estimator_calls(const Recording& r, const ControllerCo
   };
 }
 
+Component loop_component(const ControllerConfig& config, const std::string& name) {
+  return [config, name] {
+    auto loop = std::make_shared<anmpc_test::PaperLoop>();
+    loop->controller = Controller(config, ArmParams::nominal());
+    auto& modes = modes_of(name);
+    return std::function<void(long)>([loop, &modes](long) {
+      do_not_optimize(loop->step());
+      ++modes[static_cast<std::size_t>(loop->controller.mode())];
+    });
+  };
+}
+
+Component controller_component(const Recording& r, const ControllerConfig& config,
+                               const std::string& name) {
+  return [&r, config, name] {
+    auto c = std::make_shared<Controller>(config, ArmParams::nominal());
+    auto& modes = modes_of(name);
+    return std::function<void(long)>([&r, c, &modes](long i) {
+      // A fresh start at each pass reproduces the recorded closed loop exactly:
+      // a controller carried over would pair its own torques with motion that
+      // other torques produced, and rightly call that a fault.
+      if (i > 0 && r.at(i) == 0) c->reset();
+      const auto& in = r.inputs[r.at(i)];
+      do_not_optimize(c->step(in.t, in.theta, in.desired, in.ahead));
+      ++modes[static_cast<std::size_t>(c->mode())];
+    });
+  };
+}
+
 // Each entry builds fresh state and returns the per-call function over the recording.
-std::vector<std::pair<std::string, Component>> components(const Recording& r,
-                                                          const ControllerConfig& config) {
-  auto loop = std::make_shared<anmpc_test::PaperLoop>();
+std::vector<std::pair<std::string, Component>> components(const Recording& r, const ControllerConfig& config,
+                                                          const Recording& momentum) {
   return {
       {"clock overhead", [] { return [](long) {}; }},
-      {"loop", [=] {
-         *loop = anmpc_test::PaperLoop();
-         loop->controller = Controller(config, ArmParams::nominal());
-         return [loop](long) { do_not_optimize(loop->step()); };
-       }},
-      {"controller", [&r, config] {
-         auto c = std::make_shared<Controller>(config, ArmParams::nominal());
-         return [&r, c](long i) {
-           // A fresh start at each pass reproduces the recorded closed loop exactly:
-           // a controller carried over would pair its own torques with motion that
-           // other torques produced, and rightly call that a fault.
-           if (i > 0 && r.at(i) == 0) c->reset();
-           const auto& in = r.inputs[r.at(i)];
-           do_not_optimize(c->step(in.t, in.theta, in.desired, in.ahead));
-         };
-       }},
+      {"loop", loop_component(config, "loop")},
+      {"controller", controller_component(r, config, "controller")},
+      {"loop_momentum", loop_component(momentum_config(), "loop_momentum")},
+      {"controller_momentum", controller_component(momentum, momentum_config(), "controller_momentum")},
       {"plant", [&r] {
          // Each call restarts from the recorded state: an open-loop replay would drift.
          auto p = std::make_shared<Plant>(ArmParams::nominal(), 1e-3, 4);
@@ -240,7 +278,8 @@ int main(int argc, char** argv) {
   const long total = only ? calls : calls + warmup;
   const ControllerConfig config = make_config(window, stride);
   const Recording recording = record(config);
-  const auto list = components(recording, config);
+  const Recording momentum = record(momentum_config());
+  const auto list = components(recording, config, momentum);
 
   if (only) {
     for (const auto& [name, make] : list) {
@@ -267,6 +306,10 @@ int main(int argc, char** argv) {
                   first ? "" : ", ", name.c_str(), s.p50, s.p99, s.p999, s.max);
     json += entry;
     first = false;
+  }
+  for (const auto& [name, modes] : mode_counts) {
+    std::printf("%s: %ld calls in ANMPC, %ld in EXCITATION, %ld in SAFE_STOP\n", name.c_str(), modes[0],
+                modes[1], modes[2]);
   }
   std::printf("sizeof(Controller) = %zu bytes, plus 7 mode-filter windows of 2 x %d doubles on the heap\n",
               sizeof(Controller), window);

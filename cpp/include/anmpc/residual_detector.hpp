@@ -30,18 +30,18 @@ enum class FaultKind : std::uint8_t { none, partial, total };
 
 struct ResidualConfig {
   double bandwidth = 100.0;        // 1/s, the observer gain K
-  double window = 0.04;            // s, time constant of the hypothesis test's weighting
-  double confirm_time = 0.01;      // s the test must hold before a flag
+  double window = 0.03;            // s, time constant of the hypothesis test's weighting
+  double confirm_time = 0.005;     // s the test must hold before a flag
   double partial_threshold = 0.8;  // a fitted gain below it is a fault
   double total_threshold = 0.2;    // and below this one a total fault
   double min_torque = 0.1;         // N m, filtered torque below which a joint is not tested
   Vec2 noise{0.01, 0.004};         // N m, the residual's noise floor per joint (see docs/design.md)
   double noise_time = 2.0;         // s, time constant of the residual's measured noise level
   double model_error = 0.03;       // relative model error: the residual's expected spread grows by this times |tau|
-  double significance = 9.0;       // fault fit's mean square, in units of the noise
+  double significance = 6.0;       // fault fit's mean square, in units of the noise
   double explained = 0.6;          // share of the joint's residual energy the fault must explain
   double quiet = 16.0;             // the other joint's residual mean square allowed, in units of its noise
-  double payload_margin = 4.0;     // the fault fit must leave this many times less energy than a payload
+  double payload_margin = 3.0;     // the fault fit must leave this many times less energy than a payload
   double refine_time = 0.5;        // s, time constant of the fault-size fit after a flag
 };
 
