@@ -63,9 +63,70 @@ void expose_estimator(py::module_& m, const char* name) {
       }, "(status, estimate or None).");
 }
 
+using Table = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Runs the momentum rows over sampled (theta, velocity) and the torque applied
+// after each sample: (rows1 (m, 4), rows2 (m, 3), torque integrals (m, 2)).
+py::tuple momentum_rows(const Table& theta, const Table& velocity, const Table& torque, double dt,
+                        double span, double block) {
+  require(theta.cols() == 2 && velocity.cols() == 2 && torque.cols() == 2 &&
+              velocity.rows() == theta.rows() && torque.rows() == theta.rows(),
+          "theta: theta, velocity and torque need the same shape (n, 2)");
+  require(dt > 0.0 && block >= dt && span >= block, "span: needs dt > 0, block >= dt, span >= block");
+  ControllerConfig c;
+  c.dt = dt;
+  c.momentum.span = span;
+  c.momentum.block = block;
+  const std::string error = validation_error(c);
+  require(error.empty(), error);
+  MomentumRows rows(dt, c.momentum);
+  std::vector<Regressor1> r1;
+  std::vector<Regressor2> r2;
+  std::vector<Vec2> integrals;
+  for (Eigen::Index k = 0; k < theta.rows(); ++k) {
+    Measurement m;
+    m.theta = theta.row(k).transpose();
+    m.velocity = velocity.row(k).transpose();
+    const Vec2 applied = k > 0 ? Vec2(torque.row(k - 1).transpose()) : Vec2::Zero();
+    Regressor1 a;
+    Regressor2 b;
+    Vec2 integral;
+    if (rows.update(MomentumSample::of(m), applied, a, b, integral)) {
+      r1.push_back(a);
+      r2.push_back(b);
+      integrals.push_back(integral);
+    }
+  }
+  const auto n = static_cast<Eigen::Index>(r1.size());
+  Table out1(n, 4), out2(n, 3), out3(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    out1.row(i) = r1[static_cast<std::size_t>(i)];
+    out2.row(i) = r2[static_cast<std::size_t>(i)];
+    out3.row(i) = integrals[static_cast<std::size_t>(i)].transpose();
+  }
+  return py::make_tuple(out1, out2, out3);
+}
+
 }  // namespace
 
 void expose_controller(py::module_& m) {
+  m.def("momentum_rows", &momentum_rows, py::arg("theta"), py::arg("velocity"), py::arg("torque"),
+        py::arg("dt"), py::arg("span") = 0.2, py::arg("block") = 0.01,
+        "The momentum regressor's rows over sampled motion (for tests and studies of the method).");
+  m.def("kinematic_filter",
+        [](const Table& theta, double bandwidth, double dt) {
+          require(theta.cols() == 2, "theta: needs shape (n, 2)");
+          require(bandwidth > 0.0 && dt > 0.0, "bandwidth: needs bandwidth > 0 and dt > 0");
+          KinematicFilter filter(bandwidth, dt);
+          Table out(theta.rows(), 6);
+          for (Eigen::Index k = 0; k < theta.rows(); ++k) {
+            const Measurement& e = filter.update(theta.row(k).transpose());
+            out.row(k) << e.theta.transpose(), e.velocity.transpose(), e.acceleration.transpose();
+          }
+          return out;
+        },
+        py::arg("theta"), py::arg("bandwidth"), py::arg("dt"),
+        "The kinematic filter over sampled angles: columns theta1, theta2, v1, v2, a1, a2.");
   expose_estimator<4>(m, "WindowEstimator4");
   expose_estimator<3>(m, "WindowEstimator3");
   py::class_<ModeFilter>(m, "ModeFilter", "Histogram mode of the last `window` samples (SPEC.md §6).")

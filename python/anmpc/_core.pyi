@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SineSumTrajectory', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'inverse_dynamics', 'mass_matrix', 'regressor_joint1', 'regressor_joint2', 'simulate', 'stop_reason_names']
+__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SineSumTrajectory', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'inverse_dynamics', 'kinematic_filter', 'mass_matrix', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate', 'stop_reason_names']
 class ArmParams:
     """
     Lumped parameters of the two-link arm (SPEC.md §1); immutable.
@@ -1034,8 +1034,16 @@ def inverse_dynamics(params: ArmParams, theta2: typing.SupportsFloat | typing.Su
     """
     M(theta) acc + phi + psi: the joint torque that produces `acceleration`.
     """
+def kinematic_filter(theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], bandwidth: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    The kinematic filter over sampled angles: columns theta1, theta2, v1, v2, a1, a2.
+    """
 def mass_matrix(params: ArmParams, theta2: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
     ...
+def momentum_rows(theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], torque: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], dt: typing.SupportsFloat | typing.SupportsIndex, span: typing.SupportsFloat | typing.SupportsIndex = 0.2, block: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> tuple:
+    """
+    The momentum regressor's rows over sampled motion (for tests and studies of the method).
+    """
 def regressor_joint1(theta2: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[1, 4]"]:
     """
     D1 of (14).

@@ -33,7 +33,7 @@ struct ResidualConfig {
   double window = 0.03;            // s, time constant of the hypothesis test's weighting
   double confirm_time = 0.005;     // s the test must hold before a flag
   double partial_threshold = 0.8;  // a fitted gain below it is a fault
-  double total_threshold = 0.2;    // and below this one a total fault
+  double total_threshold = 0.3;    // and below this one a total fault (compensating it would need over 3x the torque)
   double min_torque = 0.1;         // N m, filtered torque below which a joint is not tested
   Vec2 noise{0.01, 0.004};         // N m, the residual's noise floor per joint (see docs/design.md)
   double noise_time = 2.0;         // s, time constant of the residual's measured noise level

@@ -1,0 +1,234 @@
+"""The momentum chain: rows against the dynamics, the kinematic filter and the
+residual against closed forms, detection, fault size and compensation."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+import anmpc
+from anmpc import _core
+
+NOMINAL = anmpc.ArmParams.nominal()
+CHAIN = anmpc.ControllerConfig.momentum_chain()
+
+
+def reference_motion(params, dt, seconds, rng, gains=(1.0, 1.0)):
+    """True state samples of the arm under random piecewise-constant torques
+    (held over each period), integrated by scipy at tight tolerance."""
+    n = round(seconds / dt)
+    torque = np.repeat(rng.uniform(-0.5, 0.5, (n // 50 + 1, 2)), 50, axis=0)[:n]
+    h = np.asarray(gains)
+
+    def f(t, x):
+        k = min(int(t / dt), n - 1)
+        return _derivative(params, x, h * torque[k])
+
+    x = np.array([0.2, -0.3, 0.0, 0.0])
+    states = [x]
+    for k in range(n - 1):
+        sol = solve_ivp(f, (k * dt, (k + 1) * dt), x, method="DOP853", rtol=1e-12, atol=1e-14)
+        x = sol.y[:, -1]
+        states.append(x)
+    return np.array(states), torque
+
+
+def _derivative(params, x, tau):
+    m = anmpc.mass_matrix(params, x[1])
+    rhs = tau - anmpc.coriolis(params, x[1], x[2:]) - np.array([params.mu1 * x[2], params.mu2 * x[3]])
+    return np.concatenate([x[2:], np.linalg.solve(m, rhs)])
+
+
+@pytest.fixture(scope="module")
+def motion():
+    return reference_motion(NOMINAL, 1e-3, 0.6, np.random.default_rng(3))
+
+
+def test_rows_hold_against_the_dynamics(motion):
+    states, torque = motion
+    rows1, rows2, integrals = _core.momentum_rows(states[:, :2], states[:, 2:], torque, 1e-3, span=0.2, block=0.01)
+    assert len(rows1) > 300
+    p = NOMINAL
+    lhs1 = rows1 @ np.array([p.c1, p.c2, p.c3, p.mu1])
+    lhs2 = rows2 @ np.array([p.c2, p.c3, p.mu2])
+    scale = np.abs(integrals).max(axis=0)
+    # Row 1 has no integral of the state: exact up to round-off.
+    assert np.abs(lhs1 - integrals[:, 0]).max() < 1e-9 * scale[0]
+    # Row 2 integrates sin(th2) dth1 (dth1 + dth2) by the trapezoidal rule.
+    assert np.abs(lhs2 - integrals[:, 1]).max() < 1e-4 * scale[1]
+
+
+def test_row_2_quadrature_error_shrinks_with_the_grid():
+    rng = np.random.default_rng(5)
+    errors = []
+    for dt in (1e-3, 2.5e-4):
+        states, torque = reference_motion(NOMINAL, dt, 0.3, rng)
+        _, rows2, integrals = _core.momentum_rows(states[:, :2], states[:, 2:], torque, dt, span=0.2, block=0.01)
+        lhs2 = rows2 @ np.array([NOMINAL.c2, NOMINAL.c3, NOMINAL.mu2])
+        errors.append(np.abs(lhs2 - integrals[:, 1]).max() / np.abs(integrals[:, 1]).max())
+    assert errors[1] < errors[0] / 8  # second order: 16x for a 4x finer grid
+
+
+def test_a_fault_scales_its_row_by_one_over_h():
+    states, torque = reference_motion(NOMINAL, 1e-3, 0.6, np.random.default_rng(4), gains=(1.0, 0.5))
+    rows1, rows2, integrals = _core.momentum_rows(states[:, :2], states[:, 2:], torque, 1e-3)
+    p2, *_ = np.linalg.lstsq(rows2, integrals[:, 1], rcond=None)
+    np.testing.assert_allclose(p2, np.array([NOMINAL.c2, NOMINAL.c3, NOMINAL.mu2]) / 0.5, rtol=1e-3)
+    p1, *_ = np.linalg.lstsq(rows1, integrals[:, 0], rcond=None)
+    np.testing.assert_allclose(p1, [NOMINAL.c1, NOMINAL.c2, NOMINAL.c3, NOMINAL.mu1], rtol=1e-6)
+
+
+def test_kinematic_filter_has_no_lag_for_constant_acceleration():
+    dt, a = 1e-3, np.array([2.0, -3.0])
+    t = np.arange(2000) * dt
+    theta = 0.5 * a * t[:, None] ** 2 + np.array([0.1, 0.2])
+    out = _core.kinematic_filter(theta, 250.0, dt)
+    settled = t > 0.2
+    np.testing.assert_allclose(out[settled, 2:4], a * t[settled, None], atol=1e-9)
+    np.testing.assert_allclose(out[settled, 4:6], np.tile(a, (settled.sum(), 1)), atol=1e-6)
+
+
+def test_kinematic_filter_matches_its_matrix_form():
+    # The same filter written with matrices: state x = (theta, v dt, a dt^2 / 2),
+    # x <- A x, then x <- x + K (y - x0), K placing three poles at exp(-w dt).
+    dt, w = 1e-3, 250.0
+    p = np.exp(-w * dt)
+    gain = np.array([1 - p**3, 1.5 * (1 - p) ** 2 * (1 + p), 0.5 * (1 - p) ** 3])
+    a = np.array([[1.0, 1.0, 1.0], [0.0, 1.0, 2.0], [0.0, 0.0, 1.0]])
+    closed = (np.eye(3) - np.outer(gain, [1.0, 0.0, 0.0])) @ a
+    assert np.allclose(np.linalg.eigvals(closed), p, atol=1e-4)
+    t = np.arange(3000) * dt
+    theta = 0.3 * np.sin(2 * np.pi * 1.5 * t) + 0.1 * np.sin(2 * np.pi * 7 * t) + 0.2
+    x = np.array([theta[0], 0.0, 0.0])
+    expected = [x.copy()]
+    for y in theta[1:]:
+        x = a @ x
+        x = x + gain * (y - x[0])
+        expected.append(x.copy())
+    expected = np.array(expected)
+    got = _core.kinematic_filter(np.c_[theta, -theta], w, dt)
+    np.testing.assert_allclose(got[:, 0], expected[:, 0], atol=1e-12)
+    np.testing.assert_allclose(got[:, 2], expected[:, 1] / dt, atol=1e-8)
+    np.testing.assert_allclose(got[:, 4], 2 * expected[:, 2] / dt**2, atol=1e-5)
+    np.testing.assert_allclose(got[:, 3], -got[:, 2], atol=1e-12)
+
+
+def run(scenario_kwargs=None, sensor=None, config=CHAIN, **changes):
+    s = anmpc.scenarios.paper(controller=config, **(scenario_kwargs or {}))
+    return anmpc.simulate(dataclasses.replace(s, sensor=sensor, **changes))
+
+
+IDEAL_PAYLOAD_FALSE_ALARM = pytest.mark.xfail(
+    strict=True, reason="known defect: with a noise-free sensor, the paper payload's onset at 10 s reads as a "
+    "fault of joint 1 (joint 2 barely feels it there, and the point-mass hypothesis does not fit the paper's "
+    "payload well enough); see the README")
+
+
+@pytest.mark.parametrize("sensor", [pytest.param(None, marks=IDEAL_PAYLOAD_FALSE_ALARM),
+                                    anmpc.Encoder(counts_per_rev=2**16)], ids=["ideal", "2^16"])
+def test_paper_scenario_total_fault_flagged_fast_and_isolated(sensor):
+    r = run(sensor=sensor)
+    assert r.fault_time(1) is None
+    delay = r.fault_time(2) - 25.0
+    assert 0.0 <= delay <= 0.05
+    assert r.fault_kind[-1, 1] == int(_core.FaultKind.total)
+    assert np.abs(r.tau[r.t >= r.fault_time(2) + 0.01]).max() == 0.0  # safe stop
+    # Outside the payload switches it tracks to 1e-4 rad; the two switches,
+    # where the fits restart and the law falls back to the initial estimate,
+    # raise the RMS over 0-25 s to about 2e-3 (the README reports it).
+    before = r.t < 25.0
+    steady = before & ~((r.t > 10.0) & (r.t < 12.0)) & ~((r.t > 20.0) & (r.t < 22.0))
+    assert np.sqrt(np.mean(r.error[steady] ** 2, axis=0)).max() < 1e-3
+    assert np.sqrt(np.mean(r.error[before] ** 2, axis=0)).max() < 3e-3
+
+
+def test_payload_phases_raise_no_flag_and_estimates_follow():
+    r = run(scenario_kwargs=dict(fault_time=None), sensor=anmpc.Encoder(counts_per_rev=2**16))
+    assert not r.fault.any()
+    for phase in r.metrics()["estimate_phases"]:
+        errors = phase["relative_error"]
+        assert max(abs(errors[k]) for k in ("c1", "c2", "c3")) < 0.02, phase
+        assert abs(errors["mu2"]) < 0.02 and abs(errors["mu1"]) < 0.05, phase
+
+
+def test_residual_follows_h_minus_one_times_the_torque():
+    h = 0.5
+    r = run(scenario_kwargs=dict(fault_time=None, payload_interval=None, duration=8.0),
+            events=(anmpc.ActuatorFault(5.0, 2, h),), config=CHAIN.replace(on_partial="stop"))
+    window = (r.t > 5.05) & (r.t < (r.fault_time(2) or 8.0))
+    # Torque through the residual's first-order lag, as the closed form says.
+    decay = np.exp(-CHAIN.residual_bandwidth * r.dt)
+    lagged = np.zeros(len(r.t))
+    for k in range(1, len(r.t)):
+        lagged[k] = decay * lagged[k - 1] + (1 - decay) * r.tau[k - 1, 1]
+    expected = (h - 1) * lagged
+    if window.sum() > 5:
+        assert np.abs(r.residual[window, 1] - expected[window]).max() < 0.1 * np.abs(r.tau[:, 1]).max()
+    assert np.abs(r.residual[(r.t > 1.0) & (r.t < 5.0), 1]).max() < 0.05 * np.abs(r.tau[:, 1]).max()
+
+
+def test_partial_fault_is_sized_and_compensated():
+    h = 0.5
+    r = run(scenario_kwargs=dict(fault_time=None, payload_interval=None, duration=10.0),
+            sensor=anmpc.Encoder(counts_per_rev=2**16), events=(anmpc.ActuatorFault(5.0, 2, h),))
+    flag = r.fault_time(2)
+    assert flag is not None and flag - 5.0 < 0.5 and r.fault_time(1) is None
+    assert r.fault_kind[-1, 1] == int(_core.FaultKind.partial)
+    k = np.searchsorted(r.t, flag + 1.0)
+    assert abs(r.h_hat[k, 1] - h) <= 0.05
+    assert r.mode[-1] == int(anmpc.Mode.ANMPC)  # still tracking
+    after = r.t > flag + 1.0
+    assert np.sqrt(np.mean(r.error[after] ** 2, axis=0)).max() < 2e-3
+
+
+@pytest.mark.parametrize("dt", [0.0005, 0.002])
+def test_other_periods_without_retuning(dt):
+    r = run(scenario_kwargs=dict(dt=dt), sensor=anmpc.Encoder(counts_per_rev=2**16), config=CHAIN.replace(dt=dt))
+    assert r.fault_time(1) is None
+    assert 0.0 <= r.fault_time(2) - 25.0 <= 0.15
+
+
+def test_controller_reports_the_chain():
+    ctrl = anmpc.Controller(CHAIN)
+    ctrl.step(0.0, [0.0, 0.0], [0.0, 0.0], [0.0, 0.0])
+    np.testing.assert_array_equal(ctrl.h_hat, [1.0, 1.0])
+    np.testing.assert_array_equal(ctrl.residual, [0.0, 0.0])
+    assert ctrl.fault_kind == (_core.FaultKind.none, _core.FaultKind.none)
+
+
+@pytest.mark.parametrize("kwargs, field", [
+    (dict(estimator="momentum"), "detector"),
+    (dict(detector="residual"), "detector"),
+    (dict(estimator="kalman"), "estimator"),
+    (dict(estimator="momentum", detector="residual", differentiation="exact"), "differentiation"),
+    (dict(velocity_bandwidth=0.0), "velocity_bandwidth"),
+    (dict(momentum_span=0.001), "momentum_span"),
+    (dict(partial_threshold=1.0), "partial_threshold"),
+    (dict(total_threshold=0.9), "total_threshold"),
+    (dict(residual_noise=(0.0, 1.0)), "residual_noise"),
+    (dict(hold_horizon=-1.0), "hold_horizon"),
+    (dict(on_partial="ignore"), "on_partial"),
+])
+def test_config_rejects(kwargs, field):
+    with pytest.raises(ValueError, match=f"^{field}: "):
+        anmpc.ControllerConfig(**kwargs)
+
+
+def test_seeded_sweep_rates():
+    """50 mixed runs at 2^16 (a benchmark runs 1,000): the rates stay near
+    what the 1,000-run table reports; the issue's zero-false-alarm target is
+    not met (see the README)."""
+    pytest.importorskip("dask")
+    runs = [anmpc.scenarios.random(s, controller=CHAIN, sensor=anmpc.Encoder(counts_per_rev=2**16, seed=s))
+            for s in range(50)]
+    table = anmpc.sweep(runs, progress=False)
+    summary = anmpc.sweeps.summary(table)
+    assert summary["failed_runs"] == 0
+    assert summary["false_alarm_rate"] <= 0.1
+    assert summary["isolation_errors"] == 0
+    total = table[table["fault"] == "total"]
+    delays = np.where(total["fault_joint"] == 1, total["j1_delay"], total["j2_delay"])
+    assert np.isfinite(delays).mean() >= 0.9 and np.nanmedian(delays) < 0.06
+    rest = table[["rest_torque_rms_j1", "rest_torque_rms_j2"]].to_numpy(float)
+    assert np.nanmax(rest) < 0.05
