@@ -1,5 +1,5 @@
 """A straightforward numpy implementation of the paper scenario's closed loop
-(SPEC.md §1-§9), as a user might write it before reaching for anmpc: the
+(docs/design.md §1-§9), as a user might write it before reaching for anmpc: the
 baseline that bench_python.py compares anmpc.simulate against. Not part of
 the package; it recomputes each mode from a fresh sort."""
 

@@ -1,6 +1,6 @@
 """The fault-detection table over random scenarios, per sensor (README, "Sweeps").
 
-    python bench/sweep_table.py --runs 1000 --out bench/out/sweeps [--controller '{"window": 100}']
+    python bench/sweep_table.py --runs 1000 --out bench/out/sweeps [--chain momentum] [--controller '{"window": 100}']
 
 For each sensor (ideal, 2^16 and 2^12 counts/rev, sigma = 1e-6 rad of noise) it
 sweeps seeds 0..runs-1 of scenarios.random(family="mixed", fault="any"), writes
@@ -33,12 +33,16 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--runs", type=int, default=1000)
     parser.add_argument("--out", type=pathlib.Path, required=True)
-    parser.add_argument("--controller", default="{}", help="ControllerConfig fields as JSON")
+    parser.add_argument("--chain", choices=["paper", "momentum"], default="paper")
+    parser.add_argument("--controller", default="{}", help="more ControllerConfig fields, as JSON")
     args = parser.parse_args()
-    config = anmpc.ControllerConfig(**json.loads(args.controller))
-    print("| sensor | false alarms | isolation errors | missed (faulted runs) | total delay median / p95 [ms] "
-          "| partial delay median / p95 [ms] | torque at rest, median RMS j1 / j2 [N m] |")
-    print("|---|---:|---:|---:|---:|---:|---:|")
+    chain = anmpc.config.MOMENTUM_CHAIN if args.chain == "momentum" else {}
+    config = anmpc.ControllerConfig(**{**chain, **json.loads(args.controller)})
+    print("| sensor | false alarms | isolation errors | missed (faulted runs) | missed, h <= 0.7 "
+          "| total delay median / p95 [ms] | partial delay median / p95 [ms] "
+          "| torque at rest, median RMS j1 / j2 [N m] | tracking RMS before the fault, median / p95 [rad] "
+          "| abs(h_hat - h) 1 s after the flag, median / p95 |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for name, sensor in SENSORS.items():
         runs = [anmpc.scenarios.random(seed, controller=config,
                                        sensor=anmpc.Encoder(seed=seed, **sensor))
@@ -55,11 +59,18 @@ def main():
             values = rows["j1_delay"].where(rows["fault_joint"] == 1, rows["j2_delay"]).dropna()
             delays[kind] = (values.median(), values.quantile(0.95)) if len(values) else (None, None)
         rest = s["rest_torque_rms_median"]
+        low_h = faulted[faulted["fault_gain"] <= 0.7]
+        missed_low = int((low_h["j1_missed"] | low_h["j2_missed"]).sum())
+        rms = ok[["rms_error_j1", "rms_error_j2"]].max(axis=1)
+        sized = faulted["j1_h_hat"].where(faulted["fault_joint"] == 1, faulted["j2_h_hat"])
+        size_error = (sized - faulted["fault_gain"]).abs().dropna()
         print(f"| {name} | {s['false_alarms']} / {s['runs']} ({100 * s['false_alarm_rate']:.1f} %) "
-              f"| {s['isolation_errors']} | {s['missed']} / {s['faulted_runs']} "
+              f"| {s['isolation_errors']} | {s['missed']} / {s['faulted_runs']} | {missed_low} / {len(low_h)} "
               f"| {_cell(delays['total'][0])} / {_cell(delays['total'][1])} "
               f"| {_cell(delays['partial'][0])} / {_cell(delays['partial'][1])} "
-              f"| {_cell(rest['joint1'], 1)} / {_cell(rest['joint2'], 1)} |", flush=True)
+              f"| {_cell(rest['joint1'], 1)} / {_cell(rest['joint2'], 1)} "
+              f"| {rms.median():.2g} / {rms.quantile(0.95):.2g} "
+              f"| {_cell(size_error.median(), 1)} / {_cell(size_error.quantile(0.95), 1)} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -1,5 +1,5 @@
 """The arm's equations of motion written again, independently of the package,
-from SPEC.md §1, for the tests to compare against."""
+from docs/design.md §1, for the tests to compare against."""
 
 import numpy as np
 

@@ -1,4 +1,4 @@
-"""SPEC.md §1: lumped parameters, rigid-body terms, regressor identity, ArmParams rules."""
+"""docs/design.md §1: lumped parameters, rigid-body terms, regressor identity, ArmParams rules."""
 
 import numpy as np
 import pytest

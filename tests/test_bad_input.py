@@ -1,4 +1,4 @@
-"""SPEC.md §10 from Python: bad input in the step -> SAFE_STOP, reason, torque 0."""
+"""docs/design.md §10 from Python: bad input in the step -> SAFE_STOP, reason, torque 0."""
 
 import math
 

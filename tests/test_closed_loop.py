@@ -1,4 +1,4 @@
-"""SPEC.md §5-§8 in closed loop (a plain Python loop over Plant and Controller)."""
+"""docs/design.md §5-§8 in closed loop (a plain Python loop over Plant and Controller)."""
 
 import numpy as np
 import pytest
@@ -14,7 +14,7 @@ def run():
 
 
 def test_filtered_estimates_reach_payload_within_two_seconds(run):
-    """The law's sources (SPEC.md §5): c1 from P1, c2 and c3 from P2."""
+    """The law's sources (docs/design.md §5): c1 from P1, c2 and c3 from P2."""
     _, out = run
     t = np.arange(len(out["mode"])) * 1e-3
     pay = anmpc.ArmParams.payload()

@@ -1,4 +1,4 @@
-"""ControllerConfig: defaults from SPEC.md and one rejected value per rule."""
+"""ControllerConfig: defaults from docs/design.md and one rejected value per rule."""
 
 import math
 

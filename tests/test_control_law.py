@@ -1,4 +1,4 @@
-"""SPEC.md §3, §4: reference (5)-(7) and predictive law (8)-(10) in closed form."""
+"""docs/design.md §3, §4: reference (5)-(7) and predictive law (8)-(10) in closed form."""
 
 import numpy as np
 import pytest

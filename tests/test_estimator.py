@@ -1,4 +1,4 @@
-"""SPEC.md §5: the window solves (15), (18), torque pairing and the skip rules."""
+"""docs/design.md §5: the window solves (15), (18), torque pairing and the skip rules."""
 
 import numpy as np
 import pytest
@@ -68,7 +68,7 @@ def test_backward_differences_open_loop_median_within_half_percent(pairing):
         theta_prev, vel_prev = theta, vel
         plant.step(tau)
     # mu1 is the weakest column (the velocity changes least from row to row):
-    # 1 % for it (SPEC.md §9 allows it 2 % in closed loop), 0.5 % for the rest.
+    # 1 % for it (docs/design.md §9 allows it 2 % in closed loop), 0.5 % for the rest.
     tolerance1 = np.array([5e-3, 5e-3, 5e-3, 1e-2])
     if pairing == "average":
         assert np.all(np.abs(np.median(p1s, axis=0) / P1_TRUE - 1) <= tolerance1)

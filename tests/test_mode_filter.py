@@ -1,4 +1,4 @@
-"""SPEC.md §6: the histogram mode filter against a brute-force numpy evaluation."""
+"""docs/design.md §6: the histogram mode filter against a brute-force numpy evaluation."""
 
 import numpy as np
 import pytest

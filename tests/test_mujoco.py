@@ -1,4 +1,4 @@
-"""SPEC.md §1 against a second library: the same arm built in MuJoCo."""
+"""docs/design.md §1 against a second library: the same arm built in MuJoCo."""
 
 import numpy as np
 import pytest

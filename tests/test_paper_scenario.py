@@ -1,4 +1,4 @@
-"""SPEC.md §9: the paper scenario and its variants meet the stated criteria."""
+"""docs/design.md §9: the paper scenario and its variants meet the stated criteria."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""SPEC.md §1 simulation: RK4 plant against scipy, convergence order, energy, input rules."""
+"""docs/design.md §1 simulation: RK4 plant against scipy, convergence order, energy, input rules."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""SPEC.md §4: H = 1 cannot be stable with backward differences; H = 10 tracks."""
+"""docs/design.md §4: H = 1 cannot be stable with backward differences; H = 10 tracks."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""SPEC.md §7: excitation when tracking is lost, return by time and data."""
+"""docs/design.md §7: excitation when tracking is lost, return by time and data."""
 
 import numpy as np
 

@@ -50,7 +50,7 @@ Vec2 as_torque(const Eigen::VectorXd& tau) {
 
 void expose_arm(py::module_& m) {
   py::class_<ArmParams>(m, "ArmParams",
-                        "Lumped parameters of the two-link arm (SPEC.md §1); immutable.")
+                        "Lumped parameters of the two-link arm (docs/design.md §1); immutable.")
       .def(py::init(&make_params), py::arg("c1"), py::arg("c2"), py::arg("c3"), py::arg("mu1"),
            py::arg("mu2"))
       .def_readonly("c1", &ArmParams::c1)

@@ -51,7 +51,7 @@ const char* status_name(EstimateStatus s) {
 template <int N>
 void expose_estimator(py::module_& m, const char* name) {
   using Estimator = WindowEstimator<N>;
-  py::class_<Estimator>(m, name, "Exact solve of the last N regressor rows (SPEC.md §5).")
+  py::class_<Estimator>(m, name, "Exact solve of the last N regressor rows (docs/design.md §5).")
       .def(py::init<double, double>(), py::arg("tau_min") = 1e-9, py::arg("cond_max") = 1e18)
       .def("reset", &Estimator::reset)
       .def("push", &Estimator::push, py::arg("row"), py::arg("torque"))
@@ -129,7 +129,7 @@ void expose_controller(py::module_& m) {
         "The kinematic filter over sampled angles: columns theta1, theta2, v1, v2, a1, a2.");
   expose_estimator<4>(m, "WindowEstimator4");
   expose_estimator<3>(m, "WindowEstimator3");
-  py::class_<ModeFilter>(m, "ModeFilter", "Histogram mode of the last `window` samples (SPEC.md §6).")
+  py::class_<ModeFilter>(m, "ModeFilter", "Histogram mode of the last `window` samples (docs/design.md §6).")
       .def(py::init([](int window, int min_fill, double trim, int bins, int levels, int stride,
                        int phase, double prior) {
              ControllerConfig c;
@@ -150,7 +150,7 @@ void expose_controller(py::module_& m) {
       .def_property_readonly("value", &ModeFilter::value)
       .def_property_readonly("size", &ModeFilter::size);
 
-  py::enum_<Mode>(m, "Mode", "What the supervisor chose in the last step (SPEC.md §7).")
+  py::enum_<Mode>(m, "Mode", "What the supervisor chose in the last step (docs/design.md §7).")
       .value("ANMPC", Mode::anmpc)
       .value("EXCITATION", Mode::excitation)
       .value("SAFE_STOP", Mode::safe_stop);
@@ -262,6 +262,9 @@ void expose_controller(py::module_& m) {
           "change_history", [](const ControllerConfig& c) { return double(c.momentum.change_history); },
           [](ControllerConfig& c, double v) { c.momentum.change_history = v; })
       .def_property(
+          "refit_wait", [](const ControllerConfig& c) { return double(c.residual.refit_wait); },
+          [](ControllerConfig& c, double v) { c.residual.refit_wait = v; })
+      .def_property(
           "model_error", [](const ControllerConfig& c) { return double(c.residual.model_error); },
           [](ControllerConfig& c, double v) { c.residual.model_error = v; })
       .def_property(
@@ -307,7 +310,7 @@ void expose_controller(py::module_& m) {
            [](const ControllerConfig& c) { return validation_error(c); },
            "Empty when valid, else 'field: rule (got value)'.");
 
-  py::class_<Controller>(m, "Controller", "The real-time ANMPC controller (SPEC.md §2-§8, §10).")
+  py::class_<Controller>(m, "Controller", "The real-time ANMPC controller (docs/design.md §2-§8, §10).")
       .def(py::init<const ControllerConfig&, const ArmParams&>(), py::arg("config"),
            py::arg("initial_estimate"))
       .def("reset", &Controller::reset)

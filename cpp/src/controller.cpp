@@ -11,6 +11,10 @@ namespace anmpc {
 
 namespace {
 
+// m, l1 of Table II: it fixes the point-mass payload directions of the
+// residual test and of joint 1's model while P1 re-fits.
+constexpr double link1_length = 0.243;
+
 // rad: a desired path that moves less than this over the horizon is still.
 constexpr double hold_tolerance = 1e-12;
 
@@ -46,8 +50,7 @@ Controller::Controller(const ControllerConfig& config, const ArmParams& initial_
       velocity_filter_(config.momentum.velocity_bandwidth, config.dt),
       torque_filter_(config.momentum.velocity_bandwidth, config.dt),
       momentum_(config.dt, config.momentum),
-      // l1 of Table II: it fixes the payload directions of the residual test.
-      residual_(config.dt, 0.243, config.residual),
+      residual_(config.dt, link1_length, config.residual),
       supervisor_(config),
       law_estimate_(initial_estimate),
       fitted_p1_(initial_estimate.c1, initial_estimate.c2, initial_estimate.c3, initial_estimate.mu1),
@@ -69,6 +72,8 @@ void Controller::reset() noexcept {
   residual_.reset();
   fitted_p1_ << p.c1, p.c2, p.c3, p.mu1;
   fitted_p2_ << p.c2, p.c3, p.mu2;
+  refit_wait_ = 0;
+  refitted_[0] = refitted_[1] = true;
   supervisor_.reset();
   measurement_ = Measurement{};
   law_estimate_ = p;
@@ -179,13 +184,18 @@ void Controller::estimate_momentum() noexcept {
   // The rows pair the motion with the torque the joints were believed to
   // receive: after a compensated partial fault, h_hat times the command.
   const Vec2& torque = torque_filter_.update(torque_lag1_).theta;
-  if (momentum_.update(measurement_, h_hat().cwiseProduct(torque))) {
+  // Changes are judged against the models in use, once joint 2 (and through
+  // it joint 1) has a model fitted after the last change.
+  if (momentum_.update(measurement_, h_hat().cwiseProduct(torque), fitted_p1_, fitted_p2_,
+                       refitted_[1])) {
     // The arm changed (a payload taken or dropped). Until the fits hold new
     // rows, the law uses the initial estimate: overestimated inertia makes the
     // law's loop gain too high, so a stale heavier model must not linger.
     const ArmParams& p = initial_estimate_;
     fitted_p1_ << p.c1, p.c2, p.c3, p.mu1;
     fitted_p2_ << p.c2, p.c3, p.mu2;
+    refit_wait_ = std::llround(config_.residual.refit_wait / config_.dt);
+    refitted_[0] = refitted_[1] = false;
   }
   status_p1_ = momentum_.status_p1();
   status_p2_ = momentum_.status_p2();
@@ -194,14 +204,36 @@ void Controller::estimate_momentum() noexcept {
   // A flagged joint's row no longer describes the arm alone: keep its last fit.
   if (status_p1_ == EstimateStatus::ok && !fault(0)) fitted_p1_ = raw_p1_;
   if (status_p2_ == EstimateStatus::ok && !fault(1)) fitted_p2_ = raw_p2_;
+  refitted_[0] = refitted_[0] || status_p1_ == EstimateStatus::ok;
+  refitted_[1] = refitted_[1] || status_p2_ == EstimateStatus::ok;
+  if (refitted_[1] && !refitted_[0] && !fault(0)) fitted_p1_ = joint1_from_point_mass(fitted_p2_);
+  if (refitted_[0] && refitted_[1]) refit_wait_ = 0;
+  if (refit_wait_ > 0) --refit_wait_;
 }
 
 void Controller::detect() noexcept {
   if (config_.detector == Detector::residual) {
-    residual_.update(measurement_, fitted_p1_, fitted_p2_, torque_filter_.estimate().theta);
+    residual_.update(measurement_, fitted_p1_, fitted_p2_, torque_filter_.estimate().theta,
+                     refit_wait_ == 0);
   } else {
     detector_.update(filtered_p1(), filtered_p2());
   }
+}
+
+Vec4 Controller::joint1_from_point_mass(const Vec3& p2) const noexcept {
+  // P1 pins its parameters down more slowly than P2. Until it has, joint 1's
+  // model follows P2 as if the change were a point mass m at s on link 2: it
+  // adds m s^2 to c2, m l1 s to c3 and m (l1^2 + s^2) = dc2 + dc3^2 / dc2 to c1.
+  // A change that no point mass on the link explains keeps c1 as it was:
+  // an underestimated inertia only softens the law, an overestimated one can
+  // destabilize it.
+  const ArmParams& p = initial_estimate_;
+  const double dc2 = p2(0) - p.c2;
+  const double dc3 = p2(1) - p.c3;
+  const double position = dc2 > 0.0 && dc3 > 0.0 ? link1_length * dc2 / dc3 : 0.0;
+  const bool on_link = position >= 0.05 && position <= 0.35;
+  const double dc1 = on_link ? dc2 + dc3 * dc3 / dc2 : 0.0;
+  return Vec4(p.c1 + dc1, p2(0), p2(1), p.mu1);
 }
 
 bool Controller::fault_stop() const noexcept {
@@ -219,7 +251,7 @@ bool Controller::fault_stop() const noexcept {
 void Controller::estimate_paper(const ElbowAngle& elbow) noexcept {
   const Measurement& m = measurement_;
   // Row j pairs with the torque that drove the samples behind its differences
-  // (SPEC.md §5): tau(j-1) for exact derivatives, else the chosen pairing.
+  // (docs/design.md §5): tau(j-1) for exact derivatives, else the chosen pairing.
   const bool lag1 = config_.differentiation == Differentiation::exact ||
                     config_.pairing == Pairing::lag1;
   const Vec2 u = lag1 ? torque_lag1_ : Vec2(0.5 * (torque_lag1_ + torque_lag2_));

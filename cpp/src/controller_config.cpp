@@ -137,6 +137,8 @@ std::string validation_error(const ControllerConfig& c) {
                 "must be finite and >= 1", r.payload_margin);
   check.require(finite_positive(r.refine_time), "refine_time", "must be finite and > 0",
                 r.refine_time);
+  check.require(std::isfinite(r.refit_wait) && r.refit_wait >= 0.0, "refit_wait",
+                "must be finite and >= 0", r.refit_wait);
   return check.error();
 }
 

@@ -106,13 +106,12 @@ void MomentumEstimator::restart() noexcept {
   usual_error_.setZero();
   usual_weight_.setZero();
   status1_ = status2_ = EstimateStatus::filling;
-  solved1_ = solved2_ = false;
 }
 
 bool MomentumEstimator::changed(const Regressor1& row1, const Regressor2& row2,
-                                const Vec2& integral) noexcept {
-  if (!solved1_ || !solved2_) return false;
-  const Vec2 error(integral(0) - row1.dot(p1_), integral(1) - row2.dot(p2_));
+                                const Vec2& integral, const Vec4& model1,
+                                const Vec3& model2) noexcept {
+  const Vec2 error(integral(0) - row1.dot(model1), integral(1) - row2.dot(model2));
   error_energy_ = change_decay_ * error_energy_ + error.cwiseProduct(error);
   // Judged against the targets, floored: rows near a velocity reversal carry
   // small torque integrals, and a relative error there means nothing.
@@ -133,7 +132,8 @@ bool MomentumEstimator::changed(const Regressor1& row1, const Regressor2& row2,
   return both;
 }
 
-bool MomentumEstimator::update(const Measurement& estimate, const Vec2& effective_torque) noexcept {
+bool MomentumEstimator::update(const Measurement& estimate, const Vec2& effective_torque,
+                               const Vec4& model1, const Vec3& model2, bool test_changes) noexcept {
   Regressor1 row1;
   Regressor2 row2;
   Vec2 integral;
@@ -142,7 +142,7 @@ bool MomentumEstimator::update(const Measurement& estimate, const Vec2& effectiv
     --skipping_;
     return false;
   }
-  if (changed(row1, row2, integral)) {
+  if (test_changes && changed(row1, row2, integral, model1, model2)) {
     restart();
     skipping_ = skip_rows_;
     return true;
@@ -153,8 +153,6 @@ bool MomentumEstimator::update(const Measurement& estimate, const Vec2& effectiv
   if (status1_ == EstimateStatus::ok) status1_ = fit1_.solve(p1_);
   status2_ = gate(fit2_.weight(), fit2_.row_rms());
   if (status2_ == EstimateStatus::ok) status2_ = fit2_.solve(p2_);
-  solved1_ = solved1_ || status1_ == EstimateStatus::ok;
-  solved2_ = solved2_ || status2_ == EstimateStatus::ok;
   return false;
 }
 

@@ -68,7 +68,7 @@ Vec2 ResidualDetector::noise() const noexcept {
 }
 
 void ResidualDetector::update(const Measurement& m, const Vec4& p1, const Vec3& p2,
-                              const Vec2& commanded) noexcept {
+                              const Vec2& commanded, bool models_current) noexcept {
   if (!primed_) {
     previous_ = m;
     primed_ = true;
@@ -117,7 +117,12 @@ void ResidualDetector::update(const Measurement& m, const Vec4& p1, const Vec3& 
   }
   for (int j = 0; j < 2; ++j) {
     if (kind_[static_cast<std::size_t>(j)] == FaultKind::none) {
-      test(j);
+      if (models_current) {
+        test(j);
+      } else {
+        statistic_(j) = 0.0;
+        streak_[static_cast<std::size_t>(j)] = 0;
+      }
     } else {
       // After a flag: refine the fault size h = 1 + g from a longer fit.
       refine_rt_[j] = refine_decay_ * refine_rt_[j] + residual_(j) * filtered_torque_(j);

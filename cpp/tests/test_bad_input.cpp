@@ -1,4 +1,4 @@
-// SPEC.md §10 from C++: bad input never throws out of step, yields torque 0,
+// docs/design.md §10 from C++: bad input never throws out of step, yields torque 0,
 // and latches SAFE_STOP with a reason until reset().
 #include <cmath>
 #include <cstdio>

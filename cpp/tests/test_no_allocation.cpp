@@ -1,4 +1,4 @@
-// SPEC.md §10: after construction, Controller::step and Plant::step never touch
+// docs/design.md §10: after construction, Controller::step and Plant::step never touch
 // the heap. A counting global operator new catches any allocation, Eigen's or not.
 #include <atomic>
 #include <cstdio>
@@ -21,15 +21,30 @@ void* operator new(std::size_t size) {
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
-int main() {
+// 1e5 closed-loop steps of `config`, counting the allocations after construction.
+long allocations_in_loop(const anmpc::ControllerConfig& config) {
   anmpc_test::PaperLoop loop;  // constructed (and allocated) before counting
+  loop.controller = anmpc::Controller(config, anmpc::ArmParams::nominal());
   double checksum = 0.0;
+  allocations = 0;
   counting = true;
   for (int i = 0; i < 100000; ++i) checksum += loop.step().sum();
   counting = false;
-  CHECK(allocations.load() == 0);
   CHECK(std::isfinite(checksum));
   CHECK(loop.controller.mode() == anmpc::Mode::anmpc);
-  std::printf("no_allocation: %ld allocations in 1e5 closed-loop steps\n", allocations.load());
+  return allocations.load();
+}
+
+int main() {
+  anmpc::ControllerConfig momentum;
+  momentum.estimator = anmpc::Estimator::momentum;
+  momentum.detector = anmpc::Detector::residual;
+  momentum.hold_horizon = 0.15;
+  const long paper_chain = allocations_in_loop(anmpc::ControllerConfig{});
+  const long momentum_chain = allocations_in_loop(momentum);
+  CHECK(paper_chain == 0);
+  CHECK(momentum_chain == 0);
+  std::printf("no_allocation: %ld (paper chain) and %ld (momentum chain) allocations in 1e5 closed-loop steps\n",
+              paper_chain, momentum_chain);
   return anmpc_test::failures == 0 ? 0 : 1;
 }

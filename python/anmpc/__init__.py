@@ -1,7 +1,7 @@
 """anmpc: adaptive nonlinear model predictive control of a two-link planar arm,
 with online parameter estimation and actuator fault detection."""
 
-from . import scenarios, sweeps
+from . import config, scenarios, sweeps
 from ._core import (
     ArmParams,
     CosineTrajectory,

@@ -9,7 +9,7 @@ import typing
 __all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SineSumTrajectory', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'inverse_dynamics', 'kinematic_filter', 'mass_matrix', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate', 'stop_reason_names']
 class ArmParams:
     """
-    Lumped parameters of the two-link arm (SPEC.md §1); immutable.
+    Lumped parameters of the two-link arm (docs/design.md §1); immutable.
     """
     @staticmethod
     def from_physical(m1: typing.SupportsFloat | typing.SupportsIndex, m2: typing.SupportsFloat | typing.SupportsIndex, l1: typing.SupportsFloat | typing.SupportsIndex, l2: typing.SupportsFloat | typing.SupportsIndex, lc1: typing.SupportsFloat | typing.SupportsIndex, lc2: typing.SupportsFloat | typing.SupportsIndex, I1: typing.SupportsFloat | typing.SupportsIndex, I2: typing.SupportsFloat | typing.SupportsIndex, mu1: typing.SupportsFloat | typing.SupportsIndex, mu2: typing.SupportsFloat | typing.SupportsIndex) -> ArmParams:
@@ -93,7 +93,7 @@ class Plant:
         ...
 class WindowEstimator4:
     """
-    Exact solve of the last N regressor rows (SPEC.md §5).
+    Exact solve of the last N regressor rows (docs/design.md §5).
     """
     def __init__(self, tau_min: typing.SupportsFloat | typing.SupportsIndex = 1e-09, cond_max: typing.SupportsFloat | typing.SupportsIndex = 1e+18) -> None:
         ...
@@ -107,7 +107,7 @@ class WindowEstimator4:
         """
 class WindowEstimator3:
     """
-    Exact solve of the last N regressor rows (SPEC.md §5).
+    Exact solve of the last N regressor rows (docs/design.md §5).
     """
     def __init__(self, tau_min: typing.SupportsFloat | typing.SupportsIndex = 1e-09, cond_max: typing.SupportsFloat | typing.SupportsIndex = 1e+18) -> None:
         ...
@@ -121,7 +121,7 @@ class WindowEstimator3:
         """
 class ModeFilter:
     """
-    Histogram mode of the last `window` samples (SPEC.md §6).
+    Histogram mode of the last `window` samples (docs/design.md §6).
     """
     def __init__(self, window: typing.SupportsInt | typing.SupportsIndex = 200, min_fill: typing.SupportsInt | typing.SupportsIndex = 50, trim: typing.SupportsFloat | typing.SupportsIndex = 0.1, bins: typing.SupportsInt | typing.SupportsIndex = 8, levels: typing.SupportsInt | typing.SupportsIndex = 3, stride: typing.SupportsInt | typing.SupportsIndex = 1, phase: typing.SupportsInt | typing.SupportsIndex = 0, prior: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
@@ -137,7 +137,7 @@ class ModeFilter:
         ...
 class Mode:
     """
-    What the supervisor chose in the last step (SPEC.md §7).
+    What the supervisor chose in the last step (docs/design.md §7).
     
     Members:
     
@@ -758,6 +758,12 @@ class CoreConfig:
     def refine_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def refit_wait(self) -> float:
+        ...
+    @refit_wait.setter
+    def refit_wait(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def residual_bandwidth(self) -> float:
         ...
     @residual_bandwidth.setter
@@ -861,7 +867,7 @@ class CoreConfig:
         ...
 class Controller:
     """
-    The real-time ANMPC controller (SPEC.md §2-§8, §10).
+    The real-time ANMPC controller (docs/design.md §2-§8, §10).
     """
     def __init__(self, config: CoreConfig, initial_estimate: ArmParams) -> None:
         ...

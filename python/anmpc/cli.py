@@ -10,6 +10,7 @@ import sys
 from typing import List, Optional
 
 from . import scenarios
+from .config import ControllerConfig
 from .scenario import simulate
 from .sensor import Encoder
 
@@ -44,6 +45,8 @@ def _parser() -> argparse.ArgumentParser:
     sweep.add_argument("--family", default="mixed", choices=[*scenarios.FAMILIES, "mixed"])
     sweep.add_argument("--fault", default="any", choices=[*scenarios.FAULT_KINDS, "any"])
     sweep.add_argument("--duration", type=float, default=30.0, help="seconds per run")
+    sweep.add_argument("--chain", choices=["paper", "momentum"], default="paper",
+                       help="estimation and detection chain")
     sweep.add_argument("--counts-per-rev", type=_positive_int, default=None,
                        help="encoder resolution (default: not quantized)")
     sweep.add_argument("--noise-std", type=float, default=0.0, help="angle noise, rad")
@@ -90,8 +93,10 @@ def _table(metrics: dict) -> str:
 def _sweep(args) -> int:
     try:
         from . import sweeps
+        controller = ControllerConfig.momentum_chain() if args.chain == "momentum" else ControllerConfig()
         scenario_list = [
             scenarios.random(args.seed + i, family=args.family, fault=args.fault, duration=args.duration,
+                             controller=controller,
                              sensor=Encoder(counts_per_rev=args.counts_per_rev, noise_std=args.noise_std,
                                             delay_periods=args.delay, seed=args.seed + i))
             for i in range(args.runs)]

@@ -58,7 +58,7 @@ def _as_int(name: str, value) -> int:
 
 @dataclasses.dataclass(frozen=True)
 class ControllerConfig:
-    """Controller parameters (SPEC.md §2-§9, Table III). Keyword-constructed, immutable.
+    """Controller parameters (docs/design.md §2-§9, Table III). Keyword-constructed, immutable.
 
     `trip_velocity=None` disables the velocity trip; `tau_max=None` means no
     saturation, a number bounds both joints, a pair bounds each.
@@ -125,6 +125,7 @@ class ControllerConfig:
     residual_quiet: float = _CORE.residual_quiet
     payload_margin: float = _CORE.payload_margin
     refine_time: float = _CORE.refine_time
+    refit_wait: float = _CORE.refit_wait
 
     def __post_init__(self) -> None:
         for name in _PAIRS:

@@ -9,7 +9,7 @@ from .config import ControllerConfig
 
 
 class Controller(_core.Controller):
-    """Real-time ANMPC controller (SPEC.md §2-§8, §10).
+    """Real-time ANMPC controller (docs/design.md §2-§8, §10).
 
     `step(t, theta, theta_des, theta_des_ahead)` runs one control period and
     returns (tau1, tau2); `theta_des_ahead` is theta_s(t + horizon * dt).

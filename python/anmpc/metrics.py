@@ -28,6 +28,7 @@ PARAM_NAMES = ("c1", "c2", "c3", "mu1", "mu2")
 DRIVEN_TORQUE = 0.1  # N m
 REST_SETTLE = 0.1  # s
 ESTIMATE_SETTLE = 2.0  # s after each change of the true parameters
+SIZE_DELAY = 1.0  # s after a flag at which the fault size is read
 # Thresholds, as multiples of the configured one, at which the ROC is sampled.
 ROC_SCALES = tuple(float(s) for s in np.geomspace(0.25, 4.0, 9))
 
@@ -113,6 +114,9 @@ def run_row(result, *, settle: float = ESTIMATE_SETTLE) -> Dict[str, float]:
     row: Dict[str, float] = {}
     for joint, values in detection(result).items():
         row.update({f"j{joint}_{name}": value for name, value in values.items()})
+        # The believed fault gain one second after the flag (the fault size).
+        later = None if flags[joint] is None else _first_index(t >= flags[joint] + SIZE_DELAY)
+        row[f"j{joint}_h_hat"] = math.nan if later is None else float(result.h_hat[later, joint - 1])
 
     healthy = (t < first_fault) & (t < first_flag)
     error = result.error

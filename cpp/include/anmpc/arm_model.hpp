@@ -1,4 +1,4 @@
-// The two-link planar arm on a horizontal plane (SPEC.md §1): lumped
+// The two-link planar arm on a horizontal plane (docs/design.md §1): lumped
 // parameters, rigid-body terms, and the linear-in-parameters regressor rows.
 #pragma once
 

@@ -75,6 +75,7 @@ class Controller {
   void estimate_momentum() noexcept;
   void detect() noexcept;
   bool fault_stop() const noexcept;
+  Vec4 joint1_from_point_mass(const Vec3& p2) const noexcept;
   Vec2 control_torque(double t, const Vec2& desired, const Vec2& desired_ahead,
                       const ElbowAngle& elbow) const noexcept;
   Vec2 finish(Vec2 torque) noexcept;
@@ -103,6 +104,10 @@ class Controller {
   EstimateStatus status_p2_ = EstimateStatus::filling;
   Vec4 fitted_p1_;  // momentum chain: the last accepted solutions
   Vec3 fitted_p2_;
+  // Momentum chain: periods left in which, after a restart of the fits, the
+  // residual test waits for both joints to be re-fitted.
+  std::int64_t refit_wait_ = 0;
+  bool refitted_[2] = {true, true};
   std::int64_t estimates_produced_ = 0;
   Vec2 torque_lag1_ = Vec2::Zero();  // tau(k-1)
   Vec2 torque_lag2_ = Vec2::Zero();  // tau(k-2)

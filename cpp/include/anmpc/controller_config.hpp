@@ -1,4 +1,4 @@
-// Every parameter of the controller (SPEC.md §2-§8, Table III), with its default.
+// Every parameter of the controller (docs/design.md §2-§8, Table III), with its default.
 #pragma once
 
 #include <limits>
@@ -13,7 +13,7 @@
 namespace anmpc {
 
 enum class Differentiation { backward, exact };
-// Which torque is paired with regressor row j (SPEC.md §5).
+// Which torque is paired with regressor row j (docs/design.md §5).
 enum class Pairing { average, lag1 };
 enum class OnFault { stop_all, stop_faulted };
 // The two estimation and detection chains (docs/design.md): the paper's

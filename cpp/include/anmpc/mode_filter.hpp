@@ -1,4 +1,4 @@
-// Elimination of estimate error (section III-D, SPEC.md §6): the histogram
+// Elimination of estimate error (section III-D, docs/design.md §6): the histogram
 // mode of the last N raw estimates of one parameter.
 //
 // The window is kept sorted incrementally (one binary search and one shift per

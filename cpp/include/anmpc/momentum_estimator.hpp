@@ -223,9 +223,12 @@ class MomentumEstimator {
 
   // One sample of the velocity estimate and the effective torque applied since
   // the previous one (the commanded torque times the believed fault gain),
-  // through the same kinematic filter as the angle. Returns true when the
-  // fits restarted at this sample (a model change).
-  bool update(const Measurement& estimate, const Vec2& effective_torque) noexcept;
+  // through the same kinematic filter as the angle. The rows' prediction
+  // errors are measured against the models in use, `model1` and `model2`,
+  // when `test_changes` is set. Returns true when the fits restarted at this
+  // sample (a change of the arm).
+  bool update(const Measurement& estimate, const Vec2& effective_torque, const Vec4& model1,
+              const Vec3& model2, bool test_changes) noexcept;
 
   // The solutions of this step, valid when the status is ok.
   const Vec4& p1() const noexcept { return p1_; }
@@ -235,7 +238,8 @@ class MomentumEstimator {
 
  private:
   EstimateStatus gate(double weight, double speed) const noexcept;
-  bool changed(const Regressor1& row1, const Regressor2& row2, const Vec2& integral) noexcept;
+  bool changed(const Regressor1& row1, const Regressor2& row2, const Vec2& integral,
+               const Vec4& model1, const Vec3& model2) noexcept;
   void restart() noexcept;
 
   MomentumRows rows_;
@@ -258,8 +262,6 @@ class MomentumEstimator {
   Vec3 p2_ = Vec3::Zero();
   EstimateStatus status1_ = EstimateStatus::filling;
   EstimateStatus status2_ = EstimateStatus::filling;
-  bool solved1_ = false;  // p1_, p2_ hold a solution of the current fits
-  bool solved2_ = false;
 };
 
 }  // namespace anmpc

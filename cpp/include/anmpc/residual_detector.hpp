@@ -43,6 +43,7 @@ struct ResidualConfig {
   double quiet = 16.0;             // the other joint's residual mean square allowed, in units of its noise
   double payload_margin = 3.0;     // the fault fit must leave this many times less energy than a payload
   double refine_time = 0.5;        // s, time constant of the fault-size fit after a flag
+  double refit_wait = 1.0;         // s the test waits at most, after a restart of the fits, for both re-fits
 };
 
 class ResidualDetector {
@@ -54,8 +55,12 @@ class ResidualDetector {
   // One sample of the velocity estimate, each joint's own current estimate
   // (P1 = (c1, c2, c3, mu1) for joint 1, P2 = (c2, c3, mu2) for joint 2: a
   // fault on one joint then leaves the other's residual alone), and the
-  // commanded torque applied since the previous sample.
-  void update(const Measurement& estimate, const Vec4& p1, const Vec3& p2, const Vec2& commanded) noexcept;
+  // commanded torque applied since the previous sample. `models_current`
+  // false (the estimator restarted after a change of the arm and has not
+  // re-fitted both joints) suspends the test: a residual on a stale model
+  // reads the change itself as a fault.
+  void update(const Measurement& estimate, const Vec4& p1, const Vec3& p2, const Vec2& commanded,
+              bool models_current) noexcept;
 
   const Vec2& residual() const noexcept { return residual_; }
   const Vec2& h_hat() const noexcept { return h_hat_; }

@@ -1,4 +1,4 @@
-// The flow of decision of the control input (Fig. 6, SPEC.md §7): ANMPC, the
+// The flow of decision of the control input (Fig. 6, docs/design.md §7): ANMPC, the
 // excitation fallback (19), (20) when tracking is lost, and the safe stop.
 #pragma once
 
