@@ -244,7 +244,7 @@ std::vector<std::pair<std::string, Component>> components(const Recording& r, co
            if (i > 0 && r.at(i) == 0) s->reset();
            const auto& in = r.inputs[r.at(i)];
            do_not_optimize(s->update(in.t, in.desired - in.theta, r.measurement[r.at(i)].velocity,
-                                     false, r.estimates_produced[r.at(i)]));
+                                     false, false, r.estimates_produced[r.at(i)]));
          };
        }},
   };

@@ -99,3 +99,25 @@ def test_sensor_fault_rules(event, match):
 def test_overlapping_sensor_faults_rejected():
     with pytest.raises(ValueError, match="^events: .*overlaps"):
         anmpc.Scenario(duration=2.0, events=(anmpc.SensorFault(0.5, 0.5, 1), anmpc.SensorFault(0.7, 0.1, 1)))
+
+
+@pytest.mark.parametrize("config", [anmpc.ControllerConfig(on_fault="stop_faulted"),
+                                    anmpc.ControllerConfig.momentum_chain(on_fault="stop_faulted")],
+                         ids=["paper", "momentum"])
+def test_stop_faulted_never_excites_after_a_flag(config):
+    """With joint 2 failed and only its torque off, the healthy joint 1 goes on
+    tracking or the arm stops; it is never driven by the excitation."""
+    r = anmpc.simulate(anmpc.scenarios.paper(controller=config, fault_time=5.0, duration=12.0, payload_interval=None))
+    flag = r.fault_time(2)
+    assert flag is not None and r.fault_time(1) is None
+    after = r.t >= flag
+    assert not (r.mode[after] == int(anmpc.Mode.EXCITATION)).any()
+    # Off from 10 ms after the flag: the momentum chain may first size a total
+    # fault as partial and compensate for a few periods before it is total.
+    np.testing.assert_array_equal(r.tau[r.t >= flag + 0.01, 1], 0.0)
+    tracking = after & (r.mode == int(anmpc.Mode.ANMPC))
+    stopped = after & (r.mode == int(anmpc.Mode.SAFE_STOP))
+    assert tracking.sum() + stopped.sum() == after.sum()
+    assert np.abs(r.error[tracking, 0]).max(initial=0.0) < 0.5  # joint 1 tracks while it runs
+    np.testing.assert_array_equal(r.tau[stopped], 0.0)
+    assert np.abs(r.velocity[after, 0]).max() < 10.0

@@ -1,5 +1,6 @@
 """anmpc.simulate: same numbers as a Python loop, repeatable, validated, and its files."""
 
+import dataclasses
 import json
 import subprocess
 import sys
@@ -107,3 +108,12 @@ def test_cli_bad_arguments_exit_2(args, tmp_path):
                           cwd=tmp_path)
     assert done.returncode == 2
     assert "error" in done.stderr
+
+
+@pytest.mark.parametrize("t, duration, samples", [(1.0, 1e-4, [1000]), (1.0001, 0.0018, [1001]),
+                                                   (1.0, 0.003, [1000, 1001, 1002])])
+def test_sensor_fault_window_is_the_periods_it_covers(t, duration, samples):
+    """A sensor fault acts at the periods k with t <= k dt < t + duration."""
+    scenario = anmpc.scenarios.paper(duration=1.1, fault_time=None, payload_interval=None)
+    r = anmpc.simulate(dataclasses.replace(scenario, events=(anmpc.SensorFault(t, duration, 1, "dropout"),)))
+    assert list(np.flatnonzero(np.isnan(r.theta_measured[:, 0]))) == samples

@@ -166,8 +166,15 @@ Vec2 Controller::run(double t, const Vec2& desired, const Vec2& desired_ahead) n
   if (candidate.is_physical()) law_estimate_ = candidate;
   detect();
 
-  const Vec2 error = desired - measurement_.theta;
-  supervisor_.update(t, error, measurement_.velocity, fault_stop(), estimates_produced_);
+  // A joint whose torque is off swings freely: its error says nothing of tracking.
+  Vec2 error = desired - measurement_.theta;
+  Vec2 velocity = measurement_.velocity;
+  bool flagged = false;
+  for (int i = 0; i < 2; ++i) {
+    flagged = flagged || fault(i);
+    if (torque_off(i)) error(i) = velocity(i) = 0.0;
+  }
+  supervisor_.update(t, error, velocity, fault_stop(), flagged, estimates_produced_);
   return finish(control_torque(t, desired, desired_ahead, elbow));
 }
 
@@ -292,13 +299,22 @@ Vec2 Controller::control_torque(double t, const Vec2& desired, const Vec2& desir
   return predictive_torque(law_estimate_, measurement_, elbow, reference, horizon_time);
 }
 
+bool Controller::compensated(int i) const noexcept {
+  return fault_kind(i) == FaultKind::partial && config_.on_partial == OnPartial::compensate &&
+         h_hat()(i) > 0.0;
+}
+
+bool Controller::torque_off(int i) const noexcept {
+  return fault_kind(i) != FaultKind::none && !compensated(i) &&
+         config_.on_fault == OnFault::stop_faulted;
+}
+
 Vec2 Controller::finish(Vec2 torque) noexcept {
   const Vec2 h = h_hat();
   for (int i = 0; i < 2; ++i) {
-    const FaultKind kind = fault_kind(i);
-    if (kind == FaultKind::partial && config_.on_partial == OnPartial::compensate && h(i) > 0.0) {
+    if (compensated(i)) {
       torque(i) /= h(i);  // the joint delivers h times the command
-    } else if (kind != FaultKind::none && config_.on_fault == OnFault::stop_faulted) {
+    } else if (torque_off(i)) {
       torque(i) = 0.0;
     }
   }

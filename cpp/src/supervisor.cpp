@@ -32,7 +32,7 @@ bool Supervisor::tracking_lost(const Vec2& error, const Vec2& velocity) const no
 }
 
 Mode Supervisor::update(double t, const Vec2& error, const Vec2& velocity, bool fault_stop,
-                        std::int64_t estimates_produced) noexcept {
+                        bool fault_flagged, std::int64_t estimates_produced) noexcept {
   if (mode_ == Mode::safe_stop) return mode_;
   if (fault_stop) {
     stop(StopReason::actuator_fault);
@@ -52,6 +52,10 @@ Mode Supervisor::update(double t, const Vec2& error, const Vec2& velocity, bool 
     return mode_;
   }
   if (!lost) trip_armed_ = true;
+  if (lost && fault_flagged) {
+    stop(StopReason::actuator_fault);
+    return mode_;
+  }
   if (lost && trip_armed_) {
     mode_ = Mode::excitation;
     excitation_start_ = t;

@@ -75,6 +75,10 @@ class Controller {
   void estimate_momentum() noexcept;
   void detect() noexcept;
   bool fault_stop() const noexcept;
+  // A partial fault whose joint's torque is scaled by 1 / h_hat.
+  bool compensated(int joint_index) const noexcept;
+  // A flagged joint whose torque is switched off while the other goes on.
+  bool torque_off(int joint_index) const noexcept;
   Vec4 joint1_from_point_mass(const Vec3& p2) const noexcept;
   Vec2 control_torque(double t, const Vec2& desired, const Vec2& desired_ahead,
                       const ElbowAngle& elbow) const noexcept;
