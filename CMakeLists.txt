@@ -1,5 +1,15 @@
-cmake_minimum_required(VERSION 3.18)
-project(anmpc VERSION 0.1.0 LANGUAGES CXX)
+# 3.21: PROJECT_IS_TOP_LEVEL.
+cmake_minimum_required(VERSION 3.21)
+# One version: pyproject.toml's, passed by scikit-build-core; a plain CMake
+# build reads it from there too.
+if(DEFINED SKBUILD_PROJECT_VERSION)
+  set(ANMPC_VERSION "${SKBUILD_PROJECT_VERSION}")
+else()
+  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/pyproject.toml" ANMPC_PYPROJECT)
+  string(REGEX MATCH "\nversion = \"([0-9.]+)\"" _ "${ANMPC_PYPROJECT}")
+  set(ANMPC_VERSION "${CMAKE_MATCH_1}")
+endif()
+project(anmpc VERSION ${ANMPC_VERSION} LANGUAGES CXX)
 
 option(ANMPC_BUILD_PYTHON "Build the pybind11 module anmpc._core" OFF)
 option(ANMPC_BUILD_TESTS "Build the C++ test executables" ${PROJECT_IS_TOP_LEVEL})
@@ -8,7 +18,8 @@ option(ANMPC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(ANMPC_BUILD_FUZZ "Build the libFuzzer harness (needs clang)" OFF)
 option(ANMPC_NATIVE "Compile for the build machine's CPU (-march=native); wheels must not" OFF)
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# A subproject never changes its parent's build type.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
@@ -44,16 +55,33 @@ add_library(anmpc_core STATIC
   cpp/src/momentum_estimator.cpp
   cpp/src/residual_detector.cpp
   cpp/src/simulator.cpp)
-target_include_directories(anmpc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include)
+add_library(anmpc::core ALIAS anmpc_core)
+set_target_properties(anmpc_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+target_include_directories(anmpc_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
+                                             $<INSTALL_INTERFACE:include>)
 target_link_libraries(anmpc_core PUBLIC Eigen3::Eigen)
 target_compile_features(anmpc_core PUBLIC cxx_std_17)
-set_target_properties(anmpc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# No fused multiply-add contraction: results must not depend on the CPU flags.
-target_compile_options(anmpc_core PUBLIC -ffp-contract=off $<$<CONFIG:Release>:-O3>)
+# No fused multiply-add contraction: results must not depend on the CPU
+# flags. PRIVATE: it governs the core's own arithmetic; the inline Eigen code
+# a consumer compiles from the headers follows the consumer's flags.
+target_compile_options(anmpc_core PRIVATE -ffp-contract=off $<$<CONFIG:Release>:-O3>)
 if(ANMPC_NATIVE)
-  target_compile_options(anmpc_core PUBLIC -march=native)
+  target_compile_options(anmpc_core PRIVATE -march=native)
 endif()
 anmpc_set_warnings(anmpc_core)
+
+# The installed CMake package: find_package(anmpc CONFIG) then anmpc::core.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS anmpc_core EXPORT anmpcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY cpp/include/anmpc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT anmpcTargets NAMESPACE anmpc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/anmpc)
+configure_package_config_file(cmake/anmpcConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/anmpcConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/anmpc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/anmpcConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/anmpcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/anmpcConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/anmpc)
 
 if(ANMPC_BUILD_PYTHON)
   find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
@@ -64,6 +92,7 @@ if(ANMPC_BUILD_PYTHON)
     cpp/bindings/expose_controller.cpp
     cpp/bindings/expose_simulator.cpp)
   target_link_libraries(_core PRIVATE anmpc_core)
+  target_compile_definitions(_core PRIVATE ANMPC_VERSION="${PROJECT_VERSION}")
   anmpc_set_warnings(_core)
   install(TARGETS _core LIBRARY DESTINATION anmpc)
 endif()

@@ -5,6 +5,7 @@
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "anmpc C++ core: arm model, plant, ANMPC controller and simulator";
+  m.attr("__version__") = ANMPC_VERSION;  // pyproject.toml's, through CMake
   anmpc::bindings::expose_arm(m);
   anmpc::bindings::expose_controller(m);
   anmpc::bindings::expose_simulator(m);

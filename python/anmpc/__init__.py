@@ -24,7 +24,7 @@ from .sensor import Encoder
 from .sweeps import sweep
 from .scenario import ActuatorFault, ParamChange, Scenario, SensorFault, simulate
 
-__version__ = "0.1.0"
+from ._core import __version__
 
 __all__ = [
     "ActuatorFault",
