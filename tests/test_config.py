@@ -36,3 +36,22 @@ def test_rejects(field, value):
 def test_controller_rejects_bad_initial_estimate_and_config_type():
     with pytest.raises(ValueError, match="^config: "):
         anmpc.Controller(config={"dt": 0.001})
+
+
+def test_numpy_scalars_of_the_right_kind_are_accepted():
+    import numpy as np
+    c = anmpc.ControllerConfig(horizon=np.int64(10), window=np.int32(200), tau_max=np.float32(2),
+                               beta=np.array([0.1, 0.2]))
+    assert (c.horizon, c.window, c.tau_max, c.beta) == (10, 200, 2.0, (0.1, 0.2))
+    assert type(c.horizon) is int and type(c.tau_max) is float
+    assert anmpc.Scenario(duration=np.float32(1.0)).steps == 1000
+
+
+@pytest.mark.parametrize("kwargs, field", [
+    (dict(beta="12"), "beta"), (dict(t_max="99"), "t_max"), (dict(beta={0.1, 0.2}), "beta"),
+    (dict(beta={1: 2, 3: 4}), "beta"), (dict(dt=True), "dt"), (dict(tau_max=True), "tau_max"),
+    (dict(cond_max=True), "cond_max"), (dict(trip_error=True), "trip_error"), (dict(beta=(0.1, True)), "beta"),
+])
+def test_strings_sets_dicts_and_bools_are_refused(kwargs, field):
+    with pytest.raises(ValueError, match=f"^{field}: "):
+        anmpc.ControllerConfig(**kwargs)

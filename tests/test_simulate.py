@@ -117,3 +117,20 @@ def test_sensor_fault_window_is_the_periods_it_covers(t, duration, samples):
     scenario = anmpc.scenarios.paper(duration=1.1, fault_time=None, payload_interval=None)
     r = anmpc.simulate(dataclasses.replace(scenario, events=(anmpc.SensorFault(t, duration, 1, "dropout"),)))
     assert list(np.flatnonzero(np.isnan(r.theta_measured[:, 0]))) == samples
+
+
+def test_npz_path_is_used_as_given(tmp_path, paper_result):
+    target = tmp_path / "x"
+    paper_result.to_npz(target)
+    assert target.exists() and not (tmp_path / "x.npz").exists()
+    np.testing.assert_array_equal(anmpc.SimResult.from_npz(target).theta, paper_result.theta)
+
+
+def test_cli_metrics_are_strict_json_and_version(tmp_path):
+    out = tmp_path / "run"
+    done = subprocess.run([sys.executable, "-m", "anmpc", "run", "paper", "--out", str(out), "--duration", "1",
+                           "--fault-time", "0", "--no-figures"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    json.loads((out / "metrics.json").read_text(), parse_constant=lambda c: pytest.fail(f"non-strict {c}"))
+    version = subprocess.run([sys.executable, "-m", "anmpc", "--version"], capture_output=True, text=True)
+    assert version.stdout.strip() == f"anmpc {anmpc.__version__}"

@@ -10,7 +10,9 @@ import sys
 from typing import List, Optional
 
 from . import scenarios
+from ._core import __version__
 from .config import ControllerConfig
+from .sweeps import strict_json
 from .scenario import simulate
 from .sensor import Encoder
 
@@ -27,8 +29,10 @@ def _fault_time(text: str) -> Optional[float]:
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="anmpc", description=__doc__)
+    parser.add_argument("--version", action="version", version=f"anmpc {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
-    run = commands.add_parser("run", help="simulate a scenario and write its figures and data")
+    run = commands.add_parser("run", help="simulate a scenario and write its figures and data",
+                              formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     run.add_argument("scenario", choices=["paper"])
     run.add_argument("--out", required=True, type=pathlib.Path, help="output directory")
     run.add_argument("--fault-joint", type=int, default=2, choices=[1, 2])
@@ -129,7 +133,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     metrics = result.metrics()
     result.to_npz(args.out / "result.npz")
     result.to_csv(args.out / "result.csv")
-    (args.out / "metrics.json").write_text(json.dumps(metrics, indent=2) + "\n")
+    # Strict JSON: a metric that does not exist (NaN) is written as null.
+    (args.out / "metrics.json").write_text(json.dumps(strict_json(metrics), indent=2, allow_nan=False) + "\n")
     if not args.no_figures:
         from .plotting import paper_figures
         paper_figures(result, args.out)

@@ -37,11 +37,17 @@ _INTS = ("horizon", "window", "min_fill", "mode_bins", "mode_levels", "mode_stri
          "confirm_steps")
 
 
+def _is_number(value) -> bool:
+    """A real number, numpy's included; not a bool."""
+    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+
+
 def _as_pair(name: str, value) -> Pair:
-    try:
-        items = tuple(float(v) for v in value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name}: needs two numbers (joint 1, joint 2), got {value!r}") from None
+    """Two numbers from a sequence (tuple, list, array); strings, sets and dicts are refused."""
+    ordered = isinstance(value, (tuple, list, np.ndarray))
+    if not ordered or not all(_is_number(v) for v in np.asarray(value, dtype=object).ravel()):
+        raise ValueError(f"{name}: needs two numbers (joint 1, joint 2), got {value!r}")
+    items = tuple(float(v) for v in np.asarray(value, dtype=object).ravel())
     if len(items) != 2:
         raise ValueError(f"{name}: needs two numbers (joint 1, joint 2), got {len(items)}")
     return items  # type: ignore[return-value]
@@ -135,8 +141,14 @@ class ControllerConfig:
         for name, options in _CHOICES.items():
             if getattr(self, name) not in options:
                 raise ValueError(f"{name}: must be one of {options}, got {getattr(self, name)!r}")
-        if self.tau_max is not None and not isinstance(self.tau_max, (int, float)):
+        if self.tau_max is not None and not _is_number(self.tau_max):
             object.__setattr__(self, "tau_max", _as_pair("tau_max", self.tau_max))
+        for field in dataclasses.fields(self):
+            value = getattr(self, field.name)
+            if field.name not in _CHOICES and field.name not in _PAIRS and value is not None and not isinstance(value, tuple):
+                if not _is_number(value):
+                    raise ValueError(f"{field.name}: needs a number, got {value!r}")
+                object.__setattr__(self, field.name, int(value) if field.name in _INTS else float(value))
         error = self.to_core().validation_error()
         if error:
             raise ValueError(error)

@@ -148,7 +148,9 @@ class SimResult:
             writer.writerows(zip(*(c.tolist() for c in cols.values())))
 
     def to_npz(self, path) -> None:
-        np.savez_compressed(path, **{f.name: getattr(self, f.name) for f in dataclasses.fields(self)})
+        """Writes to `path` as given (numpy would append .npz to a bare name)."""
+        with open(path, "wb") as f:
+            np.savez_compressed(f, **{f_.name: getattr(self, f_.name) for f_ in dataclasses.fields(self)})
 
     @classmethod
     def from_npz(cls, path) -> "SimResult":

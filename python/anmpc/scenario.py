@@ -9,7 +9,7 @@ from typing import Any, Mapping, Optional, Sequence, Union
 import numpy as np
 
 from . import _core
-from .config import ControllerConfig
+from .config import ControllerConfig, _is_number
 from .results import SimResult
 from .sensor import Encoder
 
@@ -104,9 +104,9 @@ class Scenario:
     meta: Mapping[str, Any] = dataclasses.field(default_factory=dict, hash=False)
 
     def __post_init__(self) -> None:
-        if not (isinstance(self.dt, (int, float)) and math.isfinite(self.dt) and self.dt > 0):
+        if not (_is_number(self.dt) and math.isfinite(self.dt) and self.dt > 0):
             raise ValueError(f"dt: must be finite and > 0 (got {self.dt!r})")
-        if not (isinstance(self.duration, (int, float)) and math.isfinite(self.duration)):
+        if not (_is_number(self.duration) and math.isfinite(self.duration)):
             raise ValueError(f"duration: must be a finite number (got {self.duration!r})")
         _steps(self.duration, self.dt)
         if isinstance(self.substeps, bool) or not isinstance(self.substeps, int) or self.substeps < 1:

@@ -203,7 +203,7 @@ def write(table, out: pathlib.Path, *, figures: bool = True) -> List[pathlib.Pat
     except ImportError:
         name, writer = "runs.csv", lambda path: table.to_csv(path, index=False)
     written.append(_atomic(out / name, writer))
-    text = json.dumps(_strict(summary(table)), indent=2) + "\n"
+    text = json.dumps(strict_json(summary(table)), indent=2, allow_nan=False) + "\n"
     written.append(_atomic(out / "summary.json", lambda path: pathlib.Path(path).write_text(text)))
     if figures:
         from .plotting import sweep_figures
@@ -231,12 +231,12 @@ def _umask() -> int:
     return mask
 
 
-def _strict(value):
+def strict_json(value):
     """JSON without NaN: non-finite numbers become null."""
     if isinstance(value, dict):
-        return {k: _strict(v) for k, v in value.items()}
+        return {k: strict_json(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
-        return [_strict(v) for v in value]
+        return [strict_json(v) for v in value]
     if isinstance(value, float) and not math.isfinite(value):
         return None
     return value
