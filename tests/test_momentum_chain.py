@@ -228,3 +228,18 @@ def test_seeded_sweep_rates():
     assert np.isfinite(delays).mean() >= 0.9 and np.nanmedian(delays) < 0.06
     rest = table[["rest_torque_rms_j1", "rest_torque_rms_j2"]].to_numpy(float)
     assert np.nanmax(rest) < 0.05
+
+
+@pytest.mark.parametrize("sensor", [None, anmpc.Encoder(counts_per_rev=2**16)], ids=["ideal", "2^16"])
+def test_structural_test_finds_a_fault_the_fits_absorbed(sensor):
+    """With the fast residual test switched off, a 50 % fault on joint 2 is
+    still found once P2 has absorbed it: P2's (c2, c3) are 2x joint 1's."""
+    config = CHAIN.replace(residual_significance=1e9)
+    r = run(scenario_kwargs=dict(fault_time=None, payload_interval=None, duration=12.0), sensor=sensor,
+            config=config, events=(anmpc.ActuatorFault(5.0, 2, 0.5),))
+    flag = r.fault_time(2)
+    assert flag is not None and 5.0 < flag < 10.0 and r.fault_time(1) is None
+    k = np.searchsorted(r.t, flag + 1.0)
+    assert abs(r.h_hat[k, 1] - 0.5) <= 0.06
+    assert r.fault_kind[-1, 1] == int(_core.FaultKind.partial)
+    assert np.sqrt(np.mean(r.error[r.t > flag + 1.0] ** 2, axis=0)).max() < 1e-3

@@ -262,6 +262,9 @@ void expose_controller(py::module_& m) {
           "change_history", [](const ControllerConfig& c) { return double(c.momentum.change_history); },
           [](ControllerConfig& c, double v) { c.momentum.change_history = v; })
       .def_property(
+          "ratio_agreement", [](const ControllerConfig& c) { return double(c.residual.ratio_agreement); },
+          [](ControllerConfig& c, double v) { c.residual.ratio_agreement = v; })
+      .def_property(
           "refit_wait", [](const ControllerConfig& c) { return double(c.residual.refit_wait); },
           [](ControllerConfig& c, double v) { c.residual.refit_wait = v; })
       .def_property(

@@ -222,6 +222,14 @@ void Controller::detect() noexcept {
   if (config_.detector == Detector::residual) {
     residual_.update(measurement_, fitted_p1_, fitted_p2_, torque_filter_.estimate().theta,
                      refit_wait_ == 0);
+    // Only fits of this arm, not P2 standing in for P1 after a restart.
+    if (refit_wait_ == 0 && refitted_[0] && refitted_[1]) {
+      // A fit that has absorbed its joint's fault holds c / h: scaled back by
+      // h it is the arm's model again, for the residual and the law.
+      const int flagged = residual_.compare_fits(fitted_p1_.segment<2>(1), fitted_p2_.head<2>());
+      if (flagged == 0) fitted_p1_ *= residual_.h_hat()(0);
+      if (flagged == 1) fitted_p2_ *= residual_.h_hat()(1);
+    }
   } else {
     detector_.update(filtered_p1(), filtered_p2());
   }

@@ -139,6 +139,8 @@ std::string validation_error(const ControllerConfig& c) {
                 r.refine_time);
   check.require(std::isfinite(r.refit_wait) && r.refit_wait >= 0.0, "refit_wait",
                 "must be finite and >= 0", r.refit_wait);
+  check.require(finite_positive(r.ratio_agreement), "ratio_agreement", "must be finite and > 0",
+                r.ratio_agreement);
   return check.error();
 }
 

@@ -55,6 +55,7 @@ void ResidualDetector::reset() noexcept {
   h_hat_.setOnes();
   statistic_.setZero();
   streak_ = {0, 0};
+  structural_streak_ = {0, 0};
   kind_ = {FaultKind::none, FaultKind::none};
   refine_rt_ = {0.0, 0.0};
   refine_tt_ = {0.0, 0.0};
@@ -165,13 +166,35 @@ void ResidualDetector::test(int j) noexcept {
     }
   }
   streak_[i] = holds ? streak_[i] + 1 : 0;
-  if (streak_[i] >= confirm_steps_) {
-    const double h = std::clamp(1.0 + own.rt / own.tt, 0.0, 1.0);
-    h_hat_(j) = h;
-    kind_[i] = h < config_.total_threshold ? FaultKind::total : FaultKind::partial;
-    refine_rt_[i] = residual_(j) * filtered_torque_(j);
-    refine_tt_[i] = filtered_torque_(j) * filtered_torque_(j);
+  if (streak_[i] >= confirm_steps_) flag(j, 1.0 + own.rt / own.tt);
+}
+
+void ResidualDetector::flag(int j, double h) noexcept {
+  const auto i = static_cast<std::size_t>(j);
+  h_hat_(j) = std::clamp(h, 0.0, 1.0);
+  kind_[i] = h_hat_(j) < config_.total_threshold ? FaultKind::total : FaultKind::partial;
+  refine_rt_[i] = residual_(j) * filtered_torque_(j);
+  refine_tt_[i] = filtered_torque_(j) * filtered_torque_(j);
+}
+
+int ResidualDetector::compare_fits(const Vec2& shared1, const Vec2& shared2) noexcept {
+  if (!(shared1.minCoeff() > 0.0 && shared2.minCoeff() > 0.0)) return -1;
+  // ratio > 1: joint 2's fit is the larger, so joint 2 lost torque (and vice versa).
+  const Vec2 ratio = shared2.cwiseQuotient(shared1);
+  const double mean = 0.5 * (ratio(0) + ratio(1));
+  const bool agree = std::fabs(ratio(0) - ratio(1)) <= config_.ratio_agreement * mean;
+  for (int j = 0; j < 2; ++j) {
+    const auto i = static_cast<std::size_t>(j);
+    const double h = j == 1 ? 1.0 / mean : mean;
+    const bool holds = agree && h < config_.partial_threshold && kind_[i] == FaultKind::none &&
+                       kind_[1 - i] == FaultKind::none;
+    structural_streak_[i] = holds ? structural_streak_[i] + 1 : 0;
+    if (structural_streak_[i] >= confirm_steps_) {
+      flag(j, h);
+      return j;
+    }
   }
+  return -1;
 }
 
 }  // namespace anmpc

@@ -132,6 +132,7 @@ class ControllerConfig:
     payload_margin: float = _CORE.payload_margin
     refine_time: float = _CORE.refine_time
     refit_wait: float = _CORE.refit_wait
+    ratio_agreement: float = _CORE.ratio_agreement
 
     def __post_init__(self) -> None:
         for name in _PAIRS:

@@ -44,6 +44,7 @@ struct ResidualConfig {
   double payload_margin = 3.0;     // the fault fit must leave this many times less energy than a payload
   double refine_time = 0.5;        // s, time constant of the fault-size fit after a flag
   double refit_wait = 1.0;         // s the test waits at most, after a restart of the fits, for both re-fits
+  double ratio_agreement = 0.05;   // structural test: c2 and c3 ratios must agree within this, relative
 };
 
 class ResidualDetector {
@@ -61,6 +62,14 @@ class ResidualDetector {
   // reads the change itself as a fault.
   void update(const Measurement& estimate, const Vec4& p1, const Vec3& p2, const Vec2& commanded,
               bool models_current) noexcept;
+
+  // The slow, structural test: both joints' fits estimate c2 and c3, and a
+  // fault on joint i scales joint i's fit by 1 / h_i, while a payload moves
+  // them together. Called with the fits' shared parameters once both are
+  // current; flags joint 2 (1) when its (c2, c3) exceed joint 1's (2's) by
+  // the same ratio 1 / h, with h below partial_threshold, for confirm_time.
+  // Returns the index of the joint it flagged, or -1.
+  int compare_fits(const Vec2& shared1, const Vec2& shared2) noexcept;
 
   const Vec2& residual() const noexcept { return residual_; }
   const Vec2& h_hat() const noexcept { return h_hat_; }
@@ -85,6 +94,7 @@ class ResidualDetector {
   };
 
   void test(int joint) noexcept;
+  void flag(int joint, double h) noexcept;
 
   double dt_;
   double decay_;         // exp(-K dt): the observer's filter
@@ -106,6 +116,7 @@ class ResidualDetector {
   Vec2 h_hat_ = Vec2::Ones();
   Vec2 statistic_ = Vec2::Zero();
   std::array<int, 2> streak_{0, 0};
+  std::array<int, 2> structural_streak_{0, 0};
   std::array<FaultKind, 2> kind_{FaultKind::none, FaultKind::none};
   std::array<double, 2> refine_rt_{0.0, 0.0}, refine_tt_{0.0, 0.0};
   Vec2 noise_energy_ = Vec2::Zero();  // slow EW of r^2 while healthy
