@@ -2,15 +2,12 @@
 into a temporary prefix, then build and run a consumer project against it with
 find_package(anmpc CONFIG), once with cmeel-eigen and once with a system Eigen."""
 
-import os
 import pathlib
-import shutil
 import subprocess
-import sys
 
 import pytest
 
-from test_cpp_core import cmake_prefix
+from cmake_tools import build_env, cmake_prefix, tool
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SYSTEM_EIGEN = pathlib.Path("/usr/share/eigen3/cmake/Eigen3Config.cmake")
@@ -24,13 +21,10 @@ def run(command, **kwargs):
 
 @pytest.mark.parametrize("eigen", ["cmeel", "system"])
 def test_installed_package_builds_and_runs_a_consumer(eigen, tmp_path):
-    here = os.path.dirname(sys.executable)
-    cmake = shutil.which("cmake", path=here) or shutil.which("cmake")
-    if cmake is None:
-        pytest.skip("cmake not installed")
+    cmake = tool("cmake")
     if eigen == "system" and not SYSTEM_EIGEN.exists():
         pytest.skip("no system Eigen (apt-get install libeigen3-dev)")
-    env = dict(os.environ, CMAKE_BUILD_PARALLEL_LEVEL="2", PATH=here + os.pathsep + os.environ.get("PATH", ""))
+    env = build_env()
     prefix = tmp_path / "prefix"
     eigen_args = ([f"-DCMAKE_PREFIX_PATH={cmake_prefix()}"] if eigen == "cmeel"
                   else ["-DCMAKE_DISABLE_FIND_PACKAGE_Python=ON"])  # no cmeel lookup: the system's Eigen

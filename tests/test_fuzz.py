@@ -8,18 +8,18 @@ import sys
 
 import pytest
 
-from test_cpp_core import ROOT, cmake_prefix
+from cmake_tools import build_env, cmake_prefix, tool
+from test_cpp_core import ROOT
 
 SECONDS = int(os.environ.get("ANMPC_FUZZ_SECONDS", "30"))
 
 
 def test_fuzz_controller(tmp_path):
-    here = os.path.dirname(sys.executable)
-    cmake = shutil.which("cmake", path=here) or shutil.which("cmake")
-    if shutil.which("clang++") is None or cmake is None:
-        pytest.skip("needs clang++ (apt-get install clang libclang-rt-14-dev) and cmake")
+    if shutil.which("clang++") is None:
+        pytest.skip("needs clang++ (apt-get install clang libclang-rt-14-dev)")
+    cmake = tool("cmake")
     build = tmp_path / "fuzz"
-    env = dict(os.environ, CMAKE_BUILD_PARALLEL_LEVEL="2", PATH=here + os.pathsep + os.environ["PATH"])
+    env = build_env()
     for command in ([cmake, "--preset", "fuzz", "-B", str(build), "-G", "Ninja",
                      f"-DCMAKE_PREFIX_PATH={cmake_prefix()}", f"-DPython_EXECUTABLE={sys.executable}"],
                     [cmake, "--build", str(build)]):

@@ -752,6 +752,12 @@ class CoreConfig:
     def payload_margin(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def ratio_agreement(self) -> float:
+        ...
+    @ratio_agreement.setter
+    def ratio_agreement(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def refine_time(self) -> float:
         ...
     @refine_time.setter
@@ -1064,3 +1070,4 @@ def simulate(steps: typing.SupportsInt | typing.SupportsIndex, dt: typing.Suppor
     """
 def stop_reason_names() -> list:
     ...
+__version__: str = '0.1.0'

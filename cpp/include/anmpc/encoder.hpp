@@ -37,8 +37,6 @@ class Encoder {
   // the first reading is repeated.
   Vec2 read(std::int64_t k, const Vec2& theta) noexcept;
 
-  const EncoderConfig& config() const noexcept { return config_; }
-
  private:
   Vec2 sample(std::int64_t k, const Vec2& theta) const noexcept;
 
