@@ -178,11 +178,14 @@ def test_partial_fault_is_sized_and_compensated():
     assert np.sqrt(np.mean(r.error[after] ** 2, axis=0)).max() < 2e-3
 
 
-@pytest.mark.parametrize("dt", [0.0005, 0.002])
+@pytest.mark.parametrize("dt", [0.00025, 0.0005, 0.002])
 def test_other_periods_without_retuning(dt):
-    r = run(scenario_kwargs=dict(dt=dt), sensor=anmpc.Encoder(counts_per_rev=2**16), config=CHAIN.replace(dt=dt))
+    # Every setting of the chain is in seconds (the horizon: 10 ms of periods).
+    config = anmpc.ControllerConfig.momentum_chain(dt=dt)
+    assert config.horizon * dt == pytest.approx(0.01)
+    r = run(scenario_kwargs=dict(dt=dt), sensor=anmpc.Encoder(counts_per_rev=2**16), config=config)
     assert r.fault_time(1) is None
-    assert 0.0 <= r.fault_time(2) - 25.0 <= 0.15
+    assert 0.0 <= r.fault_time(2) - 25.0 <= 0.05
 
 
 def test_controller_reports_the_chain():

@@ -37,7 +37,8 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--out", required=True, type=pathlib.Path, help="output directory")
     run.add_argument("--fault-joint", type=int, default=2, choices=[1, 2])
     run.add_argument("--fault-time", type=_fault_time, default=25.0, help="seconds, or 'none'")
-    run.add_argument("--horizon", type=int, default=10, help="prediction horizon H in periods")
+    run.add_argument("--horizon", type=int, default=None,
+                     help="prediction horizon H in periods (default: the controller's, 10)")
     run.add_argument("--duration", type=float, default=30.0, help="seconds")
     run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
 

@@ -178,10 +178,15 @@ class ControllerConfig:
     @classmethod
     def momentum_chain(cls, **changes) -> "ControllerConfig":
         """The momentum estimator with the residual detector, for real encoders,
-        with a softer hold at standstill (MOMENTUM_CHAIN; docs/design.md)."""
-        return cls(**{**MOMENTUM_CHAIN, **changes})
+        with a softer hold at standstill (MOMENTUM_CHAIN; docs/design.md). Every
+        setting is in seconds: the horizon is MOMENTUM_HORIZON_TIME whatever
+        the period `dt`, unless `horizon` is given."""
+        dt = changes.get("dt", _CORE.dt)
+        horizon = max(1, round(MOMENTUM_HORIZON_TIME / dt)) if _is_number(dt) and dt > 0 else 1
+        return cls(**{**MOMENTUM_CHAIN, "horizon": horizon, **changes})
 
 
 # The settings that make the momentum chain: its estimator and detector, and
-# the law's horizon while holding still.
+# the law's horizon while holding still; its moving horizon in seconds.
 MOMENTUM_CHAIN = dict(estimator="momentum", detector="residual", hold_horizon=0.15)
+MOMENTUM_HORIZON_TIME = 0.01

@@ -19,7 +19,7 @@ def paper(
     fault_joint: int = 2,
     fault_time: Optional[float] = 25.0,
     payload_interval: Optional[Tuple[float, float]] = (10.0, 20.0),
-    horizon: int = 10,
+    horizon: Optional[int] = None,
     duration: float = 30.0,
     desired: Optional[_core.Trajectory] = None,
     controller: Optional[ControllerConfig] = None,
@@ -28,9 +28,12 @@ def paper(
     """The paper scenario: nominal arm, 1 kg payload over `payload_interval`,
     actuator `fault_joint` failing (h: 1 -> 0) at `fault_time` (None: no fault).
 
-    `controller` replaces the whole config; `horizon` and `dt` are applied to it.
+    `controller` replaces the whole config (default: ControllerConfig(dt=dt));
+    `horizon`, when given, overrides its horizon; its dt must equal `dt`.
     """
-    config = (controller or ControllerConfig()).replace(horizon=horizon, dt=dt)
+    config = controller if controller is not None else ControllerConfig(dt=dt)
+    if horizon is not None:
+        config = config.replace(horizon=horizon)
     events = []
     if payload_interval is not None:
         start, end = payload_interval
