@@ -130,8 +130,11 @@ def sweep_figures(table) -> dict:
     for p in points:
         ax.annotate(f"×{p['scale']:.2g}", (p["false_alarm_rate"], p["detection_rate"]),
                     textcoords="offset points", xytext=(4, -10), fontsize=7)
-    ax.set_xlim(-0.02, 1.02)
+    # Linear below 1 %, logarithmic above: good detectors live near 0.
+    ax.set_xscale("symlog", linthresh=0.01, linscale=0.5)
+    ax.set_xlim(0.0, 1.0)
     ax.set_ylim(-0.02, 1.02)
+    ax.grid(True, which="both", alpha=0.3)
     ax.set_xlabel("false-alarm rate (runs)")
     ax.set_ylabel("detection rate (faulted runs)")
     ax.set_title("ROC over the detector's threshold (×: scale of the configured one)", fontsize=9)
