@@ -91,7 +91,7 @@ py::tuple momentum_rows(const Table& theta, const Table& velocity, const Table& 
     Regressor1 a;
     Regressor2 b;
     Vec2 integral;
-    if (rows.update(MomentumSample::of(m), applied, a, b, integral)) {
+    if (rows.update(MomentumSample::of(m, ElbowAngle(m.theta(1))), applied, a, b, integral)) {
       r1.push_back(a);
       r2.push_back(b);
       integrals.push_back(integral);

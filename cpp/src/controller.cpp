@@ -180,20 +180,20 @@ Vec2 Controller::run(double t, const Vec2& desired, const Vec2& desired_ahead) n
 
 void Controller::estimate_parameters(const ElbowAngle& elbow) noexcept {
   if (config_.estimator == Estimator::momentum) {
-    estimate_momentum();
+    estimate_momentum(elbow);
   } else {
     estimate_paper(elbow);
   }
   if (status_p1_ == EstimateStatus::ok && status_p2_ == EstimateStatus::ok) ++estimates_produced_;
 }
 
-void Controller::estimate_momentum() noexcept {
+void Controller::estimate_momentum(const ElbowAngle& elbow) noexcept {
   // The rows pair the motion with the torque the joints were believed to
   // receive: after a compensated partial fault, h_hat times the command.
   const Vec2& torque = torque_filter_.update(torque_lag1_).theta;
   // Changes are judged against the models in use, once joint 2 (and through
   // it joint 1) has a model fitted after the last change.
-  if (momentum_.update(measurement_, h_hat().cwiseProduct(torque), fitted_p1_, fitted_p2_,
+  if (momentum_.update(measurement_, elbow, h_hat().cwiseProduct(torque), fitted_p1_, fitted_p2_,
                        refitted_[1])) {
     // The arm changed (a payload taken or dropped). Until the fits hold new
     // rows, the law uses the initial estimate: overestimated inertia makes the

@@ -11,8 +11,7 @@ int at_least_one(double periods) { return std::max(1, static_cast<int>(std::lrou
 
 }  // namespace
 
-MomentumSample MomentumSample::of(const Measurement& m) noexcept {
-  const ElbowAngle elbow(m.theta(1));
+MomentumSample MomentumSample::of(const Measurement& m, const ElbowAngle& elbow) noexcept {
   const Vec2& v = m.velocity;
   MomentumSample s;
   s.ends << v(0), v(1), elbow.cos * (2.0 * v(0) + v(1)), m.theta(0), v(0) + v(1),
@@ -132,12 +131,13 @@ bool MomentumEstimator::changed(const Regressor1& row1, const Regressor2& row2,
   return both;
 }
 
-bool MomentumEstimator::update(const Measurement& estimate, const Vec2& effective_torque,
+bool MomentumEstimator::update(const Measurement& estimate, const ElbowAngle& elbow,
+                               const Vec2& effective_torque,
                                const Vec4& model1, const Vec3& model2, bool test_changes) noexcept {
   Regressor1 row1;
   Regressor2 row2;
   Vec2 integral;
-  if (!rows_.update(MomentumSample::of(estimate), effective_torque, row1, row2, integral)) return false;
+  if (!rows_.update(MomentumSample::of(estimate, elbow), effective_torque, row1, row2, integral)) return false;
   if (skipping_ > 0) {
     --skipping_;
     return false;

@@ -13,22 +13,20 @@ struct Momentum {
   Vec2 beta;
 };
 
-Momentum momentum(const ArmParams& c, const Measurement& m) noexcept {
-  const ElbowAngle elbow(m.theta(1));
-  const Vec2& v = m.velocity;
+Momentum momentum(const ArmParams& c, const ElbowAngle& elbow, const Vec2& v) noexcept {
   return {mass_matrix(c, elbow) * v,
           Vec2(c.mu1 * v(0), c.c3 * elbow.sin * v(0) * (v(0) + v(1)) + c.mu2 * v(1))};
 }
 
-// dp/dt + beta by finite difference over one period (beta by the trapezoidal rule).
-Vec2 momentum_rate(const ArmParams& c, const Measurement& before, const Measurement& now,
-                   double dt) noexcept {
-  const Momentum a = momentum(c, before);
-  const Momentum b = momentum(c, now);
-  return (b.p - a.p) / dt + 0.5 * (a.beta + b.beta);
-}
-
 }  // namespace
+
+// dp/dt + beta by finite difference over one period (beta by the trapezoidal rule).
+Vec2 ResidualDetector::momentum_rate(const ArmParams& c, const Measurement& now,
+                                     const ElbowAngle& elbow) const noexcept {
+  const Momentum a = momentum(c, previous_elbow_, previous_.velocity);
+  const Momentum b = momentum(c, elbow, now.velocity);
+  return (b.p - a.p) / dt_ + 0.5 * (a.beta + b.beta);
+}
 
 ResidualDetector::ResidualDetector(double dt, double link1_length, const ResidualConfig& c) noexcept
     : dt_(dt),
@@ -70,8 +68,11 @@ Vec2 ResidualDetector::noise() const noexcept {
 
 void ResidualDetector::update(const Measurement& m, const Vec4& p1, const Vec3& p2,
                               const Vec2& commanded, bool models_current) noexcept {
+  // The elbow's cos and sin, once per sample, for all five momentum rates.
+  const ElbowAngle elbow(m.theta(1));
   if (!primed_) {
     previous_ = m;
+    previous_elbow_ = elbow;
     primed_ = true;
     return;
   }
@@ -80,16 +81,17 @@ void ResidualDetector::update(const Measurement& m, const Vec4& p1, const Vec3& 
   // Row 1 of the dynamics needs c1, c2, c3, mu1; row 2 needs c2, c3, mu2.
   const ArmParams model1{p1(0), p1(1), p1(2), p1(3), 0.0};
   const ArmParams model2{0.0, p2(0), p2(1), 0.0, p2(2)};
-  const Vec2 rate(momentum_rate(model1, previous_, m, dt_)(0), momentum_rate(model2, previous_, m, dt_)(1));
+  const Vec2 rate(momentum_rate(model1, m, elbow)(0), momentum_rate(model2, m, elbow)(1));
   residual_ = decay_ * residual_ + gain * (rate - commanded);
   filtered_torque_ = decay_ * filtered_torque_ + gain * commanded;
   const ArmParams directions[basis] = {{link1_ * link1_, 0.0, 0.0, 0.0, 0.0},
                                        {1.0, 1.0, 0.0, 0.0, 0.0},
                                        {0.0, 0.0, link1_, 0.0, 0.0}};
   for (int a = 0; a < basis; ++a) {
-    payload_.col(a) = decay_ * payload_.col(a) + gain * momentum_rate(directions[a], previous_, m, dt_);
+    payload_.col(a) = decay_ * payload_.col(a) + gain * momentum_rate(directions[a], m, elbow);
   }
   previous_ = m;
+  previous_elbow_ = elbow;
 
   // The residual's usual level, measured while no joint is flagged; the test
   // reads everything in its units, so a coarser encoder needs no retuning.

@@ -72,7 +72,7 @@ class Controller {
                     const Vec2& desired_ahead) noexcept;
   void estimate_parameters(const ElbowAngle& elbow) noexcept;
   void estimate_paper(const ElbowAngle& elbow) noexcept;
-  void estimate_momentum() noexcept;
+  void estimate_momentum(const ElbowAngle& elbow) noexcept;
   void detect() noexcept;
   bool fault_stop() const noexcept;
   // A partial fault whose joint's torque is scaled by 1 / h_hat.

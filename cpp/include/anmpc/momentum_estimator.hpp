@@ -177,7 +177,8 @@ struct MomentumSample {
   Eigen::Matrix<double, 7, 1> ends;  // dth1, dth2, cos th2 (2 dth1 + dth2), th1, dth1 + dth2, cos th2 dth1, th2
   double coriolis = 0.0;             // sin th2 dth1 (dth1 + dth2), integrated along the interval
 
-  static MomentumSample of(const Measurement& m) noexcept;
+  // `elbow` is the trig of m.theta(1).
+  static MomentumSample of(const Measurement& m, const ElbowAngle& elbow) noexcept;
 };
 
 class MomentumRows {
@@ -227,8 +228,9 @@ class MomentumEstimator {
   // errors are measured against the models in use, `model1` and `model2`,
   // when `test_changes` is set. Returns true when the fits restarted at this
   // sample (a change of the arm).
-  bool update(const Measurement& estimate, const Vec2& effective_torque, const Vec4& model1,
-              const Vec3& model2, bool test_changes) noexcept;
+  // `elbow` is the trig of estimate.theta(1).
+  bool update(const Measurement& estimate, const ElbowAngle& elbow, const Vec2& effective_torque,
+              const Vec4& model1, const Vec3& model2, bool test_changes) noexcept;
 
   // The solutions of this step, valid when the status is ok.
   const Vec4& p1() const noexcept { return p1_; }

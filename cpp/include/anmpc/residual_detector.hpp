@@ -95,6 +95,8 @@ class ResidualDetector {
 
   void test(int joint) noexcept;
   void flag(int joint, double h) noexcept;
+  // dp/dt + beta of the model `c` over the period from the previous sample to `now`.
+  Vec2 momentum_rate(const ArmParams& c, const Measurement& now, const ElbowAngle& elbow) const noexcept;
 
   double dt_;
   double decay_;         // exp(-K dt): the observer's filter
@@ -108,6 +110,7 @@ class ResidualDetector {
 
   bool primed_ = false;
   Measurement previous_;
+  ElbowAngle previous_elbow_{0.0};
   Vec2 previous_torque_ = Vec2::Zero();
   Vec2 residual_ = Vec2::Zero();
   Vec2 filtered_torque_ = Vec2::Zero();
