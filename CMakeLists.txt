@@ -37,9 +37,10 @@ endif()
 find_package(Eigen3 3.4 CONFIG REQUIRED)
 
 function(anmpc_set_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
-  if(ANMPC_WARNINGS_AS_ERRORS)
-    target_compile_options(${target} PRIVATE -Werror)
+  if(MSVC)
+    target_compile_options(${target} PRIVATE /W4 $<$<BOOL:${ANMPC_WARNINGS_AS_ERRORS}>:/WX>)
+  else()
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${ANMPC_WARNINGS_AS_ERRORS}>:-Werror>)
   endif()
 endfunction()
 
@@ -64,9 +65,14 @@ target_compile_features(anmpc_core PUBLIC cxx_std_17)
 # No fused multiply-add contraction: results must not depend on the CPU
 # flags. PRIVATE: it governs the core's own arithmetic; the inline Eigen code
 # a consumer compiles from the headers follows the consumer's flags.
-target_compile_options(anmpc_core PRIVATE -ffp-contract=off $<$<CONFIG:Release>:-O3>)
+# MSVC's /fp:precise (its default) never contracts; /fp:contract would.
+if(MSVC)
+  target_compile_options(anmpc_core PRIVATE /fp:precise /bigobj)
+else()
+  target_compile_options(anmpc_core PRIVATE -ffp-contract=off $<$<CONFIG:Release>:-O3>)
+endif()
 if(ANMPC_NATIVE)
-  target_compile_options(anmpc_core PRIVATE -march=native)
+  target_compile_options(anmpc_core PRIVATE $<IF:$<BOOL:${MSVC}>,/arch:AVX2,-march=native>)
 endif()
 anmpc_set_warnings(anmpc_core)
 

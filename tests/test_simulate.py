@@ -134,3 +134,9 @@ def test_cli_metrics_are_strict_json_and_version(tmp_path):
     json.loads((out / "metrics.json").read_text(), parse_constant=lambda c: pytest.fail(f"non-strict {c}"))
     version = subprocess.run([sys.executable, "-m", "anmpc", "--version"], capture_output=True, text=True)
     assert version.stdout.strip() == f"anmpc {anmpc.__version__}"
+
+
+def test_short_paper_run_drops_the_events_past_its_end():
+    assert anmpc.scenarios.paper(duration=5.0).events == ()
+    kinds = [type(e).__name__ for e in anmpc.scenarios.paper(duration=22.0).events]
+    assert kinds == ["ParamChange", "ParamChange"]

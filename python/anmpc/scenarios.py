@@ -30,6 +30,7 @@ def paper(
 
     `controller` replaces the whole config (default: ControllerConfig(dt=dt));
     `horizon`, when given, overrides its horizon; its dt must equal `dt`.
+    A `duration` shorter than the paper's drops the events past its end.
     """
     config = controller if controller is not None else ControllerConfig(dt=dt)
     if horizon is not None:
@@ -43,7 +44,7 @@ def paper(
             events.append(ParamChange(start, ArmParams.payload()))
         if end < duration:
             events.append(ParamChange(end, ArmParams.nominal()))
-    if fault_time is not None:
+    if fault_time is not None and fault_time < duration:
         events.append(ActuatorFault(fault_time, fault_joint, 0.0))
     events.sort(key=lambda e: e.t)
     return Scenario(

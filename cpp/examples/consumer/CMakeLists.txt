@@ -1,6 +1,6 @@
 # A program that uses the installed anmpc C++ package, as a user's project would.
 cmake_minimum_required(VERSION 3.21)
 project(anmpc_consumer LANGUAGES CXX)
-find_package(anmpc 0.1 CONFIG REQUIRED)
+find_package(anmpc 0.2 CONFIG REQUIRED)
 add_executable(paper_loop main.cpp)
 target_link_libraries(paper_loop PRIVATE anmpc::core)

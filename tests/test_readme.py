@@ -1,0 +1,107 @@
+"""The README runs: every fenced python and sh block is executed (in a copy of
+the source tree, with a temporary HOME), and the paper run's printed output
+and metrics are compared with a fresh run.
+
+A block may be preceded by one HTML comment that says how it is run:
+  <!-- not run by tests: REASON -->   (e.g. the set-up, which .ci/run runs)
+  <!-- needs: PATH-OR-COMMAND -->     skipped with a message where it is missing
+  <!-- output of: COMMAND -->         a plain block, compared with COMMAND's output
+"""
+
+import json
+import os
+import pathlib
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from cmake_tools import build_env
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+README = ROOT / "README.md"
+FENCE = re.compile(r"(?:<!-- (?P<key>[a-z ]+): (?P<value>.*?) -->\n)?^```(?P<lang>\w*)\n(?P<code>.*?)^```$",
+                   re.M | re.S)
+SOURCE_IGNORE = shutil.ignore_patterns(".git", "build", "out", "__pycache__", "*.egg-info", ".venv")
+
+
+def blocks():
+    text = README.read_text()
+    found = []
+    for match in FENCE.finditer(text):
+        line = text.count("\n", 0, match.start("lang")) + 1
+        found.append(dict(line=line, lang=match["lang"], code=match["code"],
+                          key=match["key"], value=match["value"]))
+    return found
+
+
+RUNNABLE = [b for b in blocks() if b["lang"] in ("python", "sh")]
+
+
+def test_every_block_is_accounted_for():
+    """A block is run, explicitly not run (with a reason), or an output that is compared."""
+    for block in blocks():
+        assert block["key"] in (None, "not run by tests", "needs", "output of"), block
+        if block["lang"] not in ("python", "sh"):
+            assert block["lang"] == "" and block["key"] == "output of", \
+                f"README.md:{block['line']}: a plain block must say what it is the output of"
+
+
+@pytest.fixture(scope="module")
+def source_copy(tmp_path_factory):
+    """The tracked sources, so that blocks that build (cmake -S .) never write into the checkout."""
+    copy = tmp_path_factory.mktemp("readme") / "anmpc"
+    shutil.copytree(ROOT, copy, ignore=SOURCE_IGNORE)
+    return copy
+
+
+@pytest.mark.parametrize("block", RUNNABLE, ids=[f"line{b['line']}-{b['lang']}" for b in RUNNABLE])
+def test_block_runs(block, source_copy, tmp_path):
+    if block["key"] == "not run by tests":
+        pytest.skip(block["value"])
+    if block["key"] == "needs":
+        need = block["value"]
+        if not (pathlib.Path(need).exists() if need.startswith("/") else shutil.which(need)):
+            pytest.skip(f"needs {need}")
+    home = tmp_path / "home"
+    home.mkdir()
+    env = dict(build_env(), HOME=str(home), MPLBACKEND="Agg", ANMPC_FUZZ_SECONDS="30")
+    if block["lang"] == "python":
+        command = [sys.executable, "-c", block["code"]]
+    else:
+        command = ["bash", "-euo", "pipefail", "-c", block["code"]]
+    done = subprocess.run(command, cwd=source_copy, env=env, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, f"README.md:{block['line']}\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
+
+
+def test_paper_run_prints_the_readme_output_and_metrics(tmp_path):
+    """The numbers the README and docs/paper/metrics.json quote, from a fresh run."""
+    (output,) = [b for b in blocks() if b["key"] == "output of"]
+    args = shlex.split(output["value"])
+    assert args[:3] == ["anmpc", "run", "paper"]
+    done = subprocess.run([sys.executable, "-m", "anmpc", *args[1:]], cwd=tmp_path,
+                          capture_output=True, text=True, env=dict(os.environ, MPLBACKEND="Agg"))
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == output["code"].strip()
+    fresh = flatten(json.loads((tmp_path / args[-1] / "metrics.json").read_text()))
+    quoted = flatten(json.loads((ROOT / "docs" / "paper" / "metrics.json").read_text()))
+    assert fresh.keys() == quoted.keys()
+    for key, value in quoted.items():
+        assert fresh[key] == (pytest.approx(value, rel=1e-9, abs=1e-15) if isinstance(value, float) else value), key
+
+
+def flatten(value, prefix=""):
+    """{"a": {"b": [1, 2]}} -> {"a.b.0": 1, "a.b.1": 2}"""
+    if isinstance(value, dict):
+        items = value.items()
+    elif isinstance(value, list):
+        items = enumerate(value)
+    else:
+        return {prefix: value}
+    flat = {}
+    for key, item in items:
+        flat.update(flatten(item, f"{prefix}.{key}" if prefix else str(key)))
+    return flat
