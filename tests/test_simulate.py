@@ -34,16 +34,11 @@ def test_result_shapes(paper_result):
     np.testing.assert_array_equal(r.true_params[r.t < 10], np.tile(anmpc.ArmParams.nominal().to_array(), ((r.t < 10).sum(), 1)))
 
 
-def test_npz_round_trip_and_csv(paper_result, tmp_path):
+def test_npz_round_trip(paper_result, tmp_path):
     paper_result.to_npz(tmp_path / "r.npz")
     back = anmpc.SimResult.from_npz(tmp_path / "r.npz")
     np.testing.assert_array_equal(back.theta, paper_result.theta)
     assert back.metrics() == paper_result.metrics()
-    short = anmpc.simulate(anmpc.scenarios.paper(duration=0.5, fault_time=None, payload_interval=None))
-    short.to_csv(tmp_path / "r.csv")
-    data = np.genfromtxt(tmp_path / "r.csv", delimiter=",", names=True)
-    np.testing.assert_array_equal(data["theta1"], short.theta[:, 0])
-    np.testing.assert_array_equal(data["c1_hat"], short.estimate[:, 0])
 
 
 def test_sampled_trajectory_matches_cosine():

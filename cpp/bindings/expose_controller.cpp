@@ -43,6 +43,7 @@ const char* status_name(EstimateStatus s) {
     case EstimateStatus::non_finite: return "non_finite";
     case EstimateStatus::low_excitation: return "low_excitation";
     case EstimateStatus::uncertain: return "uncertain";
+    case EstimateStatus::stopped: return "stopped";
   }
   return "ok";
 }

@@ -120,8 +120,9 @@ Vec2 Controller::h_hat() const noexcept {
 
 bool Controller::accept_input(double t, const Vec2& theta, const Vec2& desired,
                               const Vec2& desired_ahead) noexcept {
-  if (supervisor_.mode() == Mode::safe_stop) return false;
-  if (!std::isfinite(t) || (has_stepped_ && !(t > last_time_))) {
+  if (supervisor_.mode() == Mode::safe_stop) {
+    // Nothing below runs: no estimate is produced, so none is reported.
+  } else if (!std::isfinite(t) || (has_stepped_ && !(t > last_time_))) {
     supervisor_.stop(StopReason::time_not_advancing);
   } else if (!theta.allFinite()) {
     supervisor_.stop(StopReason::non_finite_measurement);
@@ -130,7 +131,9 @@ bool Controller::accept_input(double t, const Vec2& theta, const Vec2& desired,
   } else if (!desired.allFinite() || !desired_ahead.allFinite()) {
     supervisor_.stop(StopReason::non_finite_desired);
   }
-  return supervisor_.mode() != Mode::safe_stop;
+  if (supervisor_.mode() != Mode::safe_stop) return true;
+  status_p1_ = status_p2_ = EstimateStatus::stopped;
+  return false;
 }
 
 Vec2 Controller::step(double t, const Vec2& theta, const Vec2& desired,

@@ -1,7 +1,7 @@
 """anmpc: adaptive nonlinear model predictive control of a two-link planar arm,
 with online parameter estimation and actuator fault detection."""
 
-from . import config, scenarios, sweeps
+from . import config, plotting, scenario_file, scenarios, sweeps
 from ._core import (
     ArmParams,
     CosineTrajectory,
@@ -17,6 +17,7 @@ from ._core import (
     regressor_joint1,
     regressor_joint2,
 )
+from .animation import animate
 from .config import ControllerConfig
 from .controller import Controller
 from .results import SimResult
@@ -43,11 +44,14 @@ __all__ = [
     "SineSumTrajectory",
     "Trajectory",
     "WaypointTrajectory",
+    "animate",
     "coriolis",
     "inverse_dynamics",
     "mass_matrix",
+    "plotting",
     "regressor_joint1",
     "regressor_joint2",
+    "scenario_file",
     "scenarios",
     "simulate",
     "sweep",

@@ -1070,4 +1070,4 @@ def simulate(steps: typing.SupportsInt | typing.SupportsIndex, dt: typing.Suppor
     """
 def stop_reason_names() -> list:
     ...
-__version__: str = '0.1.0'
+__version__: str = '0.2.0'

@@ -1,5 +1,6 @@
-"""Command line: `anmpc run paper --out DIR [...]` and `anmpc sweep --runs N
---out DIR [...]` (also `python -m anmpc`)."""
+"""Command line: `anmpc run paper --out DIR [...]`, `anmpc run --config
+scenario.toml --out DIR` and `anmpc sweep --runs N --out DIR [...]` (also
+`python -m anmpc`)."""
 
 from __future__ import annotations
 
@@ -9,17 +10,22 @@ import pathlib
 import sys
 from typing import List, Optional
 
-from . import scenarios
+from . import scenario_file, scenarios
 from ._core import __version__
 from .config import ControllerConfig
-from .sweeps import strict_json
-from .scenario import simulate
+from .output_folder import check_target, replaced_folder
+from .plotting import PAPER_FIGURES
+from .scenario import Scenario, simulate
 from .sensor import Encoder
+from .sweeps import strict_json
 
 
-def _fault_time(text: str) -> Optional[float]:
+_NO_FAULT = object()  # --fault-time none (None means: not given)
+
+
+def _fault_time(text: str):
     if text.lower() == "none":
-        return None
+        return _NO_FAULT
     try:
         value = float(text)
     except ValueError:
@@ -33,14 +39,19 @@ def _parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", required=True)
     run = commands.add_parser("run", help="simulate a scenario and write its figures and data",
                               formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    run.add_argument("scenario", choices=["paper"])
-    run.add_argument("--out", required=True, type=pathlib.Path, help="output directory")
-    run.add_argument("--fault-joint", type=int, default=2, choices=[1, 2])
-    run.add_argument("--fault-time", type=_fault_time, default=25.0, help="seconds, or 'none'")
+    run.add_argument("scenario", nargs="?", choices=["paper"],
+                     help="the paper's scenario (the default without --config)")
+    run.add_argument("--config", type=pathlib.Path, default=None,
+                     help="a scenario file (TOML) instead of the paper's; see docs/examples")
+    run.add_argument("--out", required=True, type=pathlib.Path, help="output folder (replaced whole)")
+    run.add_argument("--fault-joint", type=int, default=None, choices=[1, 2], help="paper only (default 2)")
+    run.add_argument("--fault-time", type=_fault_time, default=None,
+                     help="paper only: seconds, or 'none' (default 25)")
     run.add_argument("--horizon", type=int, default=None,
-                     help="prediction horizon H in periods (default: the controller's, 10)")
-    run.add_argument("--duration", type=float, default=30.0, help="seconds")
+                     help="paper only: prediction horizon H in periods (default: the controller's, 10)")
+    run.add_argument("--duration", type=float, default=None, help="paper only: seconds (default 30)")
     run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    run.add_argument("--animate", action="store_true", help="also write arm.gif, the arm moving")
 
     sweep = commands.add_parser(
         "sweep", help="Monte Carlo sweep of random scenarios (needs the 'sweep' extra)",
@@ -119,29 +130,72 @@ def _sweep(args) -> int:
     return 0
 
 
-def main(argv: Optional[List[str]] = None) -> int:
-    args = _parser().parse_args(argv)
-    if args.command == "sweep":
-        return _sweep(args)
+PAPER_OPTIONS = ("fault_joint", "fault_time", "horizon", "duration")
+# Every file `anmpc run` may write: an earlier run's folder may be replaced.
+RUN_FILES = ("result.npz", "result.csv", "metrics.json", "scenario.toml", "arm.gif", *PAPER_FIGURES)
+
+
+def _run_scenario(args) -> Scenario:
+    given = {name: getattr(args, name) for name in PAPER_OPTIONS if getattr(args, name) is not None}
+    if args.config is not None:
+        if args.scenario is not None or given:
+            options = ", ".join("--" + name.replace("_", "-") for name in given) or "paper"
+            raise ValueError(f"--config: cannot be combined with {options} (put them in the file)")
+        return scenario_file.load(args.config)
+    if "fault_time" in given and given["fault_time"] is _NO_FAULT:
+        given["fault_time"] = None
+    return scenarios.paper(**given)
+
+
+def _has_matplotlib() -> bool:
     try:
-        scenario = scenarios.paper(fault_joint=args.fault_joint, fault_time=args.fault_time,
-                                   horizon=args.horizon, duration=args.duration)
+        import matplotlib  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _run(args) -> int:
+    try:
+        scenario = _run_scenario(args)
+        check_target(args.out, RUN_FILES)
     except ValueError as error:
         print(f"anmpc: error: {error}", file=sys.stderr)
         return 2
+    except OSError as error:  # the scenario file
+        print(f"anmpc: error: --config: {error.filename}: {error.strerror}", file=sys.stderr)
+        return 2
+    figures = not args.no_figures or args.animate
+    if figures and not _has_matplotlib():
+        print("anmpc: warning: figures skipped: they need the plot extra (pip install 'anmpc[plot]')",
+              file=sys.stderr)
+        figures = False
     result = simulate(scenario)
-    args.out.mkdir(parents=True, exist_ok=True)
     metrics = result.metrics()
-    result.to_npz(args.out / "result.npz")
-    result.to_csv(args.out / "result.csv")
-    # Strict JSON: a metric that does not exist (NaN) is written as null.
-    (args.out / "metrics.json").write_text(json.dumps(strict_json(metrics), indent=2, allow_nan=False) + "\n")
-    if not args.no_figures:
-        from .plotting import paper_figures
-        paper_figures(result, args.out)
+    try:
+        with replaced_folder(args.out) as staging:
+            result.to_npz(staging / "result.npz")
+            result.to_csv(staging / "result.csv")
+            # Strict JSON: a metric that does not exist (NaN) is written as null.
+            (staging / "metrics.json").write_text(json.dumps(strict_json(metrics), indent=2, allow_nan=False) + "\n")
+            scenario.to_toml(staging / "scenario.toml")
+            if figures and not args.no_figures:
+                from .plotting import paper_figures
+                paper_figures(result, staging)
+            if figures and args.animate:
+                from .animation import animate
+                animate(result, staging / "arm.gif")
+    except OSError as error:
+        print(f"anmpc: error: writing {args.out}: {error}", file=sys.stderr)
+        return 1
     print(_table(metrics))
     print(f"wrote {args.out}")
     return 0
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    args = _parser().parse_args(argv)
+    return _sweep(args) if args.command == "sweep" else _run(args)
 
 
 if __name__ == "__main__":  # pragma: no cover

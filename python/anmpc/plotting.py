@@ -1,156 +1,313 @@
-"""Figures 7-10 of the paper from a SimResult (needs matplotlib: the `plot` extra)."""
+"""Figures of a SimResult (needs matplotlib: the `plot` extra).
+
+Panels draw on an axes the caller owns (`ax=`); figures fill a Figure the
+caller owns (`fig=`). Without one, a new pyplot figure is made, so
+`plt.show()` and notebooks display it. Nothing here changes the backend.
+Every function returns what it drew on.
+"""
 
 from __future__ import annotations
 
 import pathlib
-from typing import List
+from typing import List, Optional, Tuple
 
 import numpy as np
 
+from .metrics import PARAM_NAMES
+from .result_table import PARAM_UNITS
 from .results import SimResult
 
+PARAM_LABELS = {"c1": "c1", "c2": "c2", "c3": "c3", "mu1": "μ1", "mu2": "μ2"}
+# The parameters each joint's estimator gives the law (docs/design.md §5).
+LAW_PARAMS = {1: ("c1", "mu1"), 2: ("c2", "c3", "mu2")}
+RAW_COLUMNS = {1: ("c1", "c2", "c3", "mu1"), 2: ("c2", "c3", "mu2")}
+FAULT_COLOR, FLAG_COLOR, PAYLOAD_COLOR = "tab:red", "tab:green", "0.92"
+PAPER_FIGURES = ("fig7_tracking.png", "fig8_estimates_joint1.png", "fig9_estimates_joint2.png",
+                 "fig10_fault_detection.png")
 
-def _pyplot():
+
+def _new_figure(figsize) -> "Figure":  # noqa: F821
     try:
-        import matplotlib
+        import matplotlib.pyplot as plt
     except ImportError as error:  # pragma: no cover - depends on the install
         raise ImportError("plotting needs matplotlib: pip install 'anmpc[plot]'") from error
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
+    return plt.figure(figsize=figsize, layout="constrained")
 
 
-def _mark_events(ax, result: SimResult) -> None:
-    for t, joint, _gain in result.fault_events:
-        ax.axvline(t, color="tab:red", lw=0.8, ls=":", label=f"actuator {int(joint)} fails")
+def _axes(ax):
+    return ax if ax is not None else _new_figure((8, 3)).add_subplot()
 
 
-def _estimates(result: SimResult, path, title, columns, raw, raw_columns) -> None:
-    plt = _pyplot()
-    names = {0: "c1", 1: "c2", 2: "c3", 3: "μ1", 4: "μ2"}
-    fig, axes = plt.subplots(len(columns), 1, figsize=(9, 2.2 * len(columns)), sharex=True)
-    for ax, col, raw_col in zip(axes, columns, raw_columns):
-        truth = result.true_params[:, col]
-        ax.plot(result.t, raw[:, raw_col], ".", ms=0.6, color="0.75", label="raw estimate")
-        ax.plot(result.t, result.estimate[:, col], color="tab:blue", lw=1.2, label="mode-filtered (used)")
-        ax.plot(result.t, truth, "k--", lw=1.0, label="true")
+# ------------------------------------------------------------- annotations
+
+def payload_intervals(result: SimResult) -> List[Tuple[float, float]]:
+    """The intervals where the plant's parameters differ from its first ones."""
+    changed = np.any(result.true_params != result.true_params[0], axis=1)
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], changed.astype(int), [0]])))
+    end_time = result.t[-1] + result.dt
+    return [(float(result.t[a]), float(result.t[b]) if b < len(result.t) else float(end_time))
+            for a, b in zip(edges[::2], edges[1::2])]
+
+
+def mark_events(ax, result: SimResult, joint: Optional[int] = None) -> None:
+    """Payload shaded, actuator faults dotted red, flags solid green
+    (only `joint`'s when given)."""
+    for start, end in payload_intervals(result):
+        ax.axvspan(start, end, color=PAYLOAD_COLOR, zorder=0, label="payload")
+    for t, j, gain in result.fault_events:
+        if gain < 1.0 and joint in (None, int(j)):
+            ax.axvline(t, color=FAULT_COLOR, lw=1.0, ls=":", label=f"actuator {int(j)} fails (h={gain:g})")
+    for j in (1, 2):
+        flagged = result.fault_time(j)
+        if flagged is not None and joint in (None, j):
+            ax.axvline(flagged, color=FLAG_COLOR, lw=1.0, label=f"joint {j} flagged at {flagged:.3f} s")
+
+
+def _legend(ax, **kwargs) -> None:
+    """Above the axes, so that it covers no data; duplicates dropped."""
+    handles, labels = ax.get_legend_handles_labels()
+    unique = dict(zip(labels, handles))
+    ax.legend(unique.values(), unique.keys(), loc="lower left", bbox_to_anchor=(0, 1.0), ncol=6,
+              fontsize=7, frameon=False, **kwargs)
+
+
+def fault_window(result: SimResult) -> Optional[Tuple[float, float]]:
+    """A window around the first actuator fault and its flag, or None."""
+    fault = result.first_fault_event()
+    if fault is None:
+        return None
+    flags = [t for t in (result.fault_time(1), result.fault_time(2)) if t is not None and t >= fault]
+    end = min(flags) if flags else fault + 0.35
+    return fault - 0.1 * (end - fault + 0.1), end + 0.5 * (end - fault + 0.1)
+
+
+# ------------------------------------------------------------------ panels
+
+def plot_angles(result: SimResult, joint: int, ax=None):
+    ax = _axes(ax)
+    i = joint - 1
+    ax.plot(result.t, result.theta[:, i], color="tab:blue", lw=1.2, label="measured θ")
+    ax.plot(result.t, result.theta_des[:, i], "k--", lw=0.9, label="desired θˢ")
+    mark_events(ax, result)
+    ax.set_ylabel(f"θ{joint} [rad]")
+    return ax
+
+
+def plot_error(result: SimResult, ax=None):
+    """θˢ − θ of both joints on a symmetric-log axis: linear within ±1e-4 rad,
+    so the tracking error and the drift after a stop are both readable."""
+    ax = _axes(ax)
+    for i, color in enumerate(("tab:blue", "tab:orange")):
+        ax.plot(result.t, result.error[:, i], color=color, lw=0.8, label=f"θ{i + 1}ˢ − θ{i + 1}")
+    ax.set_yscale("symlog", linthresh=1e-4, linscale=1.0)
+    ticks = [-1.0, -1e-2, -1e-4, 0.0, 1e-4, 1e-2, 1.0]
+    ax.set_yticks(ticks, [f"{t:g}" for t in ticks])
+    mark_events(ax, result)
+    ax.set_ylabel("tracking error [rad]")
+    return ax
+
+
+def plot_torque(result: SimResult, ax=None):
+    ax = _axes(ax)
+    for i, color in enumerate(("tab:blue", "tab:orange")):
+        ax.plot(result.t, result.tau[:, i], color=color, lw=0.8, label=f"τ{i + 1}")
+    mark_events(ax, result)
+    ax.set_ylabel("torque [N m]")
+    return ax
+
+
+def plot_estimate(result: SimResult, param: str, ax=None, joint: Optional[int] = None, zoom=False):
+    """The estimate the law used, the truth and, with `joint`, that joint's raw
+    estimate (only where one was produced). `zoom`: y-limits from the data
+    (a fault's blow-up shows); otherwise around the truth."""
+    ax = _axes(ax)
+    col = PARAM_NAMES.index(param)
+    truth = result.true_params[:, col]
+    if joint is not None:
+        raw = result.raw_p1 if joint == 1 else result.raw_p2
+        ax.plot(result.t, raw[:, RAW_COLUMNS[joint].index(param)], ".", ms=1.0, color="0.6",
+                label=f"raw P{joint} (where produced)")
+    ax.plot(result.t, result.estimate[:, col], color="tab:blue", lw=1.2, label="used by the law")
+    ax.plot(result.t, truth, "k--", lw=1.0, label="true")
+    if not zoom:
         span = truth.max() - truth.min()
         ax.set_ylim(truth.min() - 0.5 * span - 0.3 * truth.min(), truth.max() + 0.5 * span + 0.3 * truth.max())
-        ax.set_ylabel(names[col])
-        _mark_events(ax, result)
-    axes[0].set_title(title)
-    axes[0].legend(loc="upper left", fontsize=8, ncol=4)
+    mark_events(ax, result, joint)
+    ax.set_ylabel(f"{PARAM_LABELS[param]} [{PARAM_UNITS[param]}]")
+    return ax
+
+
+def _is_paper_detector(result: SimResult) -> bool:
+    return result.scenario is None or result.scenario.controller.detector == "paper"
+
+
+def plot_statistic(result: SimResult, joint: int, ax=None):
+    """The paper's V_i against V_iˢ (paper chain), or the detector's statistic
+    against 1; the threshold sits inside the frame."""
+    ax = _axes(ax)
+    i = joint - 1
+    if _is_paper_detector(result):
+        values, threshold, name = result.v[:, i], float(result.v_threshold[i]), f"V{joint}"
+        threshold_label = f"threshold V{joint}ˢ = {threshold:g}"
+    else:
+        values, threshold, name = result.statistic[:, i], 1.0, f"statistic, joint {joint}"
+        threshold_label = "threshold (1)"
+    floor = 1e-6 * threshold
+    shown = np.maximum(values, floor)
+    ax.semilogy(result.t, shown, color="tab:blue", lw=1.0, label=name)
+    ax.axhline(threshold, color="tab:orange", lw=1.0, label=threshold_label)
+    finite = shown[np.isfinite(shown)]
+    low = min(finite.min() if finite.size else threshold, threshold)
+    high = max(finite.max() if finite.size else threshold, threshold)
+    ax.set_ylim(low / 3, high * 3)  # half a decade of margin: the threshold never sits on the frame
+    from matplotlib.ticker import NullFormatter
+    ax.yaxis.set_minor_formatter(NullFormatter())
+    mark_events(ax, result, joint)
+    ax.set_ylabel(f"{name} [1]")
+    return ax
+
+
+def plot_statistics(result: SimResult, ax=None):
+    """Both joints' detector statistics in units of their thresholds (flag above 1)."""
+    ax = _axes(ax)
+    for i, color in enumerate(("tab:blue", "tab:orange")):
+        ax.semilogy(result.t, np.maximum(result.statistic[:, i], 1e-6), color=color, lw=0.8,
+                    label=f"joint {i + 1} / threshold")
+    ax.axhline(1.0, color="k", lw=0.8, ls="--", label="threshold")
+    from matplotlib.ticker import NullFormatter
+    ax.yaxis.set_minor_formatter(NullFormatter())
+    mark_events(ax, result)
+    ax.set_ylabel("detector statistic [1]")
+    return ax
+
+
+def plot_mode(result: SimResult, ax=None):
+    from .result_table import MODE_NAMES
+    ax = _axes(ax)
+    ax.step(result.t, result.mode, where="post", color="k", lw=1.0)
+    ax.set_yticks(range(len(MODE_NAMES)), MODE_NAMES, fontsize=7)
+    ax.set_ylim(-0.5, len(MODE_NAMES) - 0.5)
+    mark_events(ax, result)
+    ax.set_ylabel("mode")
+    return ax
+
+
+def _zoom(ax, result: SimResult, window, last_row: bool) -> None:
+    """The fault's window, labelled in milliseconds from the fault."""
+    start, end = window
+    fault = result.first_fault_event()
+    ax.set_xlim(start, end)
+    ticks = np.array(ax.get_xticks())
+    ax.set_xticks(ticks, [f"{1e3 * (t - fault):.0f}" for t in ticks])
+    ax.set_xlim(start, end)
+    if last_row:
+        ax.set_xlabel("ms from the fault")
+
+
+def _annotate_delay(ax, result: SimResult, joint: int) -> None:
+    fault, flagged = result.first_fault_event(), result.fault_time(joint)
+    if fault is None or flagged is None or flagged < fault:
+        return
+    y = 0.9
+    ax.annotate("", xy=(flagged, y), xytext=(fault, y), xycoords=("data", "axes fraction"),
+                arrowprops=dict(arrowstyle="<->", color="k", lw=0.8))
+    ax.text(0.5 * (fault + flagged), y + 0.02, f"{1e3 * (flagged - fault):.0f} ms",
+            transform=ax.get_xaxis_transform(), ha="center", va="bottom", fontsize=8)
+
+
+# ----------------------------------------------------------------- figures
+
+def _grid(fig, rows: int, zoomed: bool):
+    """One row per quantity: the whole run, and beside it the fault's window."""
+    if not zoomed:
+        return [(ax, None) for ax in fig.subplots(rows, 1, sharex=True, squeeze=False)[:, 0]]
+    axes = fig.subplots(rows, 2, sharex="col", squeeze=False, gridspec_kw=dict(width_ratios=(3, 1)))
+    return [(row[0], row[1]) for row in axes]
+
+
+def tracking_figure(result: SimResult, fig=None):
+    """Fig. 7 redrawn: θ1, θ2 against the desired path, the tracking error and
+    the torques; payload shaded, the fault and the flag marked."""
+    fig = fig if fig is not None else _new_figure((9, 8))
+    axes = fig.subplots(4, 1, sharex=True)
+    plot_angles(result, 1, axes[0])
+    plot_angles(result, 2, axes[1])
+    plot_error(result, axes[2])
+    plot_torque(result, axes[3])
+    for ax in axes:
+        _legend(ax)
     axes[-1].set_xlabel("time [s]")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    fig.suptitle("Fig. 7: tracking", fontsize=10)
+    return fig
+
+
+def estimates_figure(result: SimResult, joint: int, fig=None):
+    """Figs. 8 (joint 1) and 9 (joint 2) redrawn: the parameters this joint's
+    estimator gives the law, and the fault's window, where the raw estimates blow up."""
+    fig = fig if fig is not None else _new_figure((10, 2.4 * len(LAW_PARAMS[joint]) + 0.6))
+    window = fault_window(result)
+    params = LAW_PARAMS[joint]
+    for row, ((ax, zoom_ax), param) in enumerate(zip(_grid(fig, len(params), window is not None), params)):
+        plot_estimate(result, param, ax, joint)
+        _legend(ax)
+        if zoom_ax is not None:
+            plot_estimate(result, param, zoom_ax, joint, zoom=True)
+            _zoom(zoom_ax, result, window, row == len(params) - 1)
+            visible = (result.t >= window[0]) & (result.t <= window[1])
+            raw = (result.raw_p1 if joint == 1 else result.raw_p2)[visible, RAW_COLUMNS[joint].index(param)]
+            shown = np.concatenate([raw[np.isfinite(raw)], result.estimate[visible, PARAM_NAMES.index(param)]])
+            margin = 0.05 * (shown.max() - shown.min()) + 1e-12
+            zoom_ax.set_ylim(shown.min() - margin, shown.max() + margin)  # the blow-up, whole
+    fig.axes[-1 if window is None else -2].set_xlabel("time [s]")
+    fig.suptitle(f"Fig. {7 + joint}: joint {joint}'s estimator P{joint}", fontsize=10)
+    return fig
+
+
+def detection_figure(result: SimResult, fig=None):
+    """Fig. 10 redrawn: each joint's statistic against its threshold, and the
+    fault's window in ms, with the detection delay written on."""
+    fig = fig if fig is not None else _new_figure((10, 5.5))
+    window = fault_window(result)
+    for joint, (ax, zoom_ax) in zip((1, 2), _grid(fig, 2, window is not None)):
+        plot_statistic(result, joint, ax)
+        _legend(ax)
+        if zoom_ax is not None:
+            plot_statistic(result, joint, zoom_ax)
+            _zoom(zoom_ax, result, window, joint == 2)
+            _annotate_delay(zoom_ax, result, joint)
+    fig.axes[-1 if window is None else -2].set_xlabel("time [s]")
+    fig.suptitle("Fig. 10: fault detection", fontsize=10)
+    return fig
+
+
+def overview(result: SimResult, fig=None):
+    """Angles, tracking error, torques, both statistics and the mode, one panel each."""
+    fig = fig if fig is not None else _new_figure((9, 10))
+    axes = fig.subplots(6, 1, sharex=True)
+    plot_angles(result, 1, axes[0])
+    plot_angles(result, 2, axes[1])
+    plot_error(result, axes[2])
+    plot_torque(result, axes[3])
+    plot_statistics(result, axes[4])
+    plot_mode(result, axes[5])
+    for ax in axes[:5]:
+        _legend(ax)
+    axes[-1].set_xlabel("time [s]")
+    return fig
 
 
 def paper_figures(result: SimResult, outdir) -> List[pathlib.Path]:
-    """Write fig7_tracking.png, fig8_estimates_joint1.png, fig9_estimates_joint2.png
-    and fig10_fault_detection.png into `outdir`; returns their paths."""
-    plt = _pyplot()
-    out = pathlib.Path(outdir)
-    out.mkdir(parents=True, exist_ok=True)
-    paths = [out / name for name in ("fig7_tracking.png", "fig8_estimates_joint1.png",
-                                     "fig9_estimates_joint2.png", "fig10_fault_detection.png")]
-
-    fig, axes = plt.subplots(2, 1, figsize=(9, 5), sharex=True)
-    for joint, ax in enumerate(axes):
-        ax.plot(result.t, result.theta[:, joint], color="tab:blue", lw=1.2, label="measured θ")
-        ax.plot(result.t, result.theta_des[:, joint], "k--", lw=0.9, label="desired θˢ")
-        ax.set_ylabel(f"θ{joint + 1} [rad]")
-        _mark_events(ax, result)
-    axes[0].set_title("Fig. 7: tracking (payload 10-20 s)")
-    axes[0].legend(loc="upper left", fontsize=8)
-    axes[-1].set_xlabel("time [s]")
-    fig.tight_layout()
-    fig.savefig(paths[0], dpi=110)
-    plt.close(fig)
-
-    _estimates(result, paths[1], "Fig. 8: joint 1 estimator P1 (c1, μ1 used by the law)",
-               [0, 3], result.raw_p1, [0, 3])
-    _estimates(result, paths[2], "Fig. 9: joint 2 estimator P2 (c2, c3, μ2 used by the law)",
-               [1, 2, 4], result.raw_p2, [0, 1, 2])
-
-    fig, axes = plt.subplots(2, 1, figsize=(9, 5), sharex=True)
-    for joint, ax in enumerate(axes):
-        threshold = result.v_threshold[joint]
-        ax.semilogy(result.t, np.maximum(result.v[:, joint], 1e-6), color="tab:blue", lw=1.2,
-                    label=f"V{joint + 1}")
-        ax.axhline(threshold, color="tab:orange", lw=1.0, label=f"threshold V{joint + 1}ˢ = {threshold:g}")
-        flagged = result.fault_time(joint + 1)
-        if flagged is not None:
-            ax.axvline(flagged, color="tab:green", lw=1.2, label=f"flagged at {flagged:.3f} s")
-        _mark_events(ax, result)
-        ax.set_ylabel(f"V{joint + 1}")
-        ax.legend(loc="upper left", fontsize=8)
-    axes[0].set_title("Fig. 10: fault detection (21)-(23)")
-    axes[-1].set_xlabel("time [s]")
-    fig.tight_layout()
-    fig.savefig(paths[3], dpi=110)
-    plt.close(fig)
-    return paths
-
-
-def sweep_figures(table) -> dict:
-    """The sweep's figures as matplotlib Figures (no pyplot, no backend
-    change): file name -> Figure."""
+    """Write the four paper figures (PAPER_FIGURES) into `outdir`; returns
+    their paths. Drawn on plain Figures: no pyplot state, no backend change."""
     from matplotlib.figure import Figure
 
-    from .sweeps import roc
-
-    ok = table[table["error"] == ""]
-    figures = {}
-
-    fig = Figure(figsize=(7, 4), layout="constrained")
-    ax = fig.add_subplot()
-    faulted = ok[ok["fault"] != "none"]
-    delays = {}
-    for kind in ("total", "partial"):
-        rows = faulted[faulted["fault"] == kind]
-        joint_delay = np.where(rows["fault_joint"] == 1, rows["j1_delay"], rows["j2_delay"]).astype(float)
-        delays[kind] = 1e3 * joint_delay[np.isfinite(joint_delay)]
-    finite = np.concatenate([d for d in delays.values()] + [np.array([1.0])])
-    bins = np.geomspace(max(finite.min(), 1.0), max(finite.max(), 10.0), 40)
-    for kind, values in delays.items():
-        ax.hist(values, bins=bins, alpha=0.6, label=f"{kind} faults ({values.size} flagged)")
-    ax.set_xscale("log")
-    ax.set_xlabel("detection delay, from the fault or the first driven period [ms]")
-    ax.set_ylabel("runs")
-    ax.legend()
-    figures["delay_histogram.png"] = fig
-
-    fig = Figure(figsize=(5.5, 5), layout="constrained")
-    ax = fig.add_subplot()
-    points = roc(ok)
-    fa = [p["false_alarm_rate"] for p in points]
-    det = [p["detection_rate"] for p in points]
-    ax.plot(fa, det, "o-", color="tab:blue")
-    for p in points:
-        ax.annotate(f"×{p['scale']:.2g}", (p["false_alarm_rate"], p["detection_rate"]),
-                    textcoords="offset points", xytext=(4, -10), fontsize=7)
-    # Linear below 1 %, logarithmic above: good detectors live near 0.
-    ax.set_xscale("symlog", linthresh=0.01, linscale=0.5)
-    ax.set_xlim(0.0, 1.0)
-    ax.set_ylim(-0.02, 1.02)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.set_xlabel("false-alarm rate (runs)")
-    ax.set_ylabel("detection rate (faulted runs)")
-    ax.set_title("ROC over the detector's threshold (×: scale of the configured one)", fontsize=9)
-    figures["roc.png"] = fig
-
-    fig = Figure(figsize=(6, 4), layout="constrained")
-    ax = fig.add_subplot()
-    families = sorted(set(ok["family"]))
-    false_alarm = ok["j1_false_alarm"] | ok["j2_false_alarm"]
-    rates = [100 * false_alarm[ok["family"] == f].mean() for f in families]
-    counts = [int((ok["family"] == f).sum()) for f in families]
-    bars = ax.bar(families, rates, color="tab:red")
-    for bar, rate, count in zip(bars, rates, counts):
-        ax.annotate(f"{rate:.0f} % of {count}", (bar.get_x() + bar.get_width() / 2, rate),
-                    ha="center", va="bottom", fontsize=8)
-    ax.set_ylim(0, 105)
-    ax.set_ylabel("runs with a false alarm [%]")
-    figures["false_alarms_by_family.png"] = fig
-    return figures
+    out = pathlib.Path(outdir)
+    figures = ((PAPER_FIGURES[0], (9, 8), tracking_figure),
+               (PAPER_FIGURES[1], (10, 5.4), lambda r, fig: estimates_figure(r, 1, fig)),
+               (PAPER_FIGURES[2], (10, 7.8), lambda r, fig: estimates_figure(r, 2, fig)),
+               (PAPER_FIGURES[3], (10, 5.5), detection_figure))
+    paths = []
+    for name, size, draw in figures:
+        draw(result, Figure(figsize=size, layout="constrained")).savefig(out / name, dpi=110)
+        paths.append(out / name)
+    return paths

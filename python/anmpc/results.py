@@ -2,16 +2,19 @@
 
 from __future__ import annotations
 
-import csv
 import dataclasses
+import json
 import math
-from typing import Dict, List, Optional
+from typing import TYPE_CHECKING, Any, Dict, List, Optional
 
 import numpy as np
 
-from . import _core, metrics as run_metrics
+from . import metrics as run_metrics, result_table
+from ._core import __version__
 from .metrics import PARAM_NAMES
-MODE_NAMES = tuple(m.name for m in sorted(_core.Mode.__members__.values(), key=int))
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .scenario import Scenario
 
 
 @dataclasses.dataclass
@@ -27,7 +30,8 @@ class SimResult:
     statistic: the detector's statistic per joint (flagged above 1; V_i / V_i^s
     for the paper's detector); h_hat: the believed fault gain per joint;
     residual: the momentum residual (N m, momentum chain); fault_events: rows
-    (t, joint, gain).
+    (t, joint, gain). `scenario` and `version` say how the result was made
+    (anmpc.result_table lists every column with its unit).
     """
 
     t: np.ndarray
@@ -51,6 +55,8 @@ class SimResult:
     reason: np.ndarray
     fault_events: np.ndarray
     v_threshold: np.ndarray
+    scenario: Optional["Scenario"] = None
+    version: str = __version__
 
     def __post_init__(self) -> None:
         self.fault = np.asarray(self.fault, dtype=bool)
@@ -128,31 +134,49 @@ class SimResult:
         flagged = np.flatnonzero(self.fault.any(axis=1))
         return float(np.abs(self.tau[flagged[0]:]).max()) if flagged.size else None
 
-    def _columns(self) -> Dict[str, np.ndarray]:
-        cols = {"t": self.t}
-        pairs = {"theta": self.theta, "theta_des": self.theta_des, "velocity": self.velocity,
-                 "tau": self.tau, "h": self.gains, "v": self.v, "fault": self.fault.astype(int)}
-        for name, values in pairs.items():
-            cols[f"{name}1"], cols[f"{name}2"] = values[:, 0], values[:, 1]
-        for i, name in enumerate(PARAM_NAMES):
-            cols[f"{name}_hat"] = self.estimate[:, i]
-            cols[f"{name}_true"] = self.true_params[:, i]
-        cols["mode"] = self.mode
-        return cols
+    @classmethod
+    def _array_fields(cls) -> List[str]:
+        return [f.name for f in dataclasses.fields(cls) if f.name not in ("scenario", "version")]
+
+    def to_pandas(self):
+        """A DataFrame indexed by time: every series, one column per joint or
+        parameter; mode, reason and fault kind as categoricals; units in
+        `attrs["units"]`, the scenario (JSON) and version in `attrs`. Needs pandas."""
+        return result_table.to_pandas(self)
+
+    def to_xarray(self):
+        """A Dataset with time, joint and parameter dimensions; units and
+        meanings in each variable's attrs; the scenario and version in the
+        Dataset's. Needs xarray."""
+        return result_table.to_xarray(self)
 
     def to_csv(self, path) -> None:
-        cols = self._columns()
+        """The to_pandas columns, streamed (bounded memory for any length)."""
         with open(path, "w", newline="") as f:
-            writer = csv.writer(f)
-            writer.writerow(cols.keys())
-            writer.writerows(zip(*(c.tolist() for c in cols.values())))
+            result_table.write_csv(self, f)
 
     def to_npz(self, path) -> None:
-        """Writes to `path` as given (numpy would append .npz to a bare name)."""
+        """Writes to `path` as given (numpy would append .npz to a bare name),
+        with the scenario (JSON) and version beside the arrays."""
+        arrays = {name: getattr(self, name) for name in self._array_fields()}
+        provenance = result_table.provenance(self)
         with open(path, "wb") as f:
-            np.savez_compressed(f, **{f_.name: getattr(self, f_.name) for f_ in dataclasses.fields(self)})
+            np.savez_compressed(f, **arrays, **{k: np.array(v) for k, v in provenance.items()})
 
     @classmethod
     def from_npz(cls, path) -> "SimResult":
         with np.load(path) as data:
-            return cls(**{f.name: data[f.name] for f in dataclasses.fields(cls)})
+            arrays: Dict[str, Any] = {name: data[name] for name in cls._array_fields()}
+            scenario_json = str(data["scenario"]) if "scenario" in data.files else ""
+            version = str(data["anmpc_version"]) if "anmpc_version" in data.files else ""
+        scenario = None
+        if scenario_json:
+            from .scenario import Scenario
+            scenario = Scenario.from_dict(json.loads(scenario_json))
+        return cls(**arrays, scenario=scenario, version=version)
+
+    def plot(self, fig=None):
+        """The overview figure (anmpc.plotting.overview): angles, errors,
+        torques, the detector's statistic and the mode. Returns the Figure."""
+        from .plotting import overview
+        return overview(self, fig=fig)

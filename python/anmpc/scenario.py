@@ -154,6 +154,29 @@ class Scenario:
     def steps(self) -> int:
         return _steps(self.duration, self.dt)
 
+    def to_dict(self) -> dict:
+        """Plain data (numbers, strings, lists, tables): TOML or JSON as it is (anmpc.scenario_file)."""
+        from .scenario_file import to_dict
+        return to_dict(self)
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> "Scenario":
+        """The inverse of to_dict; a partial dict takes the defaults. ValueError names a bad key."""
+        from .scenario_file import from_dict
+        return from_dict(data)
+
+    @classmethod
+    def from_toml(cls, path) -> "Scenario":
+        from .scenario_file import load
+        return load(path)
+
+    def to_toml(self, path) -> None:
+        """Writes the TOML file that from_toml reads back to the same scenario."""
+        from .scenario_file import dumps
+        text = dumps(self.to_dict())
+        with open(path, "w") as f:
+            f.write(text)
+
 
 def simulate(scenario: Scenario) -> SimResult:
     """Run the whole scenario in C++ (GIL released); one row per control step."""
@@ -171,6 +194,7 @@ def simulate(scenario: Scenario) -> SimResult:
         **arrays,
         fault_events=np.array(faults, dtype=float).reshape(-1, 3),
         v_threshold=np.array(scenario.controller.v_threshold),
+        scenario=scenario,
     )
 
 

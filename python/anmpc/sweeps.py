@@ -206,7 +206,7 @@ def write(table, out: pathlib.Path, *, figures: bool = True) -> List[pathlib.Pat
     text = json.dumps(strict_json(summary(table)), indent=2, allow_nan=False) + "\n"
     written.append(_atomic(out / "summary.json", lambda path: pathlib.Path(path).write_text(text)))
     if figures:
-        from .plotting import sweep_figures
+        from .sweep_figures import sweep_figures
         for fig_name, fig in sweep_figures(table).items():
             written.append(_atomic(out / fig_name, lambda path, f=fig: f.savefig(path, dpi=110, format="png")))
     return written

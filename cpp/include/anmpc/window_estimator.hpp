@@ -18,6 +18,7 @@ enum class EstimateStatus {
   non_finite,
   low_excitation,   // momentum chain: the fit's rows hold too little motion
   uncertain,        // momentum chain: some parameter's standard error is too large
+  stopped,          // SAFE_STOP: the step estimated nothing
 };
 
 template <int N>

@@ -1,0 +1,118 @@
+"""`anmpc run`: scenario files, the folder written whole or not at all, bad
+targets refused before simulating, and runs without matplotlib."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import anmpc
+from anmpc import cli
+
+USER_FILE = '''
+duration = 3.0
+
+[desired]
+type = "waypoint"
+t = [0.0, 1.0, 2.5]
+theta = [[0.0, 0.0], [0.5, -0.3], [0.5, -0.3]]
+
+[sensor]
+counts_per_rev = 65536
+
+[controller]
+estimator = "momentum"
+detector = "residual"
+hold_horizon = 0.15
+
+[[events]]
+type = "actuator_fault"
+t = 2.0
+joint = 1
+gain = 0.0
+'''
+
+
+def run(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "anmpc", *map(str, args)], capture_output=True, text=True,
+                          cwd=cwd)
+
+
+def test_config_run_writes_a_folder_that_repeats_itself(tmp_path):
+    (tmp_path / "user.toml").write_text(USER_FILE)
+    first = run("run", "--config", tmp_path / "user.toml", "--out", tmp_path / "a", "--no-figures")
+    assert first.returncode == 0, first.stderr
+    assert {p.name for p in (tmp_path / "a").iterdir()} == {"result.npz", "result.csv", "metrics.json",
+                                                             "scenario.toml"}
+    again = run("run", "--config", tmp_path / "a" / "scenario.toml", "--out", tmp_path / "b", "--no-figures")
+    assert again.returncode == 0, again.stderr
+    a = anmpc.SimResult.from_npz(tmp_path / "a" / "result.npz")
+    b = anmpc.SimResult.from_npz(tmp_path / "b" / "result.npz")
+    np.testing.assert_array_equal(a.tau, b.tau)
+    assert a.scenario.controller.estimator == "momentum" and a.scenario.sensor.counts_per_rev == 65536
+    assert (tmp_path / "a" / "metrics.json").read_text() == (tmp_path / "b" / "metrics.json").read_text()
+
+
+def test_a_failed_write_leaves_the_previous_folder_untouched(tmp_path, monkeypatch, capsys):
+    out = tmp_path / "run"
+    assert cli.main(["run", "paper", "--duration", "1", "--out", str(out), "--no-figures"]) == 0
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+
+    def disk_full(self, path):
+        with open(path, "w") as f:
+            f.write("half a fi")
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(anmpc.SimResult, "to_csv", disk_full)
+    assert cli.main(["run", "paper", "--duration", "2", "--out", str(out), "--no-figures"]) == 1
+    assert "No space left on device" in capsys.readouterr().err
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    assert [p.name for p in tmp_path.iterdir()] == ["run"]  # no staging folder left behind
+
+
+@pytest.mark.parametrize("target, message", [
+    ("file", "is a file"), ("foreign", "holds files anmpc did not write"),
+    ("/proc/anmpc-out", "cannot write into /proc"),
+])
+def test_bad_targets_exit_2_before_simulating(target, message, tmp_path):
+    (tmp_path / "file").write_text("x")
+    (tmp_path / "foreign").mkdir()
+    (tmp_path / "foreign" / "thesis.tex").write_text("x")
+    done = run("run", "paper", "--out", target, cwd=tmp_path)
+    assert done.returncode == 2 and message in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1 and "Traceback" not in done.stderr
+    assert (tmp_path / "foreign" / "thesis.tex").exists()
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--config", "missing.toml"], "--config: missing.toml: No such file"),
+    (["paper", "--config", "x.toml"], "--config: cannot be combined with paper"),
+    (["--config", "x.toml", "--fault-time", "3"], "cannot be combined with --fault-time"),
+])
+def test_config_errors_exit_2(args, message, tmp_path):
+    (tmp_path / "x.toml").write_text("duration = 1.0\n")
+    done = run("run", *args, "--out", "o", cwd=tmp_path)
+    assert done.returncode == 2 and message in done.stderr, done.stderr
+
+
+def test_without_matplotlib_the_data_is_written_and_a_warning_says_why(tmp_path):
+    code = ("import sys; sys.modules['matplotlib'] = None; from anmpc.cli import main;"
+            f"sys.exit(main(['run', 'paper', '--duration', '1', '--out', {str(tmp_path / 'o')!r}]))")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert "figures skipped: they need the plot extra" in done.stderr
+    assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["metrics.json", "result.csv", "result.npz",
+                                                                   "scenario.toml"]
+
+
+def test_animate_writes_the_gif(tmp_path):
+    pytest.importorskip("matplotlib")
+    done = run("run", "paper", "--duration", "2", "--out", tmp_path / "o", "--no-figures", "--animate")
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "o" / "arm.gif").read_bytes()[:6] == b"GIF89a"
+
+
+def test_help_shows_the_defaults():
+    text = run("run", "--help").stdout
+    assert "default 25" in text and "replaced whole" in text

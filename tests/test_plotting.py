@@ -1,0 +1,79 @@
+"""Figures: drawn on the caller's axes and figures, returned, never switching
+the backend; the paper figures and the overview; the arm animation."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import anmpc
+from anmpc import plotting
+from anmpc.animation import frame_indices, link_points
+
+matplotlib = pytest.importorskip("matplotlib")
+from matplotlib.figure import Figure  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def result():
+    return anmpc.simulate(anmpc.scenarios.paper(duration=6.0, fault_time=5.0, payload_interval=(2.0, 4.0)))
+
+
+def test_panels_draw_on_the_given_axes_and_figures(result):
+    fig = Figure()
+    draws = (lambda a: plotting.plot_angles(result, 1, a), lambda a: plotting.plot_error(result, a),
+             lambda a: plotting.plot_torque(result, a), lambda a: plotting.plot_statistic(result, 2, a),
+             lambda a: plotting.plot_estimate(result, "c2", a, joint=2),
+             lambda a: plotting.plot_statistics(result, a), lambda a: plotting.plot_mode(result, a))
+    for i, draw in enumerate(draws):
+        ax = fig.add_subplot(len(draws), 1, i + 1)
+        assert draw(ax) is ax and ax.lines
+    assert len(fig.axes) == len(draws)
+    for draw in (plotting.tracking_figure, plotting.detection_figure, plotting.overview,
+                 lambda r, fig: plotting.estimates_figure(r, 1, fig)):
+        target = Figure()
+        assert draw(result, fig=target) is target and len(target.axes) >= 2
+    assert result.plot(fig=Figure()).axes[0].get_ylabel() == "θ1 [rad]"
+
+
+def test_the_backend_is_never_changed():
+    """Importing anmpc, drawing and writing the paper figures leave the user's backend alone."""
+    code = ("import matplotlib; matplotlib.use('svg'); import anmpc, tempfile;"
+            "r = anmpc.simulate(anmpc.scenarios.paper(duration=1.0)); r.plot();"
+            "anmpc.plotting.paper_figures(r, tempfile.mkdtemp());"
+            "print(matplotlib.get_backend())")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "svg"
+
+
+def test_detection_figure_marks_the_delay_and_keeps_the_threshold_inside(result):
+    fig = plotting.detection_figure(result, fig=Figure())
+    main, zoom = fig.axes[2], fig.axes[3]  # joint 2: the whole run and the fault's window
+    low, high = main.get_ylim()
+    assert low < 0.5 < high and low * 2 < 0.5 and 0.5 * 2 < high
+    delay_ms = 1e3 * (result.fault_time(2) - 5.0)
+    assert any(t.get_text() == f"{delay_ms:.0f} ms" for t in zoom.texts)
+    assert zoom.get_xlabel() == "ms from the fault"
+
+
+def test_payload_is_shaded_where_the_parameters_change(result):
+    np.testing.assert_allclose(plotting.payload_intervals(result), [(2.0, 4.0)], atol=1e-12)
+
+
+def test_arm_geometry_matches_the_closed_form():
+    p = link_points(np.array([[np.pi / 2, -np.pi / 2]]), lengths=(1.0, 2.0))[0]
+    np.testing.assert_allclose(p, [[0, 0], [0, 1], [2, 1]], atol=1e-12)
+
+
+def test_animation_frames_count_and_differ(result, tmp_path):
+    from PIL import Image, ImageSequence
+    path = anmpc.animate(result, tmp_path / "arm.gif", fps=10, size=2.0, dpi=50)
+    with Image.open(path) as gif:
+        frames = [np.asarray(f.convert("RGB")) for f in ImageSequence.Iterator(gif)]
+    assert len(frames) == len(frame_indices(result, 10, 1.0)) == 60
+    assert frames[0].shape == (100, 100, 3)
+    assert np.abs(frames[0].astype(int) - frames[30].astype(int)).sum() > 0
+    with pytest.raises(ValueError, match="^fps"):
+        anmpc.animate(result, tmp_path / "x.gif", fps=0)
