@@ -6,6 +6,7 @@ A block may be preceded by one HTML comment that says how it is run:
   <!-- not run by tests: REASON -->   (e.g. the set-up, which .ci/run runs)
   <!-- needs: PATH-OR-COMMAND -->     skipped with a message where it is missing
   <!-- output of: COMMAND -->         a plain block, compared with COMMAND's output
+  <!-- same as: FILE -->               a toml block, compared with the repository's FILE
 """
 
 import json
@@ -44,9 +45,9 @@ RUNNABLE = [b for b in blocks() if b["lang"] in ("python", "sh")]
 def test_every_block_is_accounted_for():
     """A block is run, explicitly not run (with a reason), or an output that is compared."""
     for block in blocks():
-        assert block["key"] in (None, "not run by tests", "needs", "output of"), block
+        assert block["key"] in (None, "not run by tests", "needs", "output of", "same as"), block
         if block["lang"] not in ("python", "sh"):
-            assert block["lang"] == "" and block["key"] == "output of", \
+            assert (block["lang"], block["key"]) in (("", "output of"), ("toml", "same as")), \
                 f"README.md:{block['line']}: a plain block must say what it is the output of"
 
 
@@ -77,20 +78,33 @@ def test_block_runs(block, source_copy, tmp_path):
     assert done.returncode == 0, f"README.md:{block['line']}\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
 
 
-def test_paper_run_prints_the_readme_output_and_metrics(tmp_path):
-    """The numbers the README and docs/paper/metrics.json quote, from a fresh run."""
-    (output,) = [b for b in blocks() if b["key"] == "output of"]
-    args = shlex.split(output["value"])
-    assert args[:3] == ["anmpc", "run", "paper"]
-    done = subprocess.run([sys.executable, "-m", "anmpc", *args[1:]], cwd=tmp_path,
+OUTPUTS = [b for b in blocks() if b["key"] == "output of"]
+
+
+@pytest.mark.parametrize("block", OUTPUTS, ids=[f"line{b['line']}" for b in OUTPUTS])
+def test_printed_output_and_metrics_are_a_fresh_runs(block, source_copy):
+    """The numbers the README and the committed metrics.json quote, from a fresh run."""
+    args = shlex.split(block["value"])
+    assert args[:2] == ["anmpc", "run"]
+    done = subprocess.run([sys.executable, "-m", "anmpc", *args[1:]], cwd=source_copy,
                           capture_output=True, text=True, env=dict(os.environ, MPLBACKEND="Agg"))
     assert done.returncode == 0, done.stderr
-    assert done.stdout.strip() == output["code"].strip()
-    fresh = flatten(json.loads((tmp_path / args[-1] / "metrics.json").read_text()))
-    quoted = flatten(json.loads((ROOT / "docs" / "paper" / "metrics.json").read_text()))
+    assert done.stdout.strip() == block["code"].strip()
+    out = args[args.index("--out") + 1]
+    fresh = flatten(json.loads((source_copy / out / "metrics.json").read_text()))
+    quoted = flatten(json.loads((ROOT / out / "metrics.json").read_text()))
     assert fresh.keys() == quoted.keys()
     for key, value in quoted.items():
         assert fresh[key] == (pytest.approx(value, rel=1e-9, abs=1e-15) if isinstance(value, float) else value), key
+
+
+def test_quoted_files_are_the_repositorys():
+    if sys.version_info >= (3, 11):
+        import tomllib
+    else:  # pragma: no cover
+        import tomli as tomllib
+    for block in (b for b in blocks() if b["key"] == "same as"):
+        assert tomllib.loads(block["code"]) == tomllib.loads((ROOT / block["value"]).read_text()), block["value"]
 
 
 def flatten(value, prefix=""):

@@ -39,6 +39,9 @@ def replaced_folder(out: pathlib.Path) -> Iterator[pathlib.Path]:
     out = out.absolute()
     out.parent.mkdir(parents=True, exist_ok=True)
     staging = pathlib.Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(staging, 0o777 & ~umask)  # mkdtemp's 0700 is for temporary folders, not results
     try:
         yield staging
     except BaseException:
