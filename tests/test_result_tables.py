@@ -95,3 +95,11 @@ def test_npz_keeps_the_scenario_and_version(short_result, tmp_path):
     assert back.scenario.to_dict() == short_result.scenario.to_dict()
     rerun = anmpc.simulate(back.scenario)
     np.testing.assert_array_equal(rerun.tau, short_result.tau)  # the file says how to make it again
+
+
+def test_modes_compare_with_the_enum(short_result):
+    """Mode is an enum.IntEnum: comparisons with the result's arrays mean what they say."""
+    import enum
+    assert issubclass(anmpc.Mode, enum.IntEnum)
+    r = short_result
+    np.testing.assert_array_equal(r.mode == anmpc.Mode.SAFE_STOP, r.t >= r.fault_time(1))

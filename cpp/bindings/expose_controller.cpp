@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <pybind11/eigen.h>
+#include <pybind11/native_enum.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -151,10 +152,12 @@ void expose_controller(py::module_& m) {
       .def_property_readonly("value", &ModeFilter::value)
       .def_property_readonly("size", &ModeFilter::size);
 
-  py::enum_<Mode>(m, "Mode", "What the supervisor chose in the last step (docs/design.md §7).")
+  // Python enum.IntEnum: `result.mode == anmpc.Mode.ANMPC` compares as users expect.
+  py::native_enum<Mode>(m, "Mode", "enum.IntEnum", "What the supervisor chose in the last step (docs/design.md §7).")
       .value("ANMPC", Mode::anmpc)
       .value("EXCITATION", Mode::excitation)
-      .value("SAFE_STOP", Mode::safe_stop);
+      .value("SAFE_STOP", Mode::safe_stop)
+      .finalize();
   py::enum_<Sigmoid>(m, "Sigmoid").value("bipolar", Sigmoid::bipolar).value("logistic", Sigmoid::logistic);
   py::enum_<Differentiation>(m, "Differentiation")
       .value("backward", Differentiation::backward)
@@ -164,10 +167,11 @@ void expose_controller(py::module_& m) {
   py::enum_<OnPartial>(m, "OnPartial")
       .value("compensate", OnPartial::compensate)
       .value("stop", OnPartial::stop);
-  py::enum_<FaultKind>(m, "FaultKind")
+  py::native_enum<FaultKind>(m, "FaultKind", "enum.IntEnum")
       .value("none", FaultKind::none)
       .value("partial", FaultKind::partial)
-      .value("total", FaultKind::total);
+      .value("total", FaultKind::total)
+      .finalize();
   py::enum_<Pairing>(m, "Pairing").value("average", Pairing::average).value("lag1", Pairing::lag1);
   py::enum_<OnFault>(m, "OnFault")
       .value("stop_all", OnFault::stop_all)

@@ -3,6 +3,7 @@ anmpc C++ core: arm model, plant, ANMPC controller and simulator
 """
 from __future__ import annotations
 import collections.abc
+import enum
 import numpy
 import numpy.typing
 import typing
@@ -135,55 +136,17 @@ class ModeFilter:
     @property
     def value(self) -> float:
         ...
-class Mode:
+class Mode(enum.IntEnum):
     """
     What the supervisor chose in the last step (docs/design.md §7).
-    
-    Members:
-    
-      ANMPC
-    
-      EXCITATION
-    
-      SAFE_STOP
     """
     ANMPC: typing.ClassVar[Mode]
     EXCITATION: typing.ClassVar[Mode]
     SAFE_STOP: typing.ClassVar[Mode]
-    __members__: typing.ClassVar[dict[str, Mode]]
-    @typing.overload
-    def __eq__(self, other: Mode) -> bool:
+    @classmethod
+    def __new__(cls, value):
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: Mode) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
+    def __format__(self, format_spec):
         ...
 class Sigmoid:
     """
@@ -410,53 +373,14 @@ class OnPartial:
     @property
     def value(self) -> int:
         ...
-class FaultKind:
-    """
-    Members:
-    
-      none
-    
-      partial
-    
-      total
-    """
-    __members__: typing.ClassVar[dict[str, FaultKind]]
+class FaultKind(enum.IntEnum):
     none: typing.ClassVar[FaultKind]
     partial: typing.ClassVar[FaultKind]
     total: typing.ClassVar[FaultKind]
-    @typing.overload
-    def __eq__(self, other: FaultKind) -> bool:
+    @classmethod
+    def __new__(cls, value):
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: FaultKind) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
+    def __format__(self, format_spec):
         ...
 class Pairing:
     """

@@ -225,18 +225,26 @@ def _grid(fig, rows: int, zoomed: bool):
     return [(row[0], row[1]) for row in axes]
 
 
+def _stacked(result: SimResult, fig, figsize, panels, legends: int):
+    """One panel per row, sharing the time axis; legends above the first `legends`."""
+    fig = fig if fig is not None else _new_figure(figsize)
+    axes = fig.subplots(len(panels), 1, sharex=True)
+    for ax, panel in zip(axes, panels):
+        panel(result, ax)
+    for ax in axes[:legends]:
+        _legend(ax)
+    axes[-1].set_xlabel("time [s]")
+    return fig
+
+
+# The rows of the tracking figure, which the overview extends.
+TRACKING_PANELS = (lambda r, ax: plot_angles(r, 1, ax), lambda r, ax: plot_angles(r, 2, ax), plot_error, plot_torque)
+
+
 def tracking_figure(result: SimResult, fig=None):
     """Fig. 7 redrawn: θ1, θ2 against the desired path, the tracking error and
     the torques; payload shaded, the fault and the flag marked."""
-    fig = fig if fig is not None else _new_figure((9, 8))
-    axes = fig.subplots(4, 1, sharex=True)
-    plot_angles(result, 1, axes[0])
-    plot_angles(result, 2, axes[1])
-    plot_error(result, axes[2])
-    plot_torque(result, axes[3])
-    for ax in axes:
-        _legend(ax)
-    axes[-1].set_xlabel("time [s]")
+    fig = _stacked(result, fig, (9, 8), TRACKING_PANELS, legends=4)
     fig.suptitle("Fig. 7: tracking", fontsize=10)
     return fig
 
@@ -282,18 +290,7 @@ def detection_figure(result: SimResult, fig=None):
 
 def overview(result: SimResult, fig=None):
     """Angles, tracking error, torques, both statistics and the mode, one panel each."""
-    fig = fig if fig is not None else _new_figure((9, 10))
-    axes = fig.subplots(6, 1, sharex=True)
-    plot_angles(result, 1, axes[0])
-    plot_angles(result, 2, axes[1])
-    plot_error(result, axes[2])
-    plot_torque(result, axes[3])
-    plot_statistics(result, axes[4])
-    plot_mode(result, axes[5])
-    for ax in axes[:5]:
-        _legend(ax)
-    axes[-1].set_xlabel("time [s]")
-    return fig
+    return _stacked(result, fig, (9, 10), (*TRACKING_PANELS, plot_statistics, plot_mode), legends=5)
 
 
 def paper_figures(result: SimResult, outdir) -> List[pathlib.Path]:

@@ -79,8 +79,15 @@ def units(result: "SimResult") -> Dict[str, str]:
     return {"t": "s", **{name: u for name, _s, u, _v in columns(result) if u}}
 
 
+def _extra(module: str):
+    try:
+        return __import__(module)
+    except ImportError as error:
+        raise ImportError(f"{module} is needed here: pip install 'anmpc[analysis]'") from error
+
+
 def to_pandas(result: "SimResult"):
-    import pandas as pd
+    pd = _extra("pandas")
 
     data = {}
     for name, series, _unit, values in columns(result):
@@ -92,7 +99,7 @@ def to_pandas(result: "SimResult"):
 
 
 def to_xarray(result: "SimResult"):
-    import xarray as xr
+    xr = _extra("xarray")
 
     coords = {"time": ("time", result.t, {"units": "s"}), "joint": list(JOINTS), "param": list(PARAM_NAMES),
               "p1_param": list(P1_NAMES), "p2_param": list(P2_NAMES)}
