@@ -96,7 +96,9 @@ if(ANMPC_BUILD_PYTHON)
     cpp/bindings/module.cpp
     cpp/bindings/expose_arm.cpp
     cpp/bindings/expose_controller.cpp
-    cpp/bindings/expose_simulator.cpp)
+    cpp/bindings/expose_simulator.cpp
+    cpp/bindings/construction_guard.cpp
+    cpp/bindings/conversions.cpp)
   target_link_libraries(_core PRIVATE anmpc_core)
   target_compile_definitions(_core PRIVATE ANMPC_VERSION="${PROJECT_VERSION}")
   anmpc_set_warnings(_core)

@@ -93,17 +93,18 @@ Recording record(const ControllerConfig& config) {
   for (long k = 0; k < cycle; ++k) {
     const auto in = loop.inputs();
     const Vec2 tau = loop.controller.step(in.t, in.theta, in.desired, in.ahead);
-    const bool ok1 = loop.controller.status_p1() == EstimateStatus::ok;
-    const bool ok2 = loop.controller.status_p2() == EstimateStatus::ok;
-    if (ok1) r.estimate_c1.push_back(loop.controller.raw_p1()(0));
+    const StepInfo& info = loop.controller.info();
+    const bool ok1 = info.status_p1 == EstimateStatus::ok;
+    const bool ok2 = info.status_p2 == EstimateStatus::ok;
+    if (ok1) r.estimate_c1.push_back(info.raw_p1(0));
     produced += ok1 && ok2;
     r.inputs.push_back(in);
     r.measurement.push_back(loop.controller.measurement());
     r.torque.push_back(tau);
     r.state.push_back(loop.plant.state());
     r.params.push_back(loop.plant.params());
-    r.raw_p1.push_back(loop.controller.raw_p1());
-    r.raw_p2.push_back(loop.controller.raw_p2());
+    r.raw_p1.push_back(info.raw_p1);
+    r.raw_p2.push_back(info.raw_p2);
     r.estimates_produced.push_back(produced);
     loop.advance(tau);
   }

@@ -26,10 +26,10 @@ def test_bad_step_input_stops_safely(t, theta, des, reason):
     tau = ctrl.step(t, theta, des, des)
     assert np.all(tau == 0.0)
     assert ctrl.mode == anmpc.Mode.SAFE_STOP
-    assert ctrl.reason == reason
+    assert ctrl.reason == anmpc.StopReason[reason] and ctrl.info.reason == ctrl.reason
     assert np.all(ctrl.step(10.0, OK, [1.0, 1.0], [1.0, 1.0]) == 0.0)  # latched
     ctrl.reset()
-    assert ctrl.mode == anmpc.Mode.ANMPC and ctrl.reason is None
+    assert ctrl.mode == anmpc.Mode.ANMPC and ctrl.reason == anmpc.StopReason.none
     assert np.any(ctrl.step(0.0, OK, [0.3, 0.3], [0.3, 0.3]) != 0.0)
 
 

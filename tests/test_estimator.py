@@ -33,7 +33,7 @@ def test_exact_regressors_give_true_parameters(rng):
         e2.push(anmpc.regressor_joint2(x[1], x[2:], acc), tau_prev[1])
         if k > 10:
             (s1, p1), (s2, p2) = e1.solve(), e2.solve()
-            assert s1 == "ok" and s2 == "ok"
+            assert s1 == anmpc.EstimateStatus.ok and s2 == anmpc.EstimateStatus.ok
             worst = max(worst, np.abs(p1 / P1_TRUE - 1).max(), np.abs(p2 / P2_TRUE - 1).max())
         tau_prev = rng.uniform(-0.5, 0.5, 2)
         plant.step(tau_prev)
@@ -59,9 +59,9 @@ def test_backward_differences_open_loop_median_within_half_percent(pairing):
             e1.push(anmpc.regressor_joint1(theta[1], vel, acc), u[0])
             e2.push(anmpc.regressor_joint2(theta[1], vel, acc), u[1])
             (s1, p1), (s2, p2) = e1.solve(), e2.solve()
-            if s1 == "ok":
+            if s1 == anmpc.EstimateStatus.ok:
                 p1s.append(p1)
-            if s2 == "ok":
+            if s2 == anmpc.EstimateStatus.ok:
                 p2s.append(p2)
         tau = smooth_torque(k * dt)
         history = [tau, history[0]]
@@ -81,7 +81,7 @@ def test_skip_all_zero_torque():
     rng = np.random.default_rng(1)
     for _ in range(3):
         e.push(rng.normal(size=3), 0.0)
-    assert e.solve() == ("low_torque", None)
+    assert e.solve() == (anmpc.EstimateStatus.low_torque, None)
 
 
 def test_skip_singular_window():
@@ -89,7 +89,7 @@ def test_skip_singular_window():
     row = np.array([1.0, 2.0, 3.0, 4.0])
     for k in range(4):
         e.push(row * (k + 1), 0.5)  # rank one
-    assert e.solve() == ("ill_conditioned", None)
+    assert e.solve() == (anmpc.EstimateStatus.ill_conditioned, None)
 
 
 def test_skip_ill_conditioned_by_hadamard_proxy():
@@ -98,12 +98,12 @@ def test_skip_ill_conditioned_by_hadamard_proxy():
     base[2] = base[1] + 1e-8 * np.array([0, 0, 1])  # nearly dependent rows
     for r in base:
         e.push(r, 1.0)
-    assert e.solve() == ("ill_conditioned", None)
+    assert e.solve() == (anmpc.EstimateStatus.ill_conditioned, None)
     loose = _core.WindowEstimator3(cond_max=1e12)
     for r in base:
         loose.push(r, 1.0)
     status, x = loose.solve()
-    assert status == "ok"
+    assert status == anmpc.EstimateStatus.ok
     np.testing.assert_allclose(base @ x, np.ones(3), rtol=1e-6)
 
 
@@ -112,11 +112,11 @@ def test_skip_non_finite():
     e.push([1.0, 0.0, 0.0], 1.0)
     e.push([0.0, np.nan, 0.0], 1.0)
     e.push([0.0, 0.0, 1.0], 1.0)
-    assert e.solve() == ("non_finite", None)
+    assert e.solve() == (anmpc.EstimateStatus.non_finite, None)
 
 
 def test_filling_until_window_full():
     e = _core.WindowEstimator4()
     for _ in range(3):
         e.push(np.ones(4), 1.0)
-        assert e.solve() == ("filling", None)
+        assert e.solve() == (anmpc.EstimateStatus.filling, None)

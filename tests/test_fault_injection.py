@@ -45,7 +45,7 @@ def test_dropped_samples_stop_safely():
     assert r.t[first] == pytest.approx(5.0)
     assert np.all(r.mode[first:] == STOP) and np.all(r.mode[:first] != STOP)
     assert np.all(r.tau[first:] == 0.0)
-    assert anmpc._core.stop_reason_names()[r.reason[-1]] == "non_finite_measurement"
+    assert r.reason[-1] == anmpc.StopReason.non_finite_measurement
 
 
 @pytest.mark.parametrize("joint", [1, 2])

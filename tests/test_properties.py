@@ -59,10 +59,10 @@ def test_safe_stop_latches_until_reset(config, sequence, after):
     for _, tau, mode in drive(controller, sequence + after):
         stopped = stopped or mode == anmpc.Mode.SAFE_STOP
         if stopped:
-            assert mode == anmpc.Mode.SAFE_STOP and controller.reason is not None
+            assert mode == anmpc.Mode.SAFE_STOP and controller.reason != anmpc.StopReason.none
             assert np.all(tau == 0.0)
     controller.reset()
-    assert controller.mode == anmpc.Mode.ANMPC and controller.reason is None
+    assert controller.mode == anmpc.Mode.ANMPC and controller.reason == anmpc.StopReason.none
     assert not any(controller.fault)
     tau = controller.step(0.0, [0.1, 0.2], [0.1, 0.2], [0.1, 0.2])
     assert controller.mode == anmpc.Mode.ANMPC and np.all(np.isfinite(tau))

@@ -49,7 +49,7 @@ Vec2 as_torque(const Eigen::VectorXd& tau) {
 }  // namespace
 
 void expose_arm(py::module_& m) {
-  py::class_<ArmParams>(m, "ArmParams",
+  guarded_class<ArmParams>(m, "ArmParams",
                         "Lumped parameters of the two-link arm (docs/design.md §1); immutable.")
       .def(py::init(&make_params), py::arg("c1"), py::arg("c2"), py::arg("c3"), py::arg("mu1"),
            py::arg("mu2"))
@@ -112,7 +112,7 @@ void expose_arm(py::module_& m) {
         },
         py::arg("theta2"), py::arg("velocity"), py::arg("acceleration"), "D2 of (17).");
 
-  py::class_<Plant>(m, "Plant",
+  guarded_class<Plant>(m, "Plant",
                     "The simulated arm: zero-order-hold torque, RK4 with `substeps` per period.")
       .def(py::init<const ArmParams&, double, int>(), py::arg("params"), py::arg("dt"),
            py::arg("substeps") = 4)
@@ -122,7 +122,8 @@ void expose_arm(py::module_& m) {
            py::arg("tau"), "Advance one period; returns the new state.")
       .def_property_readonly("state", [](const Plant& p) { return Vec4(p.state()); })
       .def_property_readonly("time", &Plant::time)
-      .def_property_readonly("params", &Plant::params)
+      .def_property_readonly("params", [](const Plant& p) { return ArmParams(p.params()); },
+                             "The plant's parameters now (a copy).")
       .def_property_readonly("fault_gains", [](const Plant& p) { return Vec2(p.fault_gains()); })
       .def_property_readonly("dt", &Plant::dt)
       .def_property_readonly("substeps", &Plant::substeps)
@@ -134,7 +135,9 @@ void expose_arm(py::module_& m) {
            [](const Plant& p, const Eigen::VectorXd& x, const Eigen::VectorXd& tau) {
              return p.acceleration(as_state(x), as_torque(tau));
            },
-           py::arg("state"), py::arg("tau"));
+           py::arg("state"), py::arg("tau"))
+      .def("__reduce__", refuse_pickle("a Plant holds a running state; pickle its ArmParams, dt and "
+                                       "substeps (or the Scenario) instead"));
 }
 
 }  // namespace anmpc::bindings

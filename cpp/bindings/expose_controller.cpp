@@ -16,53 +16,32 @@ namespace anmpc::bindings {
 
 namespace {
 
-const char* reason_name(StopReason r) {
-  switch (r) {
-    case StopReason::none: return "none";
-    case StopReason::actuator_fault: return "actuator_fault";
-    case StopReason::non_finite_measurement: return "non_finite_measurement";
-    case StopReason::angle_out_of_range: return "angle_out_of_range";
-    case StopReason::non_finite_desired: return "non_finite_desired";
-    case StopReason::time_not_advancing: return "time_not_advancing";
-    case StopReason::non_finite_torque: return "non_finite_torque";
-  }
-  return "none";
-}
-
 void require_differentiation(const Controller& c, Differentiation wanted, const char* method) {
   require(c.config().differentiation == wanted,
           std::string("differentiation: ") + method + " needs differentiation='" +
               (wanted == Differentiation::exact ? "exact" : "backward") + "'");
 }
 
-const char* status_name(EstimateStatus s) {
-  switch (s) {
-    case EstimateStatus::ok: return "ok";
-    case EstimateStatus::filling: return "filling";
-    case EstimateStatus::low_torque: return "low_torque";
-    case EstimateStatus::ill_conditioned: return "ill_conditioned";
-    case EstimateStatus::non_finite: return "non_finite";
-    case EstimateStatus::low_excitation: return "low_excitation";
-    case EstimateStatus::uncertain: return "uncertain";
-    case EstimateStatus::stopped: return "stopped";
-  }
-  return "ok";
+template <class Vector>
+py::object ok_or_none(EstimateStatus status, const Vector& x) {
+  return status == EstimateStatus::ok ? py::cast(Vector(x)) : py::none();
 }
 
 // The estimator stages on their own, for tests and studies of the method.
 template <int N>
 void expose_estimator(py::module_& m, const char* name) {
   using Estimator = WindowEstimator<N>;
-  py::class_<Estimator>(m, name, "Exact solve of the last N regressor rows (docs/design.md §5).")
+  guarded_class<Estimator>(m, name, "Exact solve of the last N regressor rows (docs/design.md §5).")
       .def(py::init<double, double>(), py::arg("tau_min") = 1e-9, py::arg("cond_max") = 1e18)
       .def("reset", &Estimator::reset)
       .def("push", &Estimator::push, py::arg("row"), py::arg("torque"))
       .def("solve", [](const Estimator& e) {
         typename Estimator::Vector x = Estimator::Vector::Zero();
         const EstimateStatus status = e.solve(x);
-        return py::make_tuple(status_name(status),
+        return py::make_tuple(status,
                               status == EstimateStatus::ok ? py::cast(x) : py::none());
-      }, "(status, estimate or None).");
+      }, "(status, estimate or None).")
+      .def("__reduce__", refuse_pickle("an estimator holds its window of rows"));
 }
 
 using Table = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -112,6 +91,23 @@ py::tuple momentum_rows(const Table& theta, const Table& velocity, const Table& 
 }  // namespace
 
 void expose_controller(py::module_& m) {
+  // Statuses are enum.IntEnum (`result.mode == anmpc.Mode.ANMPC` compares as
+  // users expect, and the logs hold their values); choices are enum.Enum.
+  expose_enum<Mode>(m, "Mode", mode_names, "enum.IntEnum",
+                    "What the supervisor chose in the last step (docs/design.md §7).");
+  expose_enum<StopReason>(m, "StopReason", stop_reason_names, "enum.IntEnum",
+                          "Why the controller is in SAFE_STOP (none: it is not).");
+  expose_enum<EstimateStatus>(m, "EstimateStatus", estimate_status_names, "enum.IntEnum",
+                              "Whether a step produced a raw estimate, and why not.");
+  expose_enum<FaultKind>(m, "FaultKind", fault_kind_names, "enum.IntEnum");
+  expose_enum<Sigmoid>(m, "Sigmoid", sigmoid_names, "enum.Enum");
+  expose_enum<Differentiation>(m, "Differentiation", differentiation_names, "enum.Enum");
+  expose_enum<Estimator>(m, "Estimator", estimator_names, "enum.Enum");
+  expose_enum<Detector>(m, "Detector", detector_names, "enum.Enum");
+  expose_enum<OnPartial>(m, "OnPartial", on_partial_names, "enum.Enum");
+  expose_enum<Pairing>(m, "Pairing", pairing_names, "enum.Enum");
+  expose_enum<OnFault>(m, "OnFault", on_fault_names, "enum.Enum");
+
   m.def("momentum_rows", &momentum_rows, py::arg("theta"), py::arg("velocity"), py::arg("torque"),
         py::arg("dt"), py::arg("span") = 0.2, py::arg("block") = 0.01,
         "The momentum regressor's rows over sampled motion (for tests and studies of the method).");
@@ -131,7 +127,7 @@ void expose_controller(py::module_& m) {
         "The kinematic filter over sampled angles: columns theta1, theta2, v1, v2, a1, a2.");
   expose_estimator<4>(m, "WindowEstimator4");
   expose_estimator<3>(m, "WindowEstimator3");
-  py::class_<ModeFilter>(m, "ModeFilter", "Histogram mode of the last `window` samples (docs/design.md §6).")
+  guarded_class<ModeFilter>(m, "ModeFilter", "Histogram mode of the last `window` samples (docs/design.md §6).")
       .def(py::init([](int window, int min_fill, double trim, int bins, int levels, int stride,
                        int phase, double prior) {
              ControllerConfig c;
@@ -150,41 +146,10 @@ void expose_controller(py::module_& m) {
       }, py::arg("sample"))
       .def("reset", &ModeFilter::reset, py::arg("prior"))
       .def_property_readonly("value", &ModeFilter::value)
-      .def_property_readonly("size", &ModeFilter::size);
+      .def_property_readonly("size", &ModeFilter::size)
+      .def("__reduce__", refuse_pickle("a mode filter holds its window of samples"));
 
-  // Python enum.IntEnum: `result.mode == anmpc.Mode.ANMPC` compares as users expect.
-  py::native_enum<Mode>(m, "Mode", "enum.IntEnum", "What the supervisor chose in the last step (docs/design.md §7).")
-      .value("ANMPC", Mode::anmpc)
-      .value("EXCITATION", Mode::excitation)
-      .value("SAFE_STOP", Mode::safe_stop)
-      .finalize();
-  py::enum_<Sigmoid>(m, "Sigmoid").value("bipolar", Sigmoid::bipolar).value("logistic", Sigmoid::logistic);
-  py::enum_<Differentiation>(m, "Differentiation")
-      .value("backward", Differentiation::backward)
-      .value("exact", Differentiation::exact);
-  py::enum_<Estimator>(m, "Estimator").value("paper", Estimator::paper).value("momentum", Estimator::momentum);
-  py::enum_<Detector>(m, "Detector").value("paper", Detector::paper).value("residual", Detector::residual);
-  py::enum_<OnPartial>(m, "OnPartial")
-      .value("compensate", OnPartial::compensate)
-      .value("stop", OnPartial::stop);
-  py::native_enum<FaultKind>(m, "FaultKind", "enum.IntEnum")
-      .value("none", FaultKind::none)
-      .value("partial", FaultKind::partial)
-      .value("total", FaultKind::total)
-      .finalize();
-  py::enum_<Pairing>(m, "Pairing").value("average", Pairing::average).value("lag1", Pairing::lag1);
-  py::enum_<OnFault>(m, "OnFault")
-      .value("stop_all", OnFault::stop_all)
-      .value("stop_faulted", OnFault::stop_faulted);
-  m.def("stop_reason_names", [] {
-    py::list names;
-    for (int r = 0; r <= static_cast<int>(StopReason::non_finite_torque); ++r) {
-      names.append(reason_name(static_cast<StopReason>(r)));
-    }
-    return names;
-  });
-
-  py::class_<ControllerConfig>(m, "CoreConfig", "Plain C++ config; build it with anmpc.ControllerConfig.")
+  guarded_class<ControllerConfig>(m, "CoreConfig", "Plain C++ config; build it with anmpc.ControllerConfig.")
       .def(py::init<>())
       .def_readwrite("dt", &ControllerConfig::dt)
       .def_readwrite("horizon", &ControllerConfig::horizon)
@@ -316,64 +281,89 @@ void expose_controller(py::module_& m) {
           [](ControllerConfig& c, double v) { c.residual.refine_time = v; })
       .def("validation_error",
            [](const ControllerConfig& c) { return validation_error(c); },
-           "Empty when valid, else 'field: rule (got value)'.");
+           "Empty when valid, else 'field: rule (got value)'.")
+      .def("__reduce__", refuse_pickle("pickle the anmpc.ControllerConfig it was built from"));
 
-  py::class_<Controller>(m, "Controller", "The real-time ANMPC controller (docs/design.md §2-§8, §10).")
+  guarded_class<StepInfo>(m, "StepInfo", "What one controller step decided and saw (a snapshot).")
+      .def_readonly("mode", &StepInfo::mode)
+      .def_readonly("reason", &StepInfo::reason)
+      .def_readonly("estimate", &StepInfo::estimate, "ArmParams the control law used.")
+      .def_property_readonly("raw_p1", [](const StepInfo& i) { return ok_or_none(i.status_p1, i.raw_p1); },
+                             "Joint 1's raw estimate P1, None where this step produced none.")
+      .def_property_readonly("raw_p2", [](const StepInfo& i) { return ok_or_none(i.status_p2, i.raw_p2); },
+                             "Joint 2's raw estimate P2, None where this step produced none.")
+      .def_readonly("status_p1", &StepInfo::status_p1)
+      .def_readonly("status_p2", &StepInfo::status_p2)
+      .def_property_readonly("v", [](const StepInfo& i) { return Vec2(i.v); })
+      .def_property_readonly("statistic", [](const StepInfo& i) { return Vec2(i.statistic); },
+                             "The detector's statistic per joint; a joint is flagged above 1.")
+      .def_property_readonly("h_hat", [](const StepInfo& i) { return Vec2(i.h_hat); },
+                             "Believed fault gain per joint (1: healthy).")
+      .def_property_readonly("residual", [](const StepInfo& i) { return Vec2(i.residual); },
+                             "Momentum residual per joint, N m (momentum chain).")
+      .def_property_readonly("fault", [](const StepInfo& i) { return py::make_tuple(i.fault[0], i.fault[1]); })
+      .def_property_readonly("fault_kind", [](const StepInfo& i) {
+        return py::make_tuple(i.fault_kind[0], i.fault_kind[1]);
+      })
+      .def("__reduce__", refuse_pickle("a StepInfo is read from a Controller; copy the fields you need"));
+
+  guarded_class<Controller>(m, "Controller", "The real-time ANMPC controller (docs/design.md §2-§8, §10).")
       .def(py::init<const ControllerConfig&, const ArmParams&>(), py::arg("config"),
            py::arg("initial_estimate"))
       .def("reset", &Controller::reset)
       .def(
           "step",
-          [](Controller& c, double t, const Vec2& theta, const Vec2& desired, const Vec2& ahead) {
+          [](Controller& c, double t, py::handle theta, py::handle desired, py::handle ahead) {
             require_differentiation(c, Differentiation::backward, "step");
-            return c.step(t, theta, desired, ahead);
+            return c.step(t, as_pair("theta", theta), as_pair("theta_des", desired),
+                          as_pair("theta_des_ahead", ahead));
           },
           py::arg("t"), py::arg("theta"), py::arg("theta_des"), py::arg("theta_des_ahead"),
-          "One control period; returns (tau1, tau2). theta_des_ahead is theta_s(t + H dt).")
+          "One control period; returns (tau1, tau2). theta_des_ahead is theta_s(t + H dt);\n"
+          "each of theta, theta_des, theta_des_ahead is two real numbers.")
       .def(
           "step_exact",
-          [](Controller& c, double t, const Vec4& state, const Vec2& desired, const Vec2& ahead,
-             const Vec2& acceleration) {
+          [](Controller& c, double t, const Eigen::VectorXd& state, py::handle desired,
+             py::handle ahead, py::handle acceleration) {
             require_differentiation(c, Differentiation::exact, "step_exact");
-            const Measurement m{state.head<2>(), state.tail<2>(), acceleration};
-            return c.step_exact(t, m, desired, ahead);
+            require(state.size() == 4, "state: needs 4 values (theta1, theta2, dtheta1, dtheta2)");
+            const Measurement m{state.head<2>(), state.tail<2>(), as_pair("acceleration", acceleration)};
+            return c.step_exact(t, m, as_pair("theta_des", desired), as_pair("theta_des_ahead", ahead));
           },
           py::arg("t"), py::arg("state"), py::arg("theta_des"), py::arg("theta_des_ahead"),
           py::arg("acceleration"))
-      .def_property_readonly("mode", &Controller::mode)
-      .def_property_readonly("reason",
-                             [](const Controller& c) -> py::object {
-                               if (c.reason() == StopReason::none) return py::none();
-                               return py::str(reason_name(c.reason()));
-                             })
-      .def_property_readonly("estimate", &Controller::estimate,
-                             "ArmParams used by the control law in the last step.")
+      .def_property_readonly("info", [](const Controller& c) { return StepInfo(c.info()); },
+                             "The last step's outcome, as a snapshot.")
+      .def_property_readonly("mode", [](const Controller& c) { return c.info().mode; })
+      .def_property_readonly("reason", [](const Controller& c) { return c.info().reason; })
+      .def_property_readonly("estimate", [](const Controller& c) { return c.info().estimate; },
+                             "ArmParams used by the control law in the last step (a copy).")
       .def_property_readonly(
           "raw_estimate",
           [](const Controller& c) {
-            const py::object p1 = c.status_p1() == EstimateStatus::ok
-                                      ? py::cast(Vec4(c.raw_p1())) : py::none();
-            const py::object p2 = c.status_p2() == EstimateStatus::ok
-                                      ? py::cast(Vec3(c.raw_p2())) : py::none();
-            return py::make_tuple(p1, p2);
+            const StepInfo& i = c.info();
+            return py::make_tuple(ok_or_none(i.status_p1, i.raw_p1), ok_or_none(i.status_p2, i.raw_p2));
           },
           "(P1, P2) of the last step, each None when that step skipped it.")
       .def_property_readonly("filtered_estimate",
                              [](const Controller& c) {
                                return py::make_tuple(c.filtered_p1(), c.filtered_p2());
                              })
-      .def_property_readonly("v", [](const Controller& c) { return Vec2(c.v()); })
-      .def_property_readonly("statistic", &Controller::statistic,
+      .def_property_readonly("v", [](const Controller& c) { return Vec2(c.info().v); })
+      .def_property_readonly("statistic", [](const Controller& c) { return Vec2(c.info().statistic); },
                              "The detector's statistic per joint; a joint is flagged above 1.")
-      .def_property_readonly("h_hat", &Controller::h_hat, "Believed fault gain per joint (1: healthy).")
-      .def_property_readonly("residual", [](const Controller& c) { return Vec2(c.residual()); },
+      .def_property_readonly("h_hat", [](const Controller& c) { return Vec2(c.info().h_hat); },
+                             "Believed fault gain per joint (1: healthy).")
+      .def_property_readonly("residual", [](const Controller& c) { return Vec2(c.info().residual); },
                              "Momentum residual per joint, N m (momentum chain).")
       .def_property_readonly("fault_kind", [](const Controller& c) {
-        return py::make_tuple(c.fault_kind(0), c.fault_kind(1));
+        return py::make_tuple(c.info().fault_kind[0], c.info().fault_kind[1]);
       })
       .def_property_readonly("fault", [](const Controller& c) {
-        return py::make_tuple(c.fault(0), c.fault(1));
-      });
+        return py::make_tuple(c.info().fault[0], c.info().fault[1]);
+      })
+      .def("__reduce__", refuse_pickle("a running controller holds its windows and filters; "
+                                       "pickle its ControllerConfig and initial estimate instead"));
 }
 
 }  // namespace anmpc::bindings

@@ -1,4 +1,5 @@
 // Trajectories and the whole-run simulator (the GIL is released while it runs).
+#include <iterator>
 #include <memory>
 
 #include <pybind11/eigen.h>
@@ -57,7 +58,7 @@ py::tuple reduce_knotted(const py::object& self) {
 
 template <class Knotted>
 void expose_knotted(py::module_& m, const char* name, const char* doc) {
-  py::class_<Knotted, Trajectory, std::shared_ptr<Knotted>>(m, name, doc)
+  guarded_class<Knotted, Trajectory, std::shared_ptr<Knotted>>(m, name, doc)
       .def(py::init(&make_knotted<Knotted>), py::arg("t"), py::arg("theta"))
       .def_property_readonly("t", [](const Knotted& k) { return k.knots().times(); })
       .def_property_readonly("theta", [](const Knotted& k) { return as_table(k.knots().theta()); })
@@ -70,10 +71,73 @@ Eigen::VectorXd evaluate(const Trajectory& trajectory, const Eigen::VectorXd& t)
   return out;
 }
 
+void require_valid(const SimulationSetup& setup) {
+  const std::string error = validation_error(setup);
+  require(error.empty(), error);
+}
+
+SensorFault sensor_fault_kind(const std::string& kind) {
+  for (std::size_t i = 0; i < std::size(sensor_fault_names); ++i) {
+    if (kind == sensor_fault_names[i]) return static_cast<SensorFault>(i);
+  }
+  throw std::invalid_argument("events: SensorFault.kind must be 'stuck' or 'dropout' (got '" + kind + "')");
+}
+
+// simulate()'s positional arguments, as Python's anmpc.simulate packs them.
+SimulationSetup make_setup(const py::args& args) {
+  require(args.size() == 12, "simulate: needs 12 arguments, got " + std::to_string(args.size()));
+  SimulationSetup setup;
+  setup.steps = args[0].cast<std::int64_t>();
+  setup.dt = args[1].cast<double>();
+  setup.substeps = args[2].cast<std::int64_t>();
+  setup.plant_params = args[3].cast<ArmParams>();
+  setup.initial_estimate = args[4].cast<ArmParams>();
+  setup.controller = args[5].cast<ControllerConfig>();
+  setup.sensor = args[6].cast<EncoderConfig>();
+  setup.desired = args[7].cast<std::shared_ptr<Trajectory>>();
+  for (const auto& [t, p] : args[8].cast<std::vector<std::pair<double, ArmParams>>>()) {
+    setup.param_changes.push_back({t, p});
+  }
+  for (const auto& [t, joint, gain] : args[9].cast<std::vector<std::tuple<double, int, double>>>()) {
+    setup.faults.push_back({t, joint, gain});
+  }
+  for (const auto& [t, duration, joint, kind] :
+       args[10].cast<std::vector<std::tuple<double, double, int, std::string>>>()) {
+    setup.sensor_faults.push_back({t, duration, joint, sensor_fault_kind(kind)});
+  }
+  setup.max_log_bytes = args[11].cast<std::int64_t>();
+  return setup;
+}
+
+py::dict log_arrays(SimulationLog&& log, std::int64_t steps) {
+  const auto n = static_cast<py::ssize_t>(steps);
+  py::dict out;
+  out["t"] = to_array(std::move(log.t), n, 1);
+  out["theta"] = to_array(std::move(log.theta), n, 2);
+  out["theta_measured"] = to_array(std::move(log.theta_measured), n, 2);
+  out["theta_des"] = to_array(std::move(log.theta_des), n, 2);
+  out["velocity"] = to_array(std::move(log.velocity), n, 2);
+  out["tau"] = to_array(std::move(log.tau), n, 2);
+  out["estimate"] = to_array(std::move(log.estimate), n, 5);
+  out["true_params"] = to_array(std::move(log.true_params), n, 5);
+  out["gains"] = to_array(std::move(log.gains), n, 2);
+  out["v"] = to_array(std::move(log.v), n, 2);
+  out["raw_p1"] = to_array(std::move(log.raw_p1), n, 4);
+  out["raw_p2"] = to_array(std::move(log.raw_p2), n, 3);
+  out["fault"] = to_array(std::move(log.fault), n, 2);
+  out["fault_kind"] = to_array(std::move(log.fault_kind), n, 2);
+  out["statistic"] = to_array(std::move(log.statistic), n, 2);
+  out["h_hat"] = to_array(std::move(log.h_hat), n, 2);
+  out["residual"] = to_array(std::move(log.residual), n, 2);
+  out["mode"] = to_array(std::move(log.mode), n, 1);
+  out["reason"] = to_array(std::move(log.reason), n, 1);
+  return out;
+}
+
 }  // namespace
 
 void expose_simulator(py::module_& m) {
-  py::class_<Trajectory, std::shared_ptr<Trajectory>>(m, "Trajectory")
+  guarded_class<Trajectory, std::shared_ptr<Trajectory>>(m, "Trajectory")
       .def("__call__", [](const Trajectory& tr, double t) { return tr.at(t); }, py::arg("t"),
            "theta_s(t) as (theta1, theta2).")
       .def("sample",
@@ -82,7 +146,7 @@ void expose_simulator(py::module_& m) {
              return RowMatrix(Eigen::Map<RowMatrix>(flat.data(), t.size(), 2));
            },
            py::arg("t"), "theta_s at each time, shape (n, 2).");
-  py::class_<CosineTrajectory, Trajectory, std::shared_ptr<CosineTrajectory>>(
+  guarded_class<CosineTrajectory, Trajectory, std::shared_ptr<CosineTrajectory>>(
       m, "CosineTrajectory", "theta_s_i(t) = offset_i + A_i (1 - cos(2 pi f_i t)).")
       .def(py::init<const Vec2&, const Vec2&, const Vec2&>(),
            py::arg("amplitude") = Vec2(0.5, 0.4), py::arg("frequency") = Vec2(0.5, 0.7),
@@ -100,7 +164,7 @@ void expose_simulator(py::module_& m) {
   expose_knotted<WaypointTrajectory>(
       m, "WaypointTrajectory",
       "Minimum-jerk moves from knot to knot, at rest at every knot; two equal knots make a rest.");
-  py::class_<SineSumTrajectory, Trajectory, std::shared_ptr<SineSumTrajectory>>(
+  guarded_class<SineSumTrajectory, Trajectory, std::shared_ptr<SineSumTrajectory>>(
       m, "SineSumTrajectory",
       "theta_s(t) = offset + r(t) sum_k A_k (sin(2 pi f_k t + phi_k) - sin phi_k), r a\n"
       "minimum-jerk ramp from 0 to 1 over ramp_time; tables of shape (sines, 2).")
@@ -125,70 +189,41 @@ void expose_simulator(py::module_& m) {
                                              s.ramp_time()));
       });
 
-  py::class_<EncoderConfig>(m, "CoreEncoderConfig", "Plain C++ sensor config; build it with anmpc.Encoder.")
+  guarded_class<EncoderConfig>(m, "CoreEncoderConfig", "Plain C++ sensor config; build it with anmpc.Encoder.")
       .def(py::init<>())
       .def_readwrite("counts_per_rev", &EncoderConfig::counts_per_rev)
       .def_readwrite("noise_std", &EncoderConfig::noise_std)
       .def_readwrite("delay_periods", &EncoderConfig::delay_periods)
       .def_readwrite("seed", &EncoderConfig::seed)
       .def("validation_error", [](const EncoderConfig& c) { return validation_error(c); },
-           "Empty when valid, else 'field: rule (got value)'.");
+           "Empty when valid, else 'field: rule (got value)'.")
+      .def("__reduce__", refuse_pickle("pickle the anmpc.Encoder it was built from"));
 
+  m.attr("default_max_log_bytes") = default_max_log_bytes;
+  m.attr("max_substeps") = max_substeps;
+  m.def("simulation_error", [](const py::args& args) { return validation_error(make_setup(args)); },
+        "The rules of a scenario, checked in the core: '' when valid, else 'field: rule'.\n"
+        "Takes simulate()'s arguments.");
   m.def(
       "simulate",
-      [](std::int64_t steps, double dt, int substeps, const ArmParams& plant_params,
-         const ArmParams& initial_estimate, const ControllerConfig& controller,
-         const EncoderConfig& sensor, std::shared_ptr<Trajectory> desired,
-         const std::vector<std::pair<double, ArmParams>>& param_changes,
-         const std::vector<std::tuple<double, int, double>>& faults,
-         const std::vector<std::tuple<double, double, int, std::string>>& sensor_faults) {
-        SimulationSetup setup;
-        setup.steps = steps;
-        setup.dt = dt;
-        setup.substeps = substeps;
-        setup.plant_params = plant_params;
-        setup.initial_estimate = initial_estimate;
-        setup.controller = controller;
-        setup.sensor = sensor;
-        setup.desired = std::move(desired);
-        for (const auto& [t, p] : param_changes) setup.param_changes.push_back({t, p});
-        for (const auto& [t, joint, gain] : faults) setup.faults.push_back({t, joint, gain});
-        for (const auto& [t, duration, joint, kind] : sensor_faults) {
-          require(kind == "stuck" || kind == "dropout", "kind: must be 'stuck' or 'dropout'");
-          setup.sensor_faults.push_back(
-              {t, duration, joint, kind == "stuck" ? SensorFault::stuck : SensorFault::dropout});
-        }
+      [](const py::args& args) {
+        SimulationSetup setup = make_setup(args);
+        require_valid(setup);
+        // Ctrl-C: the run polls for signals every few ms and stops early.
+        setup.interrupted = [] {
+          py::gil_scoped_acquire gil;
+          return PyErr_CheckSignals() != 0;
+        };
         SimulationLog log;
         {
           py::gil_scoped_release release;
           log = simulate(setup);
         }
-        const auto n = static_cast<py::ssize_t>(steps);
-        py::dict out;
-        out["t"] = to_array(std::move(log.t), n, 1);
-        out["theta"] = to_array(std::move(log.theta), n, 2);
-        out["theta_measured"] = to_array(std::move(log.theta_measured), n, 2);
-        out["theta_des"] = to_array(std::move(log.theta_des), n, 2);
-        out["velocity"] = to_array(std::move(log.velocity), n, 2);
-        out["tau"] = to_array(std::move(log.tau), n, 2);
-        out["estimate"] = to_array(std::move(log.estimate), n, 5);
-        out["true_params"] = to_array(std::move(log.true_params), n, 5);
-        out["gains"] = to_array(std::move(log.gains), n, 2);
-        out["v"] = to_array(std::move(log.v), n, 2);
-        out["raw_p1"] = to_array(std::move(log.raw_p1), n, 4);
-        out["raw_p2"] = to_array(std::move(log.raw_p2), n, 3);
-        out["fault"] = to_array(std::move(log.fault), n, 2);
-        out["fault_kind"] = to_array(std::move(log.fault_kind), n, 2);
-        out["statistic"] = to_array(std::move(log.statistic), n, 2);
-        out["h_hat"] = to_array(std::move(log.h_hat), n, 2);
-        out["residual"] = to_array(std::move(log.residual), n, 2);
-        out["mode"] = to_array(std::move(log.mode), n, 1);
-        out["reason"] = to_array(std::move(log.reason), n, 1);
-        return out;
+        if (log.steps_run < setup.steps) throw py::error_already_set();
+        return log_arrays(std::move(log), setup.steps);
       },
-      py::arg("steps"), py::arg("dt"), py::arg("substeps"), py::arg("plant_params"),
-      py::arg("initial_estimate"), py::arg("controller"), py::arg("sensor"), py::arg("desired"),
-      py::arg("param_changes"), py::arg("faults"), py::arg("sensor_faults"),
+      "simulate(steps, dt, substeps, plant_params, initial_estimate, controller, sensor, desired,\n"
+      "         param_changes, faults, sensor_faults, max_log_bytes) -> dict of arrays.\n"
       "Low-level whole-run simulation; use anmpc.simulate(Scenario).");
 }
 

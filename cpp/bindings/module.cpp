@@ -9,4 +9,5 @@ PYBIND11_MODULE(_core, m) {
   anmpc::bindings::expose_arm(m);
   anmpc::bindings::expose_controller(m);
   anmpc::bindings::expose_simulator(m);
+  anmpc::bindings::guard_inits(m);
 }

@@ -1,7 +1,8 @@
 // libFuzzer harness: a ControllerConfig and a sequence of Controller::step
 // inputs, both from raw bytes. Invalid configs must be rejected by
 // validation_error (never by a crash); for valid ones, every torque must be
-// finite and within tau_max, and SAFE_STOP must latch.
+// finite and within tau_max, and SAFE_STOP must latch. Both step kinds are
+// called on both differentiation modes: the wrong kind must stop the arm.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -43,6 +44,7 @@ ControllerConfig make_config(FuzzedDataProvider& in) {
   c.t_min = pair(in, -1.0, 5.0);
   c.beta = pair(in, -0.1, 1.0);
   c.sigmoid = in.ConsumeBool() ? Sigmoid::bipolar : Sigmoid::logistic;
+  c.differentiation = in.ConsumeBool() ? Differentiation::backward : Differentiation::exact;
   c.pairing = in.ConsumeBool() ? Pairing::average : Pairing::lag1;
   c.tau_min = value(in, -1.0, 1.0);
   c.cond_max = value(in, 0.0, 1e20);
@@ -81,7 +83,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const Vec2 theta = pair(in, -3.0, 3.0);
     const Vec2 desired = pair(in, -3.0, 3.0);
     const Vec2 ahead = pair(in, -3.0, 3.0);
-    const Vec2 tau = controller.step(t, theta, desired, ahead);
+    const bool exact_step = in.ConsumeBool();
+    Vec2 tau;
+    if (exact_step) {
+      const Measurement m{theta, pair(in, -10.0, 10.0), pair(in, -100.0, 100.0)};
+      tau = controller.step_exact(t, m, desired, ahead);
+    } else {
+      tau = controller.step(t, theta, desired, ahead);
+    }
+    if (exact_step != (config.differentiation == Differentiation::exact)) {
+      check(controller.mode() == Mode::safe_stop && tau.isZero(0.0));
+      check(stopped || controller.reason() == StopReason::wrong_step);
+    }
     check(tau.allFinite());
     check((tau.cwiseAbs().array() <= config.tau_max.array()).all());
     if (stopped) check(controller.mode() == Mode::safe_stop && tau.isZero(0.0));

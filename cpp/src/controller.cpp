@@ -54,7 +54,9 @@ Controller::Controller(const ControllerConfig& config, const ArmParams& initial_
       supervisor_(config),
       law_estimate_(initial_estimate),
       fitted_p1_(initial_estimate.c1, initial_estimate.c2, initial_estimate.c3, initial_estimate.mu1),
-      fitted_p2_(initial_estimate.c2, initial_estimate.c3, initial_estimate.mu2) {}
+      fitted_p2_(initial_estimate.c2, initial_estimate.c3, initial_estimate.mu2) {
+  info_.estimate = initial_estimate_;
+}
 
 void Controller::reset() noexcept {
   const ArmParams& p = initial_estimate_;
@@ -77,6 +79,8 @@ void Controller::reset() noexcept {
   supervisor_.reset();
   measurement_ = Measurement{};
   law_estimate_ = p;
+  info_ = StepInfo{};
+  info_.estimate = p;
   raw_p1_.setZero();
   raw_p2_.setZero();
   status_p1_ = status_p2_ = EstimateStatus::filling;
@@ -138,6 +142,8 @@ bool Controller::accept_input(double t, const Vec2& theta, const Vec2& desired,
 
 Vec2 Controller::step(double t, const Vec2& theta, const Vec2& desired,
                       const Vec2& desired_ahead) noexcept {
+  // Backward differences of theta would be paired with exact-mode torque lags.
+  if (config_.differentiation != Differentiation::backward) supervisor_.stop(StopReason::wrong_step);
   if (!accept_input(t, theta, desired, desired_ahead)) return finish(Vec2::Zero());
   measurement_ = config_.estimator == Estimator::momentum ? velocity_filter_.update(theta)
                                                           : differentiator_.update(theta);
@@ -146,6 +152,7 @@ Vec2 Controller::step(double t, const Vec2& theta, const Vec2& desired,
 
 Vec2 Controller::step_exact(double t, const Measurement& m, const Vec2& desired,
                             const Vec2& desired_ahead) noexcept {
+  if (config_.differentiation != Differentiation::exact) supervisor_.stop(StopReason::wrong_step);
   if (!accept_input(t, m.theta, desired, desired_ahead)) return finish(Vec2::Zero());
   if (!m.velocity.allFinite() || !m.acceleration.allFinite()) {
     supervisor_.stop(StopReason::non_finite_measurement);
@@ -336,7 +343,26 @@ Vec2 Controller::finish(Vec2 torque) noexcept {
   }
   torque_lag2_ = torque_lag1_;
   torque_lag1_ = torque;
+  fill_info();
   return torque;
+}
+
+void Controller::fill_info() noexcept {
+  info_.mode = supervisor_.mode();
+  info_.reason = supervisor_.reason();
+  info_.estimate = law_estimate_;
+  info_.raw_p1 = raw_p1_;
+  info_.raw_p2 = raw_p2_;
+  info_.status_p1 = status_p1_;
+  info_.status_p2 = status_p2_;
+  info_.v = detector_.v();
+  info_.statistic = statistic();
+  info_.h_hat = h_hat();
+  info_.residual = residual_.residual();
+  for (int i = 0; i < 2; ++i) {
+    info_.fault[static_cast<std::size_t>(i)] = fault(i);
+    info_.fault_kind[static_cast<std::size_t>(i)] = fault_kind(i);
+  }
 }
 
 }  // namespace anmpc

@@ -167,7 +167,7 @@ void ResidualDetector::test(int j) noexcept {
       holds = h < config_.partial_threshold;
     }
   }
-  streak_[i] = holds ? streak_[i] + 1 : 0;
+  streak_[i] = holds ? saturating_increment(streak_[i]) : 0;
   if (streak_[i] >= confirm_steps_) flag(j, 1.0 + own.rt / own.tt);
 }
 
@@ -190,7 +190,7 @@ int ResidualDetector::compare_fits(const Vec2& shared1, const Vec2& shared2) noe
     const double h = j == 1 ? 1.0 / mean : mean;
     const bool holds = agree && h < config_.partial_threshold && kind_[i] == FaultKind::none &&
                        kind_[1 - i] == FaultKind::none;
-    structural_streak_[i] = holds ? structural_streak_[i] + 1 : 0;
+    structural_streak_[i] = holds ? saturating_increment(structural_streak_[i]) : 0;
     if (structural_streak_[i] >= confirm_steps_) {
       flag(j, h);
       return j;

@@ -1,7 +1,9 @@
 #include "anmpc/simulator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -22,18 +24,6 @@ std::int64_t step_of(const Event& e, double dt) {
   return first_step_at(e.time, dt);
 }
 
-template <class Event>
-void require_sorted(const std::vector<Event>& events, const char* what) {
-  for (std::size_t i = 0; i < events.size(); ++i) {
-    if (!std::isfinite(events[i].time) || events[i].time < 0.0) {
-      throw std::invalid_argument(std::string(what) + ": event time must be finite and >= 0");
-    }
-    if (i > 0 && events[i].time < events[i - 1].time) {
-      throw std::invalid_argument(std::string(what) + ": events must be sorted by time");
-    }
-  }
-}
-
 void store(std::vector<double>& column, std::int64_t k, const Vec2& x) {
   column[static_cast<std::size_t>(2 * k)] = x(0);
   column[static_cast<std::size_t>(2 * k + 1)] = x(1);
@@ -49,6 +39,23 @@ Eigen::Matrix<double, 5, 1> as_vector(const ArmParams& p) {
   Eigen::Matrix<double, 5, 1> x;
   x << p.c1, p.c2, p.c3, p.mu1, p.mu2;
   return x;
+}
+
+// The controller's outcome of step k, whole.
+void log_step(SimulationLog& log, std::int64_t k, const StepInfo& info) {
+  store<5>(log.estimate, k, as_vector(info.estimate), true);
+  store(log.v, k, info.v);
+  store(log.statistic, k, info.statistic);
+  store(log.h_hat, k, info.h_hat);
+  store(log.residual, k, info.residual);
+  store<4>(log.raw_p1, k, info.raw_p1, info.status_p1 == EstimateStatus::ok);
+  store<3>(log.raw_p2, k, info.raw_p2, info.status_p2 == EstimateStatus::ok);
+  for (std::size_t i = 0; i < 2; ++i) {
+    log.fault[static_cast<std::size_t>(2 * k) + i] = info.fault[i];
+    log.fault_kind[static_cast<std::size_t>(2 * k) + i] = static_cast<std::uint8_t>(info.fault_kind[i]);
+  }
+  log.mode[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(info.mode);
+  log.reason[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(info.reason);
 }
 
 }  // namespace
@@ -70,23 +77,77 @@ void SimulationLog::resize(std::int64_t steps) {
   reason.assign(n, 0);
 }
 
-SimulationLog simulate(const SimulationSetup& s) {
-  if (s.steps < 1) throw std::invalid_argument("duration: must be at least one control period");
-  if (!s.desired) throw std::invalid_argument("desired: no trajectory");
-  if (s.controller.dt != s.dt) throw std::invalid_argument("controller.dt: must equal dt");
-  require_sorted(s.param_changes, "param_changes");
-  require_sorted(s.faults, "faults");
-  for (const auto& f : s.faults) {
-    if (f.joint != 1 && f.joint != 2) throw std::invalid_argument("joint: must be 1 or 2");
+std::string validation_error(const SimulationSetup& s) {
+  std::ostringstream out;
+  out.precision(12);
+  if (!(std::isfinite(s.dt) && s.dt > 0.0)) {
+    out << "dt: must be finite and > 0 (got " << s.dt << ")";
+  } else if (s.steps < 1) {
+    out << "duration: must be at least one control period";
+  } else if (s.steps > s.max_log_bytes / log_bytes_per_step) {
+    out << "duration: the log of " << s.steps << " periods needs " << s.steps * log_bytes_per_step
+        << " bytes, above max_log_bytes=" << s.max_log_bytes << "; simulate(..., max_log_bytes=N) allows more";
+  } else if (s.substeps < 1 || s.substeps > max_substeps) {
+    out << "substeps: must be in [1, " << max_substeps << "] (got " << s.substeps << ")";
+  } else if (!s.desired) {
+    out << "desired: no trajectory";
+  } else if (s.controller.dt != s.dt) {
+    out << "controller.dt: must equal dt=" << s.dt << " (got " << s.controller.dt << ")";
+  } else if (const std::string e = validation_error(s.controller); !e.empty()) {
+    out << "controller." << e;
+  } else if (const std::string e = validation_error(s.sensor); !e.empty()) {
+    out << "sensor." << e;
+  } else if (const std::string e = validation_error(s.plant_params); !e.empty()) {
+    out << "plant_params." << e;
+  } else if (const std::string e = validation_error(s.initial_estimate); !e.empty()) {
+    out << "initial_estimate." << e;
   }
-  for (const auto& f : s.sensor_faults) {
-    if (f.joint != 1 && f.joint != 2) throw std::invalid_argument("joint: must be 1 or 2");
-    if (!std::isfinite(f.time) || f.time < 0.0 || !std::isfinite(f.duration) || !(f.duration > 0.0)) {
-      throw std::invalid_argument("sensor_faults: time must be finite and >= 0, duration > 0");
-    }
-  }
+  if (out.tellp() > 0) return out.str();
 
-  Plant plant(s.plant_params, s.dt, s.substeps);
+  const double duration = static_cast<double>(s.steps) * s.dt;
+  const auto in_run = [&](double t) { return std::isfinite(t) && t >= 0.0 && t < duration; };
+  // Per kind: sorted by time, never two of a kind (and joint) at once; a joint's
+  // sensor fault ends before its next begins.
+  double last_change = -1.0;
+  for (const auto& e : s.param_changes) {
+    if (!in_run(e.time)) out << "events: time must be in [0, duration=" << duration << ") (got " << e.time << ")";
+    else if (e.time <= last_change) out << "events: must be sorted by time, without two of a kind at once (ParamChange at t=" << e.time << ")";
+    else if (const std::string err = validation_error(e.params); !err.empty()) out << "events: ParamChange.params." << err;
+    if (out.tellp() > 0) return out.str();
+    last_change = e.time;
+  }
+  double last_fault[2] = {-1.0, -1.0};
+  double last_any_fault = -1.0;
+  for (const auto& e : s.faults) {
+    if (!in_run(e.time)) out << "events: time must be in [0, duration=" << duration << ") (got " << e.time << ")";
+    else if (e.joint != 1 && e.joint != 2) out << "events: ActuatorFault.joint must be 1 or 2 (got " << e.joint << ")";
+    else if (!(e.gain >= 0.0 && e.gain <= 1.0)) out << "events: ActuatorFault.gain must be in [0, 1] (got " << e.gain << ")";
+    else if (e.time < last_any_fault || e.time <= last_fault[e.joint - 1]) {
+      out << "events: must be sorted by time, without two of a kind at once (ActuatorFault at t=" << e.time << ")";
+    }
+    if (out.tellp() > 0) return out.str();
+    last_fault[e.joint - 1] = last_any_fault = e.time;
+  }
+  double sensor_start[2] = {-1.0, -1.0};
+  double sensor_end[2] = {-1.0, -1.0};
+  for (const auto& e : s.sensor_faults) {
+    if (!in_run(e.time)) out << "events: time must be in [0, duration=" << duration << ") (got " << e.time << ")";
+    else if (e.joint != 1 && e.joint != 2) out << "events: SensorFault.joint must be 1 or 2 (got " << e.joint << ")";
+    else if (!(std::isfinite(e.duration) && e.duration > 0.0)) out << "events: SensorFault.duration must be > 0 (got " << e.duration << ")";
+    else if (e.time + e.duration > duration + 1e-12) out << "events: SensorFault must end by duration=" << duration;
+    else if (e.time <= sensor_start[e.joint - 1]) out << "events: must be sorted by time, without two of a kind at once (SensorFault at t=" << e.time << ")";
+    else if (e.time < sensor_end[e.joint - 1]) out << "events: SensorFault on joint " << e.joint << " at t=" << e.time << " overlaps the previous one";
+    if (out.tellp() > 0) return out.str();
+    sensor_start[e.joint - 1] = e.time;
+    sensor_end[e.joint - 1] = e.time + e.duration;
+  }
+  return {};
+}
+
+SimulationLog simulate(const SimulationSetup& s) {
+  if (const std::string error = validation_error(s); !error.empty()) throw std::invalid_argument(error);
+
+  Plant plant(s.plant_params, s.dt, static_cast<int>(s.substeps));
   Encoder encoder(s.sensor);
   Controller controller(s.controller, s.initial_estimate);
   const Trajectory& desired = *s.desired;
@@ -111,7 +172,9 @@ SimulationLog simulate(const SimulationSetup& s) {
     sensor_windows.push_back({step_of(f, s.dt), first_step_at(f.time + f.duration, s.dt)});
   }
   Vec2 last_tau = Vec2::Zero();
+  const std::int64_t poll_every = std::max<std::int64_t>(1, 16384 / s.substeps);
   for (std::int64_t k = 0; k < s.steps; ++k) {
+    if (s.interrupted && k % poll_every == poll_every - 1 && s.interrupted()) return log;
     while (next_change < s.param_changes.size() &&
            step_of(s.param_changes[next_change], s.dt) <= k) {
       plant.set_params(s.param_changes[next_change++].params);
@@ -149,25 +212,13 @@ SimulationLog simulate(const SimulationSetup& s) {
     store(log.theta_des, k, des);
     store(log.velocity, k, Vec2(x.tail<2>()));
     store(log.tau, k, tau);
-    store<5>(log.estimate, k, as_vector(controller.estimate()), true);
     store<5>(log.true_params, k, as_vector(plant.params()), true);
     store(log.gains, k, plant.fault_gains());
-    store(log.v, k, controller.v());
-    store(log.statistic, k, controller.statistic());
-    store(log.h_hat, k, controller.h_hat());
-    store(log.residual, k, controller.residual());
-    store<4>(log.raw_p1, k, controller.raw_p1(), controller.status_p1() == EstimateStatus::ok);
-    store<3>(log.raw_p2, k, controller.raw_p2(), controller.status_p2() == EstimateStatus::ok);
-    for (int i = 0; i < 2; ++i) {
-      log.fault[static_cast<std::size_t>(2 * k + i)] = controller.fault(i);
-      log.fault_kind[static_cast<std::size_t>(2 * k + i)] =
-          static_cast<std::uint8_t>(controller.fault_kind(i));
-    }
-    log.mode[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(controller.mode());
-    log.reason[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(controller.reason());
+    log_step(log, k, controller.info());
 
     plant.step(tau);
     last_tau = tau;
+    log.steps_run = k + 1;
   }
   return log;
 }

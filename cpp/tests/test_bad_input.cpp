@@ -32,9 +32,35 @@ void expect_stop(double t2, const Vec2& theta, const Vec2& des, StopReason reaso
   CHECK(c.reason() == StopReason::none);
 }
 
+// The step kind must match the config's differentiation: backward differences
+// paired with exact-mode torques would estimate from mismatched samples.
+void expect_wrong_step_stops() {
+  anmpc::ControllerConfig exact;
+  exact.differentiation = anmpc::Differentiation::exact;
+  Controller c(exact, anmpc::ArmParams::nominal());
+  CHECK(c.step(0.0, Vec2(0.1, 0.2), Vec2(0.3, 0.3), Vec2(0.3, 0.3)).isZero(0.0));
+  CHECK(c.mode() == Mode::safe_stop && c.reason() == StopReason::wrong_step);
+  CHECK(c.info().reason == StopReason::wrong_step && c.info().status_p1 == anmpc::EstimateStatus::stopped);
+
+  Controller b(anmpc::ControllerConfig{}, anmpc::ArmParams::nominal());
+  const anmpc::Measurement m{Vec2(0.1, 0.2), Vec2::Zero(), Vec2::Zero()};
+  CHECK(b.step_exact(0.0, m, Vec2(0.3, 0.3), Vec2(0.3, 0.3)).isZero(0.0));
+  CHECK(b.mode() == Mode::safe_stop && b.reason() == StopReason::wrong_step);
+}
+
+// Streak counters stop at the largest int (2^31 periods above threshold).
+void expect_saturating_count() {
+  constexpr int top = std::numeric_limits<int>::max();
+  CHECK(anmpc::saturating_increment(top) == top);
+  CHECK(anmpc::saturating_increment(top - 1) == top);
+  CHECK(anmpc::saturating_increment(0) == 1);
+}
+
 }  // namespace
 
 int main() {
+  expect_wrong_step_stops();
+  expect_saturating_count();
   const Vec2 ok(0.1, 0.2);
   expect_stop(0.001, Vec2(kNaN, 0.0), ok, StopReason::non_finite_measurement);
   expect_stop(0.001, Vec2(0.0, kInf), ok, StopReason::non_finite_measurement);

@@ -2,16 +2,20 @@
 anmpc C++ core: arm model, plant, ANMPC controller and simulator
 """
 from __future__ import annotations
-import collections.abc
 import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SineSumTrajectory', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'inverse_dynamics', 'kinematic_filter', 'mass_matrix', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate', 'stop_reason_names']
+__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SineSumTrajectory', 'StepInfo', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'mass_matrix', 'max_substeps', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate', 'simulation_error']
 class ArmParams:
     """
     Lumped parameters of the two-link arm (docs/design.md §1); immutable.
     """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
     @staticmethod
     def from_physical(m1: typing.SupportsFloat | typing.SupportsIndex, m2: typing.SupportsFloat | typing.SupportsIndex, l1: typing.SupportsFloat | typing.SupportsIndex, l2: typing.SupportsFloat | typing.SupportsIndex, lc1: typing.SupportsFloat | typing.SupportsIndex, lc2: typing.SupportsFloat | typing.SupportsIndex, I1: typing.SupportsFloat | typing.SupportsIndex, I2: typing.SupportsFloat | typing.SupportsIndex, mu1: typing.SupportsFloat | typing.SupportsIndex, mu2: typing.SupportsFloat | typing.SupportsIndex) -> ArmParams:
         ...
@@ -60,7 +64,14 @@ class Plant:
     """
     The simulated arm: zero-order-hold torque, RK4 with `substeps` per period.
     """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
     def __init__(self, params: ArmParams, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> None:
+        ...
+    def __reduce__(self) -> typing.Any:
         ...
     def acceleration(self, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
@@ -82,7 +93,9 @@ class Plant:
         ...
     @property
     def params(self) -> ArmParams:
-        ...
+        """
+        The plant's parameters now (a copy).
+        """
     @property
     def state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         ...
@@ -91,50 +104,6 @@ class Plant:
         ...
     @property
     def time(self) -> float:
-        ...
-class WindowEstimator4:
-    """
-    Exact solve of the last N regressor rows (docs/design.md §5).
-    """
-    def __init__(self, tau_min: typing.SupportsFloat | typing.SupportsIndex = 1e-09, cond_max: typing.SupportsFloat | typing.SupportsIndex = 1e+18) -> None:
-        ...
-    def push(self, row: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[1, 4]"], torque: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    def reset(self) -> None:
-        ...
-    def solve(self) -> tuple[str, typing.Any]:
-        """
-        (status, estimate or None).
-        """
-class WindowEstimator3:
-    """
-    Exact solve of the last N regressor rows (docs/design.md §5).
-    """
-    def __init__(self, tau_min: typing.SupportsFloat | typing.SupportsIndex = 1e-09, cond_max: typing.SupportsFloat | typing.SupportsIndex = 1e+18) -> None:
-        ...
-    def push(self, row: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[1, 3]"], torque: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    def reset(self) -> None:
-        ...
-    def solve(self) -> tuple[str, typing.Any]:
-        """
-        (status, estimate or None).
-        """
-class ModeFilter:
-    """
-    Histogram mode of the last `window` samples (docs/design.md §6).
-    """
-    def __init__(self, window: typing.SupportsInt | typing.SupportsIndex = 200, min_fill: typing.SupportsInt | typing.SupportsIndex = 50, trim: typing.SupportsFloat | typing.SupportsIndex = 0.1, bins: typing.SupportsInt | typing.SupportsIndex = 8, levels: typing.SupportsInt | typing.SupportsIndex = 3, stride: typing.SupportsInt | typing.SupportsIndex = 1, phase: typing.SupportsInt | typing.SupportsIndex = 0, prior: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
-        ...
-    def push(self, sample: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    def reset(self, prior: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def size(self) -> int:
-        ...
-    @property
-    def value(self) -> float:
         ...
 class Mode(enum.IntEnum):
     """
@@ -148,230 +117,39 @@ class Mode(enum.IntEnum):
         ...
     def __format__(self, format_spec):
         ...
-class Sigmoid:
+class StopReason(enum.IntEnum):
     """
-    Members:
-    
-      bipolar
-    
-      logistic
+    Why the controller is in SAFE_STOP (none: it is not).
     """
-    __members__: typing.ClassVar[dict[str, Sigmoid]]
-    bipolar: typing.ClassVar[Sigmoid]
-    logistic: typing.ClassVar[Sigmoid]
-    @typing.overload
-    def __eq__(self, other: Sigmoid) -> bool:
+    actuator_fault: typing.ClassVar[StopReason]
+    angle_out_of_range: typing.ClassVar[StopReason]
+    non_finite_desired: typing.ClassVar[StopReason]
+    non_finite_measurement: typing.ClassVar[StopReason]
+    non_finite_torque: typing.ClassVar[StopReason]
+    none: typing.ClassVar[StopReason]
+    time_not_advancing: typing.ClassVar[StopReason]
+    wrong_step: typing.ClassVar[StopReason]
+    @classmethod
+    def __new__(cls, value):
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
+    def __format__(self, format_spec):
         ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: Sigmoid) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class Differentiation:
+class EstimateStatus(enum.IntEnum):
     """
-    Members:
-    
-      backward
-    
-      exact
+    Whether a step produced a raw estimate, and why not.
     """
-    __members__: typing.ClassVar[dict[str, Differentiation]]
-    backward: typing.ClassVar[Differentiation]
-    exact: typing.ClassVar[Differentiation]
-    @typing.overload
-    def __eq__(self, other: Differentiation) -> bool:
+    filling: typing.ClassVar[EstimateStatus]
+    ill_conditioned: typing.ClassVar[EstimateStatus]
+    low_excitation: typing.ClassVar[EstimateStatus]
+    low_torque: typing.ClassVar[EstimateStatus]
+    non_finite: typing.ClassVar[EstimateStatus]
+    ok: typing.ClassVar[EstimateStatus]
+    stopped: typing.ClassVar[EstimateStatus]
+    uncertain: typing.ClassVar[EstimateStatus]
+    @classmethod
+    def __new__(cls, value):
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: Differentiation) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class Estimator:
-    """
-    Members:
-    
-      paper
-    
-      momentum
-    """
-    __members__: typing.ClassVar[dict[str, Estimator]]
-    momentum: typing.ClassVar[Estimator]
-    paper: typing.ClassVar[Estimator]
-    @typing.overload
-    def __eq__(self, other: Estimator) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: Estimator) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class Detector:
-    """
-    Members:
-    
-      paper
-    
-      residual
-    """
-    __members__: typing.ClassVar[dict[str, Detector]]
-    paper: typing.ClassVar[Detector]
-    residual: typing.ClassVar[Detector]
-    @typing.overload
-    def __eq__(self, other: Detector) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: Detector) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class OnPartial:
-    """
-    Members:
-    
-      compensate
-    
-      stop
-    """
-    __members__: typing.ClassVar[dict[str, OnPartial]]
-    compensate: typing.ClassVar[OnPartial]
-    stop: typing.ClassVar[OnPartial]
-    @typing.overload
-    def __eq__(self, other: OnPartial) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: OnPartial) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
+    def __format__(self, format_spec):
         ...
 class FaultKind(enum.IntEnum):
     none: typing.ClassVar[FaultKind]
@@ -382,95 +160,112 @@ class FaultKind(enum.IntEnum):
         ...
     def __format__(self, format_spec):
         ...
-class Pairing:
-    """
-    Members:
-    
-      average
-    
-      lag1
-    """
-    __members__: typing.ClassVar[dict[str, Pairing]]
+class Sigmoid(enum.Enum):
+    bipolar: typing.ClassVar[Sigmoid]
+    logistic: typing.ClassVar[Sigmoid]
+    @classmethod
+    def __new__(cls, value):
+        ...
+class Differentiation(enum.Enum):
+    backward: typing.ClassVar[Differentiation]
+    exact: typing.ClassVar[Differentiation]
+    @classmethod
+    def __new__(cls, value):
+        ...
+class Estimator(enum.Enum):
+    momentum: typing.ClassVar[Estimator]
+    paper: typing.ClassVar[Estimator]
+    @classmethod
+    def __new__(cls, value):
+        ...
+class Detector(enum.Enum):
+    paper: typing.ClassVar[Detector]
+    residual: typing.ClassVar[Detector]
+    @classmethod
+    def __new__(cls, value):
+        ...
+class OnPartial(enum.Enum):
+    compensate: typing.ClassVar[OnPartial]
+    stop: typing.ClassVar[OnPartial]
+    @classmethod
+    def __new__(cls, value):
+        ...
+class Pairing(enum.Enum):
     average: typing.ClassVar[Pairing]
     lag1: typing.ClassVar[Pairing]
-    @typing.overload
-    def __eq__(self, other: Pairing) -> bool:
+    @classmethod
+    def __new__(cls, value):
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: Pairing) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class OnFault:
-    """
-    Members:
-    
-      stop_all
-    
-      stop_faulted
-    """
-    __members__: typing.ClassVar[dict[str, OnFault]]
+class OnFault(enum.Enum):
     stop_all: typing.ClassVar[OnFault]
     stop_faulted: typing.ClassVar[OnFault]
-    @typing.overload
-    def __eq__(self, other: OnFault) -> bool:
+    @classmethod
+    def __new__(cls, value):
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
+class WindowEstimator4:
+    """
+    Exact solve of the last N regressor rows (docs/design.md §5).
+    """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
+    def __init__(self, tau_min: typing.SupportsFloat | typing.SupportsIndex = 1e-09, cond_max: typing.SupportsFloat | typing.SupportsIndex = 1e+18) -> None:
         ...
-    def __getstate__(self) -> int:
+    def __reduce__(self) -> typing.Any:
         ...
-    def __hash__(self) -> int:
+    def push(self, row: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[1, 4]"], torque: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-    def __index__(self) -> int:
+    def reset(self) -> None:
         ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def solve(self) -> tuple[EstimateStatus, typing.Any]:
+        """
+        (status, estimate or None).
+        """
+class WindowEstimator3:
+    """
+    Exact solve of the last N regressor rows (docs/design.md §5).
+    """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
+    def __init__(self, tau_min: typing.SupportsFloat | typing.SupportsIndex = 1e-09, cond_max: typing.SupportsFloat | typing.SupportsIndex = 1e+18) -> None:
         ...
-    def __int__(self) -> int:
+    def __reduce__(self) -> typing.Any:
         ...
-    @typing.overload
-    def __ne__(self, other: OnFault) -> bool:
+    def push(self, row: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[1, 3]"], torque: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
+    def reset(self) -> None:
         ...
-    def __repr__(self) -> str:
+    def solve(self) -> tuple[EstimateStatus, typing.Any]:
+        """
+        (status, estimate or None).
+        """
+class ModeFilter:
+    """
+    Histogram mode of the last `window` samples (docs/design.md §6).
+    """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
+    def __init__(self, window: typing.SupportsInt | typing.SupportsIndex = 200, min_fill: typing.SupportsInt | typing.SupportsIndex = 50, trim: typing.SupportsFloat | typing.SupportsIndex = 0.1, bins: typing.SupportsInt | typing.SupportsIndex = 8, levels: typing.SupportsInt | typing.SupportsIndex = 3, stride: typing.SupportsInt | typing.SupportsIndex = 1, phase: typing.SupportsInt | typing.SupportsIndex = 0, prior: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def __reduce__(self) -> typing.Any:
         ...
-    def __str__(self) -> str:
+    def push(self, sample: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def reset(self, prior: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def name(self) -> str:
+    def size(self) -> int:
         ...
     @property
-    def value(self) -> int:
+    def value(self) -> float:
         ...
 class CoreConfig:
     """
@@ -483,7 +278,14 @@ class CoreConfig:
     on_partial: OnPartial
     pairing: Pairing
     sigmoid: Sigmoid
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
     def __init__(self) -> None:
+        ...
+    def __reduce__(self) -> typing.Any:
         ...
     def validation_error(self) -> str:
         """
@@ -795,24 +597,94 @@ class CoreConfig:
     @window.setter
     def window(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
-class Controller:
+class StepInfo:
     """
-    The real-time ANMPC controller (docs/design.md §2-§8, §10).
+    What one controller step decided and saw (a snapshot).
     """
-    def __init__(self, config: CoreConfig, initial_estimate: ArmParams) -> None:
-        ...
-    def reset(self) -> None:
-        ...
-    def step(self, t: typing.SupportsFloat | typing.SupportsIndex, theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], theta_des: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], theta_des_ahead: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    @staticmethod
+    def __new__(type, *args, **kwargs):
         """
-        One control period; returns (tau1, tau2). theta_des_ahead is theta_s(t + H dt).
+        Create and return a new object.  See help(type) for accurate signature.
         """
-    def step_exact(self, t: typing.SupportsFloat | typing.SupportsIndex, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 1]"], theta_des: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], theta_des_ahead: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def __reduce__(self) -> typing.Any:
         ...
     @property
     def estimate(self) -> ArmParams:
         """
-        ArmParams used by the control law in the last step.
+        ArmParams the control law used.
+        """
+    @property
+    def fault(self) -> tuple[bool, bool]:
+        ...
+    @property
+    def fault_kind(self) -> tuple[FaultKind, FaultKind]:
+        ...
+    @property
+    def h_hat(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        Believed fault gain per joint (1: healthy).
+        """
+    @property
+    def mode(self) -> Mode:
+        ...
+    @property
+    def raw_p1(self) -> typing.Any:
+        """
+        Joint 1's raw estimate P1, None where this step produced none.
+        """
+    @property
+    def raw_p2(self) -> typing.Any:
+        """
+        Joint 2's raw estimate P2, None where this step produced none.
+        """
+    @property
+    def reason(self) -> StopReason:
+        ...
+    @property
+    def residual(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        Momentum residual per joint, N m (momentum chain).
+        """
+    @property
+    def statistic(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        The detector's statistic per joint; a joint is flagged above 1.
+        """
+    @property
+    def status_p1(self) -> EstimateStatus:
+        ...
+    @property
+    def status_p2(self) -> EstimateStatus:
+        ...
+    @property
+    def v(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+class Controller:
+    """
+    The real-time ANMPC controller (docs/design.md §2-§8, §10).
+    """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
+    def __init__(self, config: CoreConfig, initial_estimate: ArmParams) -> None:
+        ...
+    def __reduce__(self) -> typing.Any:
+        ...
+    def reset(self) -> None:
+        ...
+    def step(self, t: typing.SupportsFloat | typing.SupportsIndex, theta: typing.Any, theta_des: typing.Any, theta_des_ahead: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        One control period; returns (tau1, tau2). theta_des_ahead is theta_s(t + H dt);
+        each of theta, theta_des, theta_des_ahead is two real numbers.
+        """
+    def step_exact(self, t: typing.SupportsFloat | typing.SupportsIndex, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], theta_des: typing.Any, theta_des_ahead: typing.Any, acceleration: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def estimate(self) -> ArmParams:
+        """
+        ArmParams used by the control law in the last step (a copy).
         """
     @property
     def fault(self) -> tuple[bool, bool]:
@@ -829,6 +701,11 @@ class Controller:
         Believed fault gain per joint (1: healthy).
         """
     @property
+    def info(self) -> StepInfo:
+        """
+        The last step's outcome, as a snapshot.
+        """
+    @property
     def mode(self) -> Mode:
         ...
     @property
@@ -837,7 +714,7 @@ class Controller:
         (P1, P2) of the last step, each None when that step skipped it.
         """
     @property
-    def reason(self) -> typing.Any:
+    def reason(self) -> StopReason:
         ...
     @property
     def residual(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
@@ -853,6 +730,13 @@ class Controller:
     def v(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
 class Trajectory:
+    """
+    """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
     def __call__(self, t: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         theta_s(t) as (theta1, theta2).
@@ -865,6 +749,11 @@ class CosineTrajectory(Trajectory):
     """
     theta_s_i(t) = offset_i + A_i (1 - cos(2 pi f_i t)).
     """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
     def __init__(self, amplitude: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ..., frequency: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ..., offset: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] = ...) -> None:
         ...
     def __reduce__(self) -> tuple[type, tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]]:
@@ -882,6 +771,11 @@ class SampledTrajectory(Trajectory):
     """
     Linear interpolation in (t, theta) samples, held outside their span.
     """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
     def __init__(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
         ...
     def __reduce__(self) -> tuple:
@@ -896,6 +790,11 @@ class WaypointTrajectory(Trajectory):
     """
     Minimum-jerk moves from knot to knot, at rest at every knot; two equal knots make a rest.
     """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
     def __init__(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
         ...
     def __reduce__(self) -> tuple:
@@ -911,6 +810,11 @@ class SineSumTrajectory(Trajectory):
     theta_s(t) = offset + r(t) sum_k A_k (sin(2 pi f_k t + phi_k) - sin phi_k), r a
     minimum-jerk ramp from 0 to 1 over ramp_time; tables of shape (sines, 2).
     """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
     def __init__(self, offset: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], amplitude: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], frequency: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], phase: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], ramp_time: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
         ...
     def __reduce__(self) -> tuple[type, tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], float]]:
@@ -934,7 +838,14 @@ class CoreEncoderConfig:
     """
     Plain C++ sensor config; build it with anmpc.Encoder.
     """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
     def __init__(self) -> None:
+        ...
+    def __reduce__(self) -> typing.Any:
         ...
     def validation_error(self) -> str:
         """
@@ -988,10 +899,17 @@ def regressor_joint2(theta2: typing.SupportsFloat | typing.SupportsIndex, veloci
     """
     D2 of (17).
     """
-def simulate(steps: typing.SupportsInt | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex, plant_params: ArmParams, initial_estimate: ArmParams, controller: CoreConfig, sensor: CoreEncoderConfig, desired: Trajectory, param_changes: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, ArmParams]], faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]], sensor_faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, str]]) -> dict:
+def simulate(*args) -> dict:
     """
+    simulate(steps, dt, substeps, plant_params, initial_estimate, controller, sensor, desired,
+             param_changes, faults, sensor_faults, max_log_bytes) -> dict of arrays.
     Low-level whole-run simulation; use anmpc.simulate(Scenario).
     """
-def stop_reason_names() -> list:
-    ...
+def simulation_error(*args) -> str:
+    """
+    The rules of a scenario, checked in the core: '' when valid, else 'field: rule'.
+    Takes simulate()'s arguments.
+    """
 __version__: str = '0.2.0'
+default_max_log_bytes: int = 4294967296
+max_substeps: int = 10000

@@ -14,15 +14,7 @@ from . import _core
 Pair = Tuple[float, float]
 _CORE = _core.CoreConfig()  # the core's defaults
 
-_CHOICES = {
-    "pairing": ("average", "lag1"),
-    "differentiation": ("backward", "exact"),
-    "sigmoid": ("bipolar", "logistic"),
-    "on_fault": ("stop_all", "stop_faulted"),
-    "estimator": ("paper", "momentum"),
-    "detector": ("paper", "residual"),
-    "on_partial": ("compensate", "stop"),
-}
+# The choices and their names are the core's enums.
 _CORE_ENUMS = {
     "pairing": _core.Pairing,
     "differentiation": _core.Differentiation,
@@ -32,6 +24,7 @@ _CORE_ENUMS = {
     "detector": _core.Detector,
     "on_partial": _core.OnPartial,
 }
+_CHOICES = {name: tuple(enum.__members__) for name, enum in _CORE_ENUMS.items()}
 _PAIRS = ("t_max", "t_min", "beta", "v_threshold", "excitation_amplitude", "residual_noise")
 _INTS = ("horizon", "window", "min_fill", "mode_bins", "mode_levels", "mode_stride",
          "confirm_steps")
@@ -65,45 +58,47 @@ def _as_int(name: str, value) -> int:
 @dataclasses.dataclass(frozen=True)
 class ControllerConfig:
     """Controller parameters (docs/design.md §2-§9, Table III). Keyword-constructed, immutable.
+    Every default is the C++ core's (`anmpc._core.CoreConfig()`).
 
-    `trip_velocity=None` disables the velocity trip; `tau_max=None` means no
+    `horizon=None` is the core's 10 periods of 1 ms as periods of this `dt`
+    (the horizon is a time: at dt = 0.1 ms, 10 periods made the paper's law
+    flag a healthy arm within 1.5 s). `trip_velocity=None` disables the velocity trip; `tau_max=None` means no
     saturation, a number bounds both joints, a pair bounds each.
     """
 
-    dt: float = 0.001
-    horizon: int = 10
-    t_max: Pair = (10.0, 10.0)
-    t_min: Pair = (0.0, 0.0)
-    beta: Pair = (0.1, 0.1)
-    sigmoid: str = "bipolar"
-    differentiation: str = "backward"
-    pairing: str = "average"
-    tau_min: float = 1e-9
-    cond_max: float = 1e18
-    window: int = 200
-    min_fill: int = 50
-    mode_trim: float = 0.1
-    mode_bins: int = 8
-    mode_levels: int = 3
-    mode_stride: int = 1
-    v_threshold: Pair = (1.0, 0.5)
-    confirm_steps: int = 1
-    on_fault: str = "stop_all"
-    trip_error: float = 0.5
-    trip_velocity: Optional[float] = None
-    excitation_amplitude: Pair = (10.0, 6.0)
-    excitation_frequency: float = 5.0
-    excitation_duration: float = 1.0
-    tau_max: Union[None, float, Pair] = None
+    dt: float = _CORE.dt
+    horizon: Optional[int] = None  # None: the core's horizon time (10 ms) in periods of dt
+    t_max: Pair = tuple(_CORE.t_max)  # type: ignore[assignment]
+    t_min: Pair = tuple(_CORE.t_min)  # type: ignore[assignment]
+    beta: Pair = tuple(_CORE.beta)  # type: ignore[assignment]
+    sigmoid: str = _CORE.sigmoid.name
+    differentiation: str = _CORE.differentiation.name
+    pairing: str = _CORE.pairing.name
+    tau_min: float = _CORE.tau_min
+    cond_max: float = _CORE.cond_max
+    window: int = _CORE.window
+    min_fill: int = _CORE.min_fill
+    mode_trim: float = _CORE.mode_trim
+    mode_bins: int = _CORE.mode_bins
+    mode_levels: int = _CORE.mode_levels
+    mode_stride: int = _CORE.mode_stride
+    v_threshold: Pair = tuple(_CORE.v_threshold)  # type: ignore[assignment]
+    confirm_steps: int = _CORE.confirm_steps
+    on_fault: str = _CORE.on_fault.name
+    trip_error: float = _CORE.trip_error
+    trip_velocity: Optional[float] = None  # the core's inf
+    excitation_amplitude: Pair = tuple(_CORE.excitation_amplitude)  # type: ignore[assignment]
+    excitation_frequency: float = _CORE.excitation_frequency
+    excitation_duration: float = _CORE.excitation_duration
+    tau_max: Union[None, float, Pair] = None  # the core's (inf, inf)
 
     # The estimation and detection chain: ("paper", "paper") or ("momentum",
-    # "residual"); docs/design.md describes both. The momentum chain's
-    # settings below take their defaults from the C++ core; times are in
-    # seconds, so they hold for any dt.
+    # "residual"); docs/design.md describes both. The momentum chain's times
+    # are in seconds, so they hold for any dt.
     hold_horizon: float = _CORE.hold_horizon
-    estimator: str = "paper"
-    detector: str = "paper"
-    on_partial: str = "compensate"
+    estimator: str = _CORE.estimator.name
+    detector: str = _CORE.detector.name
+    on_partial: str = _CORE.on_partial.name
     velocity_bandwidth: float = _CORE.velocity_bandwidth
     momentum_span: float = _CORE.momentum_span
     momentum_block: float = _CORE.momentum_block
@@ -135,6 +130,11 @@ class ControllerConfig:
     ratio_agreement: float = _CORE.ratio_agreement
 
     def __post_init__(self) -> None:
+        if self.horizon is None:
+            # What scales with the period: the law looks as far ahead in time at any dt.
+            horizon_time = _CORE.horizon * _CORE.dt
+            dt_ok = _is_number(self.dt) and math.isfinite(self.dt) and self.dt > 0
+            object.__setattr__(self, "horizon", max(1, round(horizon_time / self.dt)) if dt_ok else 1)
         for name in _PAIRS:
             object.__setattr__(self, name, _as_pair(name, getattr(self, name)))
         for name in _INTS:
@@ -179,14 +179,10 @@ class ControllerConfig:
     def momentum_chain(cls, **changes) -> "ControllerConfig":
         """The momentum estimator with the residual detector, for real encoders,
         with a softer hold at standstill (MOMENTUM_CHAIN; docs/design.md). Every
-        setting is in seconds: the horizon is MOMENTUM_HORIZON_TIME whatever
-        the period `dt`, unless `horizon` is given."""
-        dt = changes.get("dt", _CORE.dt)
-        horizon = max(1, round(MOMENTUM_HORIZON_TIME / dt)) if _is_number(dt) and dt > 0 else 1
-        return cls(**{**MOMENTUM_CHAIN, "horizon": horizon, **changes})
+        setting is in seconds, the horizon too (unless given), so it holds at any `dt`."""
+        return cls(**{**MOMENTUM_CHAIN, **changes})
 
 
 # The settings that make the momentum chain: its estimator and detector, and
-# the law's horizon while holding still; its moving horizon in seconds.
+# the law's horizon while holding still.
 MOMENTUM_CHAIN = dict(estimator="momentum", detector="residual", hold_horizon=0.15)
-MOMENTUM_HORIZON_TIME = 0.01

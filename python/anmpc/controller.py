@@ -13,7 +13,8 @@ class Controller(_core.Controller):
 
     `step(t, theta, theta_des, theta_des_ahead)` runs one control period and
     returns (tau1, tau2); `theta_des_ahead` is theta_s(t + horizon * dt).
-    After each step: `mode`, `estimate`, `raw_estimate`, `v`, `fault`, `reason`.
+    After each step, `info` holds its whole outcome (a StepInfo snapshot);
+    `mode`, `reason`, `estimate`, `raw_estimate`, `v`, `fault` read it field by field.
     """
 
     def __init__(
@@ -21,11 +22,13 @@ class Controller(_core.Controller):
         config: Optional[ControllerConfig] = None,
         initial_estimate: Optional[_core.ArmParams] = None,
     ) -> None:
-        self._config = config if config is not None else ControllerConfig()
-        if not isinstance(self._config, ControllerConfig):
+        config = config if config is not None else ControllerConfig()
+        if not isinstance(config, ControllerConfig):
             raise ValueError(f"config: needs an anmpc.ControllerConfig, got {type(config).__name__}")
         estimate = initial_estimate if initial_estimate is not None else _core.ArmParams.nominal()
-        super().__init__(self._config.to_core(), estimate)
+        # The core refuses a second __init__ (TypeError) before the config is replaced.
+        super().__init__(config.to_core(), estimate)
+        self._config = config
 
     @property
     def config(self) -> ControllerConfig:

@@ -20,9 +20,9 @@ JOINTS = (1, 2)
 P1_NAMES = ("c1", "c2", "c3", "mu1")  # joint 1's estimator, (c1, c2, c3, mu1) / h1
 P2_NAMES = ("c2", "c3", "mu2")        # joint 2's, (c2, c3, mu2) / h2
 PARAM_UNITS = {"c1": "kg m^2", "c2": "kg m^2", "c3": "kg m^2", "mu1": "N m s", "mu2": "N m s"}
-MODE_NAMES = tuple(m.name for m in sorted(_core.Mode.__members__.values(), key=int))
-REASON_NAMES = tuple(_core.stop_reason_names())
-FAULT_KIND_NAMES = tuple(k.name for k in sorted(_core.FaultKind.__members__.values(), key=int))
+MODE_NAMES = tuple(_core.Mode.__members__)
+REASON_NAMES = tuple(_core.StopReason.__members__)
+FAULT_KIND_NAMES = tuple(_core.FaultKind.__members__)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -9,7 +9,7 @@ from typing import Any, Mapping, Optional, Sequence, Union
 import numpy as np
 
 from . import _core
-from .config import ControllerConfig, _is_number
+from .config import ControllerConfig, _as_int, _is_number
 from .results import SimResult
 from .sensor import Encoder
 
@@ -20,12 +20,23 @@ WaypointTrajectory = _core.WaypointTrajectory
 SineSumTrajectory = _core.SineSumTrajectory
 
 
+def _as_time(owner: str, name: str, value) -> float:
+    if not _is_number(value):
+        raise ValueError(f"events: {owner}.{name} needs a number, got {value!r}")
+    return float(value)
+
+
 @dataclasses.dataclass(frozen=True)
 class ParamChange:
     """The plant's parameters become `params` at time `t` (a period boundary)."""
 
     t: float
     params: ArmParams
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "t", _as_time("ParamChange", "t", self.t))
+        if not isinstance(self.params, ArmParams):
+            raise ValueError("events: ParamChange.params must be an ArmParams")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -35,6 +46,11 @@ class ActuatorFault:
     t: float
     joint: int
     gain: float = 0.0
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "t", _as_time("ActuatorFault", "t", self.t))
+        object.__setattr__(self, "joint", _as_int("events: ActuatorFault.joint", self.joint))
+        object.__setattr__(self, "gain", _as_time("ActuatorFault", "gain", self.gain))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -47,37 +63,43 @@ class SensorFault:
     joint: int
     kind: str = "stuck"
 
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "t", _as_time("SensorFault", "t", self.t))
+        object.__setattr__(self, "duration", _as_time("SensorFault", "duration", self.duration))
+        object.__setattr__(self, "joint", _as_int("events: SensorFault.joint", self.joint))
+        if not isinstance(self.kind, str):
+            raise ValueError(f"events: SensorFault.kind needs a string, got {self.kind!r}")
+
 
 Event = Union[ParamChange, ActuatorFault, SensorFault]
+
+
+# Periods beyond this cannot be passed to the core (int64); the log limit refuses far fewer.
+_MAX_STEPS = 2**62
 
 
 def _steps(duration: float, dt: float) -> int:
     steps = round(duration / dt)
     if steps < 1 or abs(steps * dt - duration) > 1e-9 * max(1.0, duration):
         raise ValueError(f"duration: must be a whole number of periods dt={dt} (got {duration})")
+    if steps > _MAX_STEPS:
+        raise ValueError(f"duration: {steps} periods of dt={dt} is more than any run can log")
     return steps
 
 
-def _check_event(event: Event, duration: float) -> None:
-    if not isinstance(event, (ParamChange, ActuatorFault, SensorFault)):
-        raise ValueError(
-            f"events: needs ParamChange, ActuatorFault or SensorFault, got {type(event).__name__}")
-    if not (math.isfinite(event.t) and 0.0 <= event.t < duration):
-        raise ValueError(f"events: time must be in [0, duration={duration}) (got {event.t})")
-    if isinstance(event, ParamChange) and not isinstance(event.params, ArmParams):
-        raise ValueError("events: ParamChange.params must be an ArmParams")
-    if isinstance(event, (ActuatorFault, SensorFault)):
-        if event.joint not in (1, 2) or isinstance(event.joint, bool):
-            name = type(event).__name__
-            raise ValueError(f"events: {name}.joint must be 1 or 2 (got {event.joint!r})")
-    if isinstance(event, SensorFault):
-        if not (math.isfinite(event.duration) and event.duration > 0):
-            raise ValueError(f"events: SensorFault.duration must be > 0 (got {event.duration})")
-        if event.kind not in ("stuck", "dropout"):
-            raise ValueError(f"events: SensorFault.kind must be 'stuck' or 'dropout' (got {event.kind!r})")
-    if isinstance(event, ActuatorFault):
-        if not 0.0 <= event.gain <= 1.0:
-            raise ValueError(f"events: ActuatorFault.gain must be in [0, 1] (got {event.gain})")
+def _check_desired(desired) -> None:
+    """The trajectory is evaluated in C++: a Python override of its methods would be ignored."""
+    if not isinstance(desired, _core.Trajectory):
+        raise ValueError("desired: needs an anmpc trajectory (CosineTrajectory, SampledTrajectory, "
+                         "WaypointTrajectory or SineSumTrajectory)")
+    for cls in type(desired).__mro__:
+        if cls.__module__ == _core.__name__:
+            break
+        overridden = sorted({"__call__", "sample"} & set(vars(cls)))
+        if overridden:
+            raise ValueError(
+                f"desired: {cls.__name__} overrides {', '.join(overridden)}, which simulate() would not "
+                "call (the trajectory runs in C++); sample it into a SampledTrajectory instead")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -86,8 +108,9 @@ class Scenario:
 
     `controller=None` means ControllerConfig(dt=dt); `sensor=None` gives the
     controller the exact angle, an `Encoder` what a real encoder would read.
-    Events must be sorted by time; two events of one kind (same joint for
-    faults) may not share a time. `meta` is a plain dict of whatever the
+    Events of one kind must be sorted by time, and two of one kind (same
+    joint for faults) may not share a time; a joint's sensor faults may not
+    overlap. The rules are the core's (`_core.simulation_error`). `meta` is a plain dict of whatever the
     scenario's author wants carried along (`scenarios.random` puts its draws
     there); it takes no part in the run.
     """
@@ -109,46 +132,31 @@ class Scenario:
         if not (_is_number(self.duration) and math.isfinite(self.duration)):
             raise ValueError(f"duration: must be a finite number (got {self.duration!r})")
         _steps(self.duration, self.dt)
-        if isinstance(self.substeps, bool) or not isinstance(self.substeps, int) or self.substeps < 1:
-            raise ValueError(f"substeps: must be a whole number >= 1 (got {self.substeps!r})")
+        object.__setattr__(self, "substeps", _as_int("substeps", self.substeps))
         for name in ("plant_params", "initial_estimate"):
             if not isinstance(getattr(self, name), ArmParams):
                 raise ValueError(f"{name}: needs an anmpc.ArmParams")
         controller = self.controller if self.controller is not None else ControllerConfig(dt=self.dt)
         if not isinstance(controller, ControllerConfig):
             raise ValueError("controller: needs an anmpc.ControllerConfig")
-        if controller.dt != self.dt:
-            raise ValueError(f"controller.dt: must equal dt={self.dt} (got {controller.dt})")
         object.__setattr__(self, "controller", controller)
-        if not isinstance(self.desired, _core.Trajectory):
-            raise ValueError("desired: needs an anmpc trajectory (CosineTrajectory, SampledTrajectory, "
-                             "WaypointTrajectory or SineSumTrajectory)")
+        _check_desired(self.desired)
         if self.sensor is not None and not isinstance(self.sensor, Encoder):
             raise ValueError("sensor: needs an anmpc.Encoder or None")
         if not isinstance(self.meta, Mapping):
             raise ValueError("meta: needs a dict")
         object.__setattr__(self, "meta", dict(self.meta))
         events = tuple(self.events)
-        previous: dict = {}
-        sensor_end: dict = {}
         for event in events:
-            _check_event(event, self.duration)
-            key = (type(event), getattr(event, "joint", None))
-            if key in previous and event.t <= previous[key]:
+            if not isinstance(event, (ParamChange, ActuatorFault, SensorFault)):
                 raise ValueError(
-                    f"events: must be sorted by time, without two of a kind at once (t={event.t})")
-            previous[key] = event.t
-            if isinstance(event, SensorFault):
-                if event.t + event.duration > self.duration + 1e-12:
-                    raise ValueError(f"events: SensorFault must end by duration={self.duration}")
-                if key in sensor_end and event.t < sensor_end[key]:
-                    raise ValueError(
-                        f"events: SensorFault on joint {event.joint} at t={event.t} overlaps the previous one")
-                sensor_end[key] = event.t + event.duration
-        times = [e.t for e in events]
-        if times != sorted(times):
-            raise ValueError("events: must be sorted by time")
+                    f"events: needs ParamChange, ActuatorFault or SensorFault, got {type(event).__name__}")
         object.__setattr__(self, "events", events)
+        # Every other rule is the core's, checked where the run checks it; the
+        # log size is left to simulate(), whose limit the caller may raise.
+        error = _core.simulation_error(*_core_arguments(self, _steps(self.duration, self.dt), 2**63 - 1))
+        if error:
+            raise ValueError(error)
 
     @property
     def steps(self) -> int:
@@ -178,23 +186,35 @@ class Scenario:
             f.write(text)
 
 
-def simulate(scenario: Scenario) -> SimResult:
-    """Run the whole scenario in C++ (GIL released); one row per control step."""
-    if not isinstance(scenario, Scenario):
-        raise ValueError("scenario: needs an anmpc.Scenario")
+def _core_arguments(scenario: Scenario, steps: int, max_log_bytes: int) -> tuple:
+    """What _core.simulate and _core.simulation_error take."""
     changes = [(e.t, e.params) for e in scenario.events if isinstance(e, ParamChange)]
     faults = [(e.t, e.joint, e.gain) for e in scenario.events if isinstance(e, ActuatorFault)]
     sensors = [(e.t, e.duration, e.joint, e.kind) for e in scenario.events if isinstance(e, SensorFault)]
-    arrays = _core.simulate(
-        scenario.steps, scenario.dt, scenario.substeps, scenario.plant_params,
-        scenario.initial_estimate, scenario.controller.to_core(),
-        (scenario.sensor or Encoder()).to_core(), scenario.desired,
-        changes, faults, sensors)
+    # Out-of-range whole numbers reach the core clamped, to be refused there with its message.
+    clamp = lambda n: max(-2**62, min(2**62, n))  # noqa: E731
+    return (steps, scenario.dt, clamp(scenario.substeps), scenario.plant_params,
+            scenario.initial_estimate, scenario.controller.to_core(),
+            (scenario.sensor or Encoder()).to_core(), scenario.desired,
+            changes, [(t, clamp(j), g) for t, j, g in faults],
+            [(t, d, clamp(j), k) for t, d, j, k in sensors], max_log_bytes)
+
+
+def simulate(scenario: Scenario, *, max_log_bytes: int = _core.default_max_log_bytes) -> SimResult:
+    """Run the whole scenario in C++ (GIL released); one row per control step.
+
+    A run whose log would exceed `max_log_bytes` (4 GiB by default: 13.9 M
+    periods) is refused before anything is allocated; Ctrl-C stops a run
+    within milliseconds with KeyboardInterrupt.
+    """
+    if not isinstance(scenario, Scenario):
+        raise ValueError("scenario: needs an anmpc.Scenario")
+    max_log_bytes = _as_int("max_log_bytes", max_log_bytes)
+    arrays = _core.simulate(*_core_arguments(scenario, scenario.steps, max(0, min(max_log_bytes, 2**63 - 1))))
+    faults = [(e.t, e.joint, e.gain) for e in scenario.events if isinstance(e, ActuatorFault)]
     return SimResult(
         **arrays,
         fault_events=np.array(faults, dtype=float).reshape(-1, 3),
         v_threshold=np.array(scenario.controller.v_threshold),
         scenario=scenario,
     )
-
-

@@ -25,6 +25,27 @@ namespace anmpc {
 // Largest angle accepted as a measurement, rad.
 constexpr double max_measured_angle = 1e3;
 
+// What one step decided and saw; every step fills it whole, including the
+// steps that stop or are refused.
+struct StepInfo {
+  Mode mode = Mode::anmpc;
+  StopReason reason = StopReason::none;
+  ArmParams estimate;  // the parameters the control law used
+  // The unfiltered P1, P2 of this step: meaningful only where the status is ok.
+  Vec4 raw_p1 = Vec4::Zero();
+  Vec3 raw_p2 = Vec3::Zero();
+  EstimateStatus status_p1 = EstimateStatus::filling;
+  EstimateStatus status_p2 = EstimateStatus::filling;
+  Vec2 v = Vec2::Zero();          // the paper detector's V per joint
+  // The detector's statistic per joint in units of its threshold: a joint is
+  // flagged when it exceeds 1 (V_i / V_i^s for the paper's detector).
+  Vec2 statistic = Vec2::Zero();
+  Vec2 h_hat = Vec2::Ones();      // the believed fault gain (the paper's detector: 0 once flagged)
+  Vec2 residual = Vec2::Zero();   // momentum residual, N m (zero for the paper's chain)
+  std::array<bool, 2> fault{false, false};
+  std::array<FaultKind, 2> fault_kind{FaultKind::none, FaultKind::none};
+};
+
 class Controller {
  public:
   // Throws std::invalid_argument naming the field on an invalid config or estimate.
@@ -41,32 +62,22 @@ class Controller {
                   const Vec2& desired_ahead) noexcept;
 
   const ControllerConfig& config() const noexcept { return config_; }
+  // The last step's outcome.
+  const StepInfo& info() const noexcept { return info_; }
   Mode mode() const noexcept { return supervisor_.mode(); }
   StopReason reason() const noexcept { return supervisor_.reason(); }
-  // The parameters the control law used in the last step.
-  const ArmParams& estimate() const noexcept { return law_estimate_; }
-  // Latest unfiltered P1, P2 and whether they were produced in the last step.
-  const Vec4& raw_p1() const noexcept { return raw_p1_; }
-  const Vec3& raw_p2() const noexcept { return raw_p2_; }
-  EstimateStatus status_p1() const noexcept { return status_p1_; }
-  EstimateStatus status_p2() const noexcept { return status_p2_; }
   // The P1, P2 the law and the paper's detector use: mode-filtered (paper
   // chain) or the least-squares fit's latest accepted solution (momentum chain).
   Vec4 filtered_p1() const noexcept;
   Vec3 filtered_p2() const noexcept;
-  const Vec2& v() const noexcept { return detector_.v(); }
-  // The detector's statistic per joint in units of its threshold: a joint is
-  // flagged when it exceeds 1 (V_i / V_i^s for the paper's detector).
-  Vec2 statistic() const noexcept;
-  bool fault(int joint_index) const noexcept;
-  FaultKind fault_kind(int joint_index) const noexcept;
-  // The believed fault gain per joint (1 while healthy; the paper's detector: 0 once flagged).
-  Vec2 h_hat() const noexcept;
-  // The momentum residual per joint (N m; zero for the paper's chain).
-  const Vec2& residual() const noexcept { return residual_.residual(); }
   const Measurement& measurement() const noexcept { return measurement_; }
 
  private:
+  Vec2 statistic() const noexcept;
+  bool fault(int joint_index) const noexcept;
+  FaultKind fault_kind(int joint_index) const noexcept;
+  Vec2 h_hat() const noexcept;
+  void fill_info() noexcept;
   Vec2 run(double t, const Vec2& desired, const Vec2& desired_ahead) noexcept;
   bool accept_input(double t, const Vec2& theta, const Vec2& desired,
                     const Vec2& desired_ahead) noexcept;
@@ -101,6 +112,7 @@ class Controller {
   Supervisor supervisor_;
 
   Measurement measurement_;
+  StepInfo info_;
   ArmParams law_estimate_;
   Vec4 raw_p1_ = Vec4::Zero();
   Vec3 raw_p2_ = Vec3::Zero();

@@ -12,17 +12,24 @@
 
 namespace anmpc {
 
+// Each enum is followed by its names, in its order, as Python and the scenario files spell them.
 enum class Differentiation { backward, exact };
+constexpr const char* differentiation_names[] = {"backward", "exact"};
 // Which torque is paired with regressor row j (docs/design.md §5).
 enum class Pairing { average, lag1 };
+constexpr const char* pairing_names[] = {"average", "lag1"};
 enum class OnFault { stop_all, stop_faulted };
+constexpr const char* on_fault_names[] = {"stop_all", "stop_faulted"};
 // The two estimation and detection chains (docs/design.md): the paper's
 // (backward differences, window solve, mode filter, V test) and the momentum
 // chain (kinematic filter, momentum regressor, residual test).
 enum class Estimator { paper, momentum };
+constexpr const char* estimator_names[] = {"paper", "momentum"};
 enum class Detector { paper, residual };
+constexpr const char* detector_names[] = {"paper", "residual"};
 // What a partial fault (residual detector) leads to.
 enum class OnPartial { compensate, stop };
+constexpr const char* on_partial_names[] = {"compensate", "stop"};
 
 struct ControllerConfig {
   static constexpr double unbounded = std::numeric_limits<double>::infinity();

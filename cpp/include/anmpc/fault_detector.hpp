@@ -24,7 +24,7 @@ class FaultDetector {
   void update(const Vec4& p1, const Vec3& p2) noexcept {
     v_ << p1.cwiseAbs().sum(), p2.cwiseAbs().sum();
     for (int i = 0; i < 2; ++i) {
-      streak_[i] = v_(i) > thresholds_(i) ? streak_[i] + 1 : 0;
+      streak_[i] = v_(i) > thresholds_(i) ? saturating_increment(streak_[i]) : 0;
       if (streak_[i] >= confirm_steps_) fault_[i] = true;
     }
   }

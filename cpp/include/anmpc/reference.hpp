@@ -6,6 +6,7 @@
 namespace anmpc {
 
 enum class Sigmoid { bipolar, logistic };
+constexpr const char* sigmoid_names[] = {"bipolar", "logistic"};
 
 // sigma of (7): bipolar tanh(e / (2 beta)) is 0 at zero error; logistic is 1/2 there.
 inline double sigmoid(Sigmoid kind, double error_magnitude, double beta) noexcept {

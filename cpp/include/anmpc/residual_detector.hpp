@@ -27,6 +27,7 @@
 namespace anmpc {
 
 enum class FaultKind : std::uint8_t { none, partial, total };
+constexpr const char* fault_kind_names[] = {"none", "partial", "total"};
 
 struct ResidualConfig {
   double bandwidth = 100.0;        // 1/s, the observer gain K

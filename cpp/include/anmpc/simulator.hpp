@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "anmpc/controller.hpp"
@@ -30,6 +32,7 @@ enum class SensorFault : std::uint8_t {
   stuck,    // the angle it read at `time`, frozen
   dropout,  // NaN: no sample
 };
+constexpr const char* sensor_fault_names[] = {"stuck", "dropout"};
 struct SensorFaultEvent {
   double time;
   double duration;
@@ -37,10 +40,18 @@ struct SensorFaultEvent {
   SensorFault kind;
 };
 
+// RK4 substeps per period: enough for any period these arms run at; the bound
+// keeps one period from running for minutes.
+constexpr std::int64_t max_substeps = 10000;
+// What the log holds per control period: 38 doubles and 6 bytes.
+constexpr std::int64_t log_bytes_per_step = 38 * 8 + 6;
+// The log size refused unless the caller allows more (4 GiB: 13.9 M periods).
+constexpr std::int64_t default_max_log_bytes = std::int64_t{4} << 30;
+
 struct SimulationSetup {
   std::int64_t steps = 0;  // control periods to run
   double dt = 1e-3;
-  int substeps = 4;
+  std::int64_t substeps = 4;
   ArmParams plant_params = ArmParams::nominal();
   ArmParams initial_estimate = ArmParams::nominal();
   ControllerConfig controller{};
@@ -48,7 +59,11 @@ struct SimulationSetup {
   std::shared_ptr<const Trajectory> desired;
   std::vector<ParamChangeEvent> param_changes;  // sorted by time
   std::vector<ActuatorFaultEvent> faults;       // sorted by time
-  std::vector<SensorFaultEvent> sensor_faults;  // any order; may overlap
+  std::vector<SensorFaultEvent> sensor_faults;  // per joint sorted by time, not overlapping
+  std::int64_t max_log_bytes = default_max_log_bytes;
+  // Polled every few thousand RK4 substeps (a few ms); true ends the run
+  // early, with SimulationLog::steps_run < steps.
+  std::function<bool()> interrupted;
 };
 
 // One row per control step; 2-vectors are stored row-major (k * 2 + i).
@@ -58,11 +73,16 @@ struct SimulationLog {
   std::vector<double> t, theta, theta_measured, theta_des, velocity, tau, estimate /*k*5*/, true_params /*k*5*/,
       gains, v, raw_p1 /*k*4, NaN when skipped*/, raw_p2 /*k*3*/, statistic, h_hat, residual;
   std::vector<std::uint8_t> fault, fault_kind, mode, reason;
+  std::int64_t steps_run = 0;
 
   void resize(std::int64_t steps);
 };
 
-// Runs the whole scenario; throws std::invalid_argument on an invalid setup.
+// Empty when the setup is valid; otherwise "field: rule", with the field named as
+// the Python Scenario names it. Every rule of a scenario is here.
+std::string validation_error(const SimulationSetup& setup);
+
+// Runs the whole scenario; throws std::invalid_argument(validation_error) first.
 SimulationLog simulate(const SimulationSetup& setup);
 
 }  // namespace anmpc

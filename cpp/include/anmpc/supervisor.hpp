@@ -9,6 +9,8 @@
 namespace anmpc {
 
 enum class Mode : std::uint8_t { anmpc, excitation, safe_stop };
+// Each enum's names, in its order, as Python, the logs and the tables show them.
+constexpr const char* mode_names[] = {"ANMPC", "EXCITATION", "SAFE_STOP"};
 
 // Why the controller is in SAFE_STOP.
 enum class StopReason : std::uint8_t {
@@ -19,7 +21,11 @@ enum class StopReason : std::uint8_t {
   non_finite_desired,
   time_not_advancing,  // non-finite, or not after the previous step's
   non_finite_torque,
+  wrong_step,  // step() on a config with exact differentiation, or step_exact() on a backward one
 };
+constexpr const char* stop_reason_names[] = {
+    "none", "actuator_fault", "non_finite_measurement", "angle_out_of_range",
+    "non_finite_desired", "time_not_advancing", "non_finite_torque", "wrong_step"};
 
 class Supervisor {
  public:

@@ -20,6 +20,8 @@ enum class EstimateStatus {
   uncertain,        // momentum chain: some parameter's standard error is too large
   stopped,          // SAFE_STOP: the step estimated nothing
 };
+constexpr const char* estimate_status_names[] = {"ok", "filling", "low_torque", "ill_conditioned",
+                                                 "non_finite", "low_excitation", "uncertain", "stopped"};
 
 template <int N>
 class WindowEstimator {
