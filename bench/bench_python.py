@@ -1,5 +1,6 @@
 """Python-side timings: anmpc.simulate of the 30 s paper scenario, Controller.step
-called from Python, and the numpy baseline loop of the same scenario.
+called from Python on a replayed healthy closed loop (its calls counted by
+mode), and the numpy baseline loop of the same scenario.
 
     python bench/bench_python.py [--repeats 7] [--skip-numpy]
 """
@@ -28,6 +29,38 @@ def median_time(function, repeats):
     return statistics.median(times)
 
 
+def controller_step_replay(duration=20.0):
+    """Controller.step from Python on the inputs of a healthy closed loop (the
+    paper scenario without its fault), replayed: the replay must reproduce the
+    run's torques bit for bit, and every timed call is counted by its mode."""
+    scenario = anmpc.scenarios.paper(duration=duration, fault_time=None)
+    run = anmpc.simulate(scenario)
+    ahead = scenario.desired.sample(run.t + scenario.controller.horizon * scenario.dt)
+    report = {}
+    for form, convert in (("numpy", lambda a: a), ("list", lambda a: a.tolist())):
+        inputs = list(zip(run.t.tolist(), convert(run.theta_measured), convert(run.theta_des), convert(ahead)))
+        controller = anmpc.Controller(scenario.controller)
+        step = controller.step
+        torques = []
+        start = time.perf_counter()
+        for t, theta, des, des_ahead in inputs:
+            torques.append(step(t, theta, des, des_ahead))
+        elapsed = time.perf_counter() - start
+        if not np.array_equal(np.array(torques), run.tau):
+            raise SystemExit("the replay did not reproduce the run's torques")
+        report[f"controller_step_from_python_us_{form}"] = elapsed / len(inputs) * 1e6
+    # The modes of the timed calls: an untimed replay reads them call by call.
+    controller = anmpc.Controller(scenario.controller)
+    replayed_modes = []
+    for t, theta, des, des_ahead in inputs:
+        controller.step(t, theta, des, des_ahead)
+        replayed_modes.append(int(controller.mode))
+    modes = np.bincount(replayed_modes, minlength=len(anmpc.Mode))
+    for mode in anmpc.Mode:
+        report[f"controller_step_calls_in_{mode.name}"] = int(modes[mode])
+    return report
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--repeats", type=int, default=7)
@@ -38,15 +71,7 @@ def main():
         scenario = anmpc.scenarios.paper(controller=anmpc.ControllerConfig(mode_stride=stride))
         report[f"simulate_paper_s_stride{stride}"] = median_time(lambda: anmpc.simulate(scenario), args.repeats)
 
-    controller = anmpc.Controller()
-    desired = anmpc.CosineTrajectory()
-    calls = 100000
-    inputs = [(k * 1e-3, desired(k * 1e-3), desired(k * 1e-3 + 0.01)) for k in range(calls)]
-    step = controller.step
-    start = time.perf_counter()
-    for t, des, ahead in inputs:
-        step(t, des, des, ahead)
-    report["controller_step_from_python_us"] = (time.perf_counter() - start) / calls * 1e6
+    report.update(controller_step_replay())
 
     if not args.skip_numpy:
         start = time.perf_counter()
