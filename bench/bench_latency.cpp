@@ -1,10 +1,10 @@
 // Latency of the real-time calls, on a stream of data recorded from the paper
 // scenario's closed loop (not constant inputs the optimiser could fold away).
 //
-//   bench_latency [--calls N] [--window W] [--stride S]
+//   bench_latency [--calls N] [--window W] [--stride S] [--mode-method exact|grid]
 //       time N calls (default 1e6, after 2e4 warm-up) of every component;
 //       print p50 / p99 / p99.9 / max in ns as a table, then as one JSON line
-//   bench_latency --only COMPONENT --calls N [--window W] [--stride S]
+//   bench_latency --only COMPONENT --calls N [--window W] [--stride S] [--mode-method M]
 //       run exactly N calls of one component, untimed, for
 //       `valgrind --tool=callgrind` (bench/callgrind.sh takes the difference of
 //       two N, which cancels the recording and set-up)
@@ -13,7 +13,8 @@
 // controller, plant, differentiator, reference, law, estimator1, estimator2,
 // mode_filter, detector, supervisor; and the momentum chain's controller_momentum
 // and loop_momentum, on a stream recorded from its own closed loop. --window
-// sets the mode filters' N, --stride their mode_stride. Each controller
+// sets the mode filters' N, --stride their mode_stride, --mode-method their
+// method (default: the config's). Each controller
 // component reports how many of its calls ran in ANMPC mode: a benchmark of
 // SAFE_STOP returns would time nothing.
 #include <algorithm>
@@ -60,8 +61,9 @@ struct Recording {
   static std::size_t at(long i) { return static_cast<std::size_t>(i % cycle); }
 };
 
-ControllerConfig make_config(int window, int stride) {
+ControllerConfig make_config(int window, int stride, const char* method) {
   ControllerConfig config;
+  if (method) config.mode_filter.method = std::strcmp(method, "grid") == 0 ? ModeMethod::grid : ModeMethod::exact;
   config.mode_filter.window = window;
   config.mode_filter.stride = stride;
   config.mode_filter.min_fill = std::min(config.mode_filter.min_fill, window);
@@ -227,8 +229,9 @@ std::vector<std::pair<std::string, Component>> components(const Recording& r, co
       {"estimator2", [&r, config] { return estimator_calls<3>(r, config, regressor_joint2, 1); }},
       {"mode_filter", [&r, config] {
          auto f = std::make_shared<ModeFilter>(config.mode_filter, 0.0711);
-         return [&r, f](long i) {
-           f->push(r.estimate_c1[static_cast<std::size_t>(i) % r.estimate_c1.size()]);
+         auto scratch = std::make_shared<std::vector<double>>(static_cast<std::size_t>(config.mode_filter.window));
+         return [&r, f, scratch](long i) {
+           f->push(r.estimate_c1[static_cast<std::size_t>(i) % r.estimate_c1.size()], scratch->data());
            do_not_optimize(f->value());
          };
        }},
@@ -258,6 +261,7 @@ int main(int argc, char** argv) {
   int window = 200;
   int stride = 1;
   const char* only = nullptr;
+  const char* method = nullptr;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--calls") == 0) {
       calls = std::atol(argv[i + 1]);
@@ -265,6 +269,9 @@ int main(int argc, char** argv) {
       window = std::atoi(argv[i + 1]);
     } else if (std::strcmp(argv[i], "--stride") == 0) {
       stride = std::atoi(argv[i + 1]);
+    } else if (std::strcmp(argv[i], "--mode-method") == 0 &&
+               (std::strcmp(argv[i + 1], "exact") == 0 || std::strcmp(argv[i + 1], "grid") == 0)) {
+      method = argv[i + 1];
     } else if (std::strcmp(argv[i], "--only") == 0) {
       only = argv[i + 1];
     } else {
@@ -277,7 +284,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const long total = only ? calls : calls + warmup;
-  const ControllerConfig config = make_config(window, stride);
+  const ControllerConfig config = make_config(window, stride, method);
   const Recording recording = record(config);
   const Recording momentum = record(momentum_config());
   const auto list = components(recording, config, momentum);
@@ -293,10 +300,11 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  std::printf("%-16s %9s %9s %9s %9s   (ns per call, %ld calls, window %d, stride %d)\n",
-              "component", "p50", "p99", "p99.9", "max", calls, window, stride);
+  const char* method_name = mode_method_names[static_cast<int>(config.mode_filter.method)];
+  std::printf("%-16s %9s %9s %9s %9s   (ns per call, %ld calls, window %d, stride %d, mode filter %s)\n",
+              "component", "p50", "p99", "p99.9", "max", calls, window, stride, method_name);
   std::string json = "{\"calls\": " + std::to_string(calls) + ", \"window\": " + std::to_string(window) +
-                     ", \"stride\": " + std::to_string(stride) +
+                     ", \"stride\": " + std::to_string(stride) + ", \"mode_method\": \"" + method_name + "\"" +
                      ", \"sizeof_controller\": " + std::to_string(sizeof(Controller)) + ", \"ns\": {";
   bool first = true;
   for (const auto& [name, make] : list) {
@@ -312,7 +320,7 @@ int main(int argc, char** argv) {
     std::printf("%s: %ld calls in ANMPC, %ld in EXCITATION, %ld in SAFE_STOP\n", name.c_str(), modes[0],
                 modes[1], modes[2]);
   }
-  std::printf("sizeof(Controller) = %zu bytes, plus 7 mode-filter windows of 2 x %d doubles on the heap\n",
+  std::printf("sizeof(Controller) = %zu bytes, plus the mode filters' buffers on the heap (window %d)\n",
               sizeof(Controller), window);
   std::printf("%s}}\n", json.c_str());
   return 0;

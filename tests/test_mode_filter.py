@@ -108,3 +108,74 @@ def test_stride_refreshes_the_mode_at_its_phase(stride, phase, rng):
         if i % stride == phase and i + 1 >= 10:
             expected = brute_force_mode(stream[max(0, i - 59):i + 1])
         assert f.value == expected
+
+
+class GridReference:
+    """The grid method's definition (docs/design.md §6), evaluated from scratch
+    at every sample: the grid is the trimmed quantile range of the window at
+    the last rebuild, cut into bins**levels cells; a rebuild happens at the
+    first mode, every `window` samples after, and when more than 4 cut + 1 of
+    the window's samples lie outside the grid."""
+
+    def __init__(self, window, trim=0.1, bins=8, levels=3):
+        self.window, self.trim, self.bins, self.levels = window, trim, bins, levels
+        self.cells = bins ** levels
+        self.lo = self.hi = None
+        self.since = 0
+
+    def cell(self, x):
+        if not (self.lo <= x <= self.hi):
+            return -1
+        c = int((x - self.lo) * self.scale)
+        return min(c, self.cells - 1)
+
+    def value(self, recent):
+        n = len(recent)
+        cut = int(self.trim * n)
+        if self.lo is not None:
+            self.since += 1
+        outside = None if self.lo is None else sum(self.cell(x) < 0 for x in recent)
+        if self.lo is None or self.since >= self.window or outside > 4 * cut + 1:
+            s = np.sort(recent)
+            self.lo, self.hi = s[cut], s[n - 1 - cut]
+            self.scale = self.cells / (self.hi - self.lo) if self.hi > self.lo else 0.0
+            self.since = 0
+        cells = np.array([self.cell(x) for x in recent])
+        cells = cells[cells >= 0]
+        group = 0
+        for level in range(self.levels):
+            width = self.bins ** (self.levels - 1 - level)  # finest cells per group at this level
+            counts = [np.sum(cells // width == group * self.bins + j) for j in range(self.bins)]
+            group = group * self.bins + int(np.argmax(counts))  # argmax: the first on ties
+        return self.lo if not self.scale > 0 else self.lo + (group + 0.5) / self.scale
+
+
+@pytest.mark.parametrize("window, trim, bins, levels", [(50, 0.1, 8, 3), (20, 0.0, 4, 2), (30, 0.25, 3, 4)])
+def test_grid_method_matches_its_definition(window, trim, bins, levels, rng):
+    f = _core.ModeFilter(window=window, min_fill=1, trim=trim, bins=bins, levels=levels,
+                         method=_core.ModeMethod.grid)
+    reference = GridReference(window, trim, bins, levels)
+    # Settled, then a step the grid must follow, then heavy tails and ties.
+    stream = np.concatenate([rng.normal(1.0, 0.01, 3 * window), rng.normal(1.5, 0.01, 2 * window),
+                             rng.standard_cauchy(2 * window), np.round(rng.normal(size=window), 1)])
+    for i, x in enumerate(stream):
+        f.push(x)
+        assert f.value == reference.value(stream[max(0, i + 1 - window):i + 1]), i
+    assert f.rebuilds > len(stream) // window  # the periodic ones, and some for drift
+
+
+def test_grid_and_exact_agree_on_the_paper_stream(paper_result):
+    """The two methods side by side on the paper run's raw estimates (before the
+    fault): their values differ by a median of under 0.1 % per parameter."""
+    before = paper_result.t < 25.0
+    for raw in (paper_result.raw_p1[before], paper_result.raw_p2[before]):
+        for column in raw.T:
+            samples = column[np.isfinite(column)]
+            exact, grid = _core.ModeFilter(), _core.ModeFilter(method=_core.ModeMethod.grid)
+            differences = []
+            for x in samples:
+                exact.push(x)
+                grid.push(x)
+                if exact.size >= 50:
+                    differences.append(abs(grid.value / exact.value - 1))
+            assert np.median(differences) < 1e-3

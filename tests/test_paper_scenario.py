@@ -78,3 +78,13 @@ def test_paper_criteria_hold_with_filters_taking_turns():
     check_phase(r, 5, 10, NOM)
     check_phase(r, 12, 20, PAY)
     check_phase(r, 22, 25, NOM)
+
+
+@pytest.mark.parametrize("joint, fault_time", [(2, 25.0), (1, 25.0), (1, 15.0), (2, 15.0), (None, None)])
+def test_paper_criteria_hold_with_the_grid_mode_filter(joint, fault_time):
+    """mode_method = "grid": the O(1) fixed-grid histogram meets every criterion too."""
+    cfg = anmpc.ControllerConfig(mode_method="grid")
+    r = anmpc.simulate(anmpc.scenarios.paper(controller=cfg, fault_joint=joint or 2, fault_time=fault_time))
+    check_criteria(r, joint, fault_time)
+    check_phase(r, 5, 10, NOM)
+    check_phase(r, 12, 15, PAY)

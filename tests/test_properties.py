@@ -26,7 +26,8 @@ CONFIGS = [
     anmpc.ControllerConfig(tau_max=(0.3, 0.1)),
     # Small windows so that short sequences reach the estimators and filters.
     anmpc.ControllerConfig(window=8, min_fill=4, tau_max=1.0, trip_velocity=50.0),
-    anmpc.ControllerConfig(window=8, min_fill=4, mode_stride=3, on_fault="stop_faulted", horizon=1),
+    anmpc.ControllerConfig(window=8, min_fill=4, mode_stride=3, on_fault="stop_faulted", horizon=1,
+                           mode_method="grid"),
 ]
 RUN = settings(max_examples=10_000, deadline=None, database=None,
                suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])

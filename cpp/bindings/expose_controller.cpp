@@ -27,6 +27,12 @@ py::object ok_or_none(EstimateStatus status, const Vector& x) {
   return status == EstimateStatus::ok ? py::cast(Vector(x)) : py::none();
 }
 
+// A mode filter on its own owns the scratch the controller's filters share.
+struct StandaloneModeFilter {
+  ModeFilter filter;
+  std::vector<double> scratch;
+};
+
 // The estimator stages on their own, for tests and studies of the method.
 template <int N>
 void expose_estimator(py::module_& m, const char* name) {
@@ -107,6 +113,7 @@ void expose_controller(py::module_& m) {
   expose_enum<OnPartial>(m, "OnPartial", on_partial_names, "enum.Enum");
   expose_enum<Pairing>(m, "Pairing", pairing_names, "enum.Enum");
   expose_enum<OnFault>(m, "OnFault", on_fault_names, "enum.Enum");
+  expose_enum<ModeMethod>(m, "ModeMethod", mode_method_names, "enum.Enum");
 
   m.def("momentum_rows", &momentum_rows, py::arg("theta"), py::arg("velocity"), py::arg("torque"),
         py::arg("dt"), py::arg("span") = 0.2, py::arg("block") = 0.01,
@@ -127,26 +134,32 @@ void expose_controller(py::module_& m) {
         "The kinematic filter over sampled angles: columns theta1, theta2, v1, v2, a1, a2.");
   expose_estimator<4>(m, "WindowEstimator4");
   expose_estimator<3>(m, "WindowEstimator3");
-  guarded_class<ModeFilter>(m, "ModeFilter", "Histogram mode of the last `window` samples (docs/design.md §6).")
+  const ModeFilterConfig defaults{};
+  guarded_class<StandaloneModeFilter>(m, "ModeFilter",
+                                      "Histogram mode of the last `window` samples (docs/design.md §6).")
       .def(py::init([](int window, int min_fill, double trim, int bins, int levels, int stride,
-                       int phase, double prior) {
+                       int phase, double prior, ModeMethod method) {
              ControllerConfig c;
-             c.mode_filter = ModeFilterConfig{window, min_fill, trim, bins, levels, stride};
+             c.mode_filter = ModeFilterConfig{window, min_fill, trim, bins, levels, stride, method};
              const std::string error = validation_error(c);
              require(error.empty(), error);
              require(phase >= 0 && phase < stride, "phase: must be in [0, stride)");
-             return ModeFilter(c.mode_filter, prior, phase);
+             return StandaloneModeFilter{ModeFilter(c.mode_filter, prior, phase),
+                                         std::vector<double>(static_cast<std::size_t>(window))};
            }),
-           py::arg("window") = 200, py::arg("min_fill") = 50, py::arg("trim") = 0.1,
-           py::arg("bins") = 8, py::arg("levels") = 3, py::arg("stride") = 1, py::arg("phase") = 0,
-           py::arg("prior") = 0.0)
-      .def("push", [](ModeFilter& f, double x) {
+           py::arg("window") = defaults.window, py::arg("min_fill") = defaults.min_fill,
+           py::arg("trim") = defaults.trim, py::arg("bins") = defaults.bins,
+           py::arg("levels") = defaults.levels, py::arg("stride") = defaults.stride,
+           py::arg("phase") = 0, py::arg("prior") = 0.0, py::arg("method") = defaults.method)
+      .def("push", [](StandaloneModeFilter& f, double x) {
         require(std::isfinite(x), "sample: must be finite");
-        f.push(x);
+        f.filter.push(x, f.scratch.data());
       }, py::arg("sample"))
-      .def("reset", &ModeFilter::reset, py::arg("prior"))
-      .def_property_readonly("value", &ModeFilter::value)
-      .def_property_readonly("size", &ModeFilter::size)
+      .def("reset", [](StandaloneModeFilter& f, double prior) { f.filter.reset(prior); }, py::arg("prior"))
+      .def_property_readonly("value", [](const StandaloneModeFilter& f) { return f.filter.value(); })
+      .def_property_readonly("size", [](const StandaloneModeFilter& f) { return f.filter.size(); })
+      .def_property_readonly("rebuilds", [](const StandaloneModeFilter& f) { return f.filter.rebuilds(); },
+                             "Grid method: rebuilds of the grid since the last reset.")
       .def("__reduce__", refuse_pickle("a mode filter holds its window of samples"));
 
   guarded_class<ControllerConfig>(m, "CoreConfig", "Plain C++ config; build it with anmpc.ControllerConfig.")
@@ -179,6 +192,9 @@ void expose_controller(py::module_& m) {
       .def_property(
           "mode_stride", [](const ControllerConfig& c) { return c.mode_filter.stride; },
           [](ControllerConfig& c, int v) { c.mode_filter.stride = v; })
+      .def_property(
+          "mode_method", [](const ControllerConfig& c) { return c.mode_filter.method; },
+          [](ControllerConfig& c, ModeMethod v) { c.mode_filter.method = v; })
       .def_readwrite("v_threshold", &ControllerConfig::v_threshold)
       .def_readwrite("confirm_steps", &ControllerConfig::confirm_steps)
       .def_readwrite("on_fault", &ControllerConfig::on_fault)

@@ -46,6 +46,7 @@ Controller::Controller(const ControllerConfig& config, const ArmParams& initial_
       filters2_{ModeFilter(config.mode_filter, initial_estimate.c2, 4),
                 ModeFilter(config.mode_filter, initial_estimate.c3, 5),
                 ModeFilter(config.mode_filter, initial_estimate.mu2, 6)},
+      filter_scratch_(static_cast<std::size_t>(config.mode_filter.window)),
       detector_(config.v_threshold, config.confirm_steps),
       velocity_filter_(config.momentum.velocity_bandwidth, config.dt),
       torque_filter_(config.momentum.velocity_bandwidth, config.dt),
@@ -285,10 +286,10 @@ void Controller::estimate_paper(const ElbowAngle& elbow) noexcept {
   status_p1_ = estimator1_.solve(raw_p1_);
   status_p2_ = estimator2_.solve(raw_p2_);
   if (status_p1_ == EstimateStatus::ok) {
-    for (int i = 0; i < 4; ++i) filters1_[i].push(raw_p1_(i));
+    for (int i = 0; i < 4; ++i) filters1_[i].push(raw_p1_(i), filter_scratch_.data());
   }
   if (status_p2_ == EstimateStatus::ok) {
-    for (int i = 0; i < 3; ++i) filters2_[i].push(raw_p2_(i));
+    for (int i = 0; i < 3; ++i) filters2_[i].push(raw_p2_(i), filter_scratch_.data());
   }
 }
 

@@ -59,6 +59,12 @@ std::string validation_error(const ControllerConfig& c) {
   check.require(m.levels >= 1 && m.levels <= 16, "mode_levels", "must be in [1, 16]", m.levels);
   check.require(m.stride >= 1 && m.stride <= m.window, "mode_stride", "must be in [1, window]",
                 m.stride);
+  // The grid's counts are 16-bit, and its cells few enough to keep in RAM.
+  const bool grid = m.method == ModeMethod::grid;
+  check.require(!grid || m.window <= 65535, "window", "must be <= 65535 with mode_method='grid'",
+                m.window);
+  check.require(!grid || std::pow(static_cast<double>(m.bins), m.levels) <= 65536.0, "mode_levels",
+                "must keep mode_bins ** mode_levels <= 65536 with mode_method='grid'", m.levels);
   check.require_pair(finite_positive(c.v_threshold(0)), finite_positive(c.v_threshold(1)),
                      "v_threshold", "must be finite and > 0", c.v_threshold);
   check.require(c.confirm_steps >= 1, "confirm_steps", "must be >= 1", c.confirm_steps);

@@ -1,6 +1,7 @@
 #include "anmpc/mode_filter.hpp"
 
 #include <algorithm>
+#include <cstddef>
 
 namespace anmpc {
 
@@ -32,11 +33,21 @@ const double* first_greater(const double* first, std::ptrdiff_t n, double x) noe
 
 }  // namespace
 
+long ModeFilterConfig::grid_counts() const noexcept {
+  long total = 0;
+  long size = 1;
+  for (int l = 0; l < levels; ++l) total += size *= bins;
+  return total;
+}
+
 ModeFilter::ModeFilter(const ModeFilterConfig& config, double prior, int phase)
     : config_(config), prior_(prior), mode_(prior),
       ring_(static_cast<std::size_t>(config.window)),
-      sorted_(static_cast<std::size_t>(config.window)),
-      phase_(phase % config.stride) {}
+      sorted_(config.method == ModeMethod::exact ? static_cast<std::size_t>(config.window) : 0),
+      counts_(config.method == ModeMethod::grid ? static_cast<std::size_t>(config.grid_counts()) : 0),
+      phase_(phase % config.stride) {
+  for (int l = 0; l < config.levels; ++l) cells_ *= config.bins;
+}
 
 void ModeFilter::reset(double prior) noexcept {
   prior_ = prior;
@@ -44,16 +55,46 @@ void ModeFilter::reset(double prior) noexcept {
   count_ = 0;
   oldest_ = 0;
   tick_ = 0;
+  outside_ = 0;
+  since_rebuild_ = 0;
+  rebuilds_ = 0;
 }
 
-void ModeFilter::push(double sample) noexcept {
-  double* const first = sorted_.data();
-  if (count_ == config_.window) {
-    // Replace the oldest sample: shift the block between its slot and the new
-    // sample's slot by one, in whichever direction keeps the order.
-    const double leaving = ring_[static_cast<std::size_t>(oldest_)];
+void ModeFilter::push(double sample, double* scratch) noexcept {
+  const bool full = count_ == config_.window;
+  const double leaving = full ? ring_[static_cast<std::size_t>(oldest_)] : 0.0;
+  if (full) {
     ring_[static_cast<std::size_t>(oldest_)] = sample;
-    oldest_ = (oldest_ + 1) % config_.window;
+    oldest_ = oldest_ + 1 == config_.window ? 0 : oldest_ + 1;
+  } else {
+    ring_[static_cast<std::size_t>(count_)] = sample;  // oldest_ is 0 until the window is full
+    ++count_;
+  }
+  const bool grid = config_.method == ModeMethod::grid;
+  if (!grid) {
+    insert_sorted(sample, leaving, full);
+  } else if (rebuilds_ > 0) {
+    if (full) count(leaving, -1);
+    count(sample, +1);
+    ++since_rebuild_;
+  }
+  const bool my_turn = tick_ == phase_;
+  tick_ = tick_ + 1 == config_.stride ? 0 : tick_ + 1;
+  if (count_ < config_.min_fill || !my_turn) return;
+  if (!grid) {
+    mode_ = exact_mode();
+    return;
+  }
+  const int cut = static_cast<int>(config_.trim * count_);
+  if (rebuilds_ == 0 || since_rebuild_ >= config_.window || outside_ > 4 * cut + 1) rebuild(scratch);
+  mode_ = grid_mode();
+}
+
+void ModeFilter::insert_sorted(double sample, double leaving, bool full) noexcept {
+  double* const first = sorted_.data();
+  if (full) {
+    // Replace the leaving sample: shift the block between its slot and the new
+    // sample's slot by one, in whichever direction keeps the order.
     double* const last = first + count_;
     double* hole = const_cast<double*>(first_not_less(first, count_, leaving));
     if (sample > leaving) {
@@ -66,19 +107,72 @@ void ModeFilter::push(double sample) noexcept {
       *slot = sample;
     }
   } else {
-    ring_[static_cast<std::size_t>((oldest_ + count_) % config_.window)] = sample;
-    double* const last = first + count_;
-    double* const slot = const_cast<double*>(first_greater(first, count_, sample));
+    double* const last = first + count_ - 1;  // count_ already includes the sample
+    double* const slot = const_cast<double*>(first_greater(first, count_ - 1, sample));
     std::copy_backward(slot, last, last + 1);
     *slot = sample;
-    ++count_;
   }
-  const bool my_turn = tick_ == phase_;
-  tick_ = tick_ + 1 == config_.stride ? 0 : tick_ + 1;
-  if (count_ >= config_.min_fill && my_turn) mode_ = compute_mode();
 }
 
-double ModeFilter::compute_mode() const noexcept {
+long ModeFilter::cell_of(double x) const noexcept {
+  if (!(x >= grid_lo_ && x <= grid_hi_)) return -1;
+  const long cell = static_cast<long>((x - grid_lo_) * cell_scale_);
+  return cell < cells_ ? cell : cells_ - 1;  // the top end closes the last cell
+}
+
+void ModeFilter::count(double x, int delta) noexcept {
+  long cell = cell_of(x);
+  if (cell < 0) {
+    outside_ += delta;
+    return;
+  }
+  // From the finest level to the coarsest: a cell's parent is cell / bins.
+  long size = cells_;
+  long offset = static_cast<long>(counts_.size()) - size;
+  for (int l = 0; l < config_.levels; ++l) {
+    counts_[static_cast<std::size_t>(offset + cell)] =
+        static_cast<std::uint16_t>(counts_[static_cast<std::size_t>(offset + cell)] + delta);
+    cell /= config_.bins;
+    size /= config_.bins;
+    offset -= size;
+  }
+}
+
+void ModeFilter::rebuild(double* scratch) noexcept {
+  const int n = count_;
+  std::copy(ring_.begin(), ring_.begin() + n, scratch);
+  const int cut = static_cast<int>(config_.trim * n);
+  std::nth_element(scratch, scratch + cut, scratch + n);
+  grid_lo_ = scratch[cut];
+  std::nth_element(scratch + cut, scratch + (n - 1 - cut), scratch + n);
+  grid_hi_ = scratch[n - 1 - cut];
+  cell_scale_ = grid_hi_ > grid_lo_ ? static_cast<double>(cells_) / (grid_hi_ - grid_lo_) : 0.0;
+  std::fill(counts_.begin(), counts_.end(), std::uint16_t{0});
+  outside_ = 0;
+  for (int i = 0; i < n; ++i) count(ring_[static_cast<std::size_t>(i)], +1);
+  since_rebuild_ = 0;
+  ++rebuilds_;
+}
+
+double ModeFilter::grid_mode() const noexcept {
+  long group = 0;  // the densest cell's index at the current level
+  long offset = 0;
+  long size = config_.bins;
+  for (int l = 0; l < config_.levels; ++l) {
+    const std::uint16_t* const level = counts_.data() + offset;
+    long best = group * config_.bins;
+    for (long j = best + 1; j < (group + 1) * config_.bins; ++j) {
+      if (level[j] > level[best]) best = j;  // the first on ties
+    }
+    group = best;
+    offset += size;
+    size *= config_.bins;
+  }
+  if (!(cell_scale_ > 0.0)) return grid_lo_;
+  return grid_lo_ + (static_cast<double>(group) + 0.5) / cell_scale_;
+}
+
+double ModeFilter::exact_mode() const noexcept {
   const double* const s = sorted_.data();
   const int n = count_;
   const int cut = static_cast<int>(config_.trim * n);

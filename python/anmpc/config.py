@@ -23,6 +23,7 @@ _CORE_ENUMS = {
     "estimator": _core.Estimator,
     "detector": _core.Detector,
     "on_partial": _core.OnPartial,
+    "mode_method": _core.ModeMethod,
 }
 _CHOICES = {name: tuple(enum.__members__) for name, enum in _CORE_ENUMS.items()}
 _PAIRS = ("t_max", "t_min", "beta", "v_threshold", "excitation_amplitude", "residual_noise")
@@ -82,6 +83,7 @@ class ControllerConfig:
     mode_bins: int = _CORE.mode_bins
     mode_levels: int = _CORE.mode_levels
     mode_stride: int = _CORE.mode_stride
+    mode_method: str = _CORE.mode_method.name
     v_threshold: Pair = tuple(_CORE.v_threshold)  # type: ignore[assignment]
     confirm_steps: int = _CORE.confirm_steps
     on_fault: str = _CORE.on_fault.name

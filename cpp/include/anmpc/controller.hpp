@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "anmpc/arm_model.hpp"
 #include "anmpc/controller_config.hpp"
@@ -102,6 +103,7 @@ class Controller {
   WindowEstimator<3> estimator2_;
   std::array<ModeFilter, 4> filters1_;  // c1, c2, c3, mu1 over h1
   std::array<ModeFilter, 3> filters2_;  // c2, c3, mu2 over h2
+  std::vector<double> filter_scratch_;  // the window's length: the filters' rebuilds share it
   FaultDetector detector_;
   KinematicFilter velocity_filter_;
   // The applied torque through the same filter as the angle, so that the

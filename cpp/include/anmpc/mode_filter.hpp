@@ -1,53 +1,87 @@
 // Elimination of estimate error (section III-D, docs/design.md §6): the histogram
-// mode of the last N raw estimates of one parameter.
+// mode of the last N raw estimates of one parameter, by one of two methods.
 //
-// The window is kept sorted incrementally (one binary search and one shift per
-// new sample), so the histogram needs no rebuild: the count of a bin is the
-// distance between two binary searches. The mode is found by refinement:
+// exact: the window is kept sorted incrementally (one binary search and one
+// shift per new sample), so a bin's count is the distance between two binary
+// searches. The mode is found by refinement:
 //   1. the range is the trimmed [q, 1 - q] quantile range, so heavy tails do
 //      not stretch the bins;
 //   2. `bins` equal bins over the range; the densest one (the first on ties)
 //      becomes the range of the next level, `levels` times;
 //   3. the value is the median of the samples in the final densest bin.
+// grid: a fixed histogram of bins^levels cells over the trimmed quantile range
+// taken at the last rebuild, with counts kept per level and updated with each
+// sample in and out (O(levels) per sample). The densest group of `bins` cells
+// is refined level by level as above; the value is the centre of the final
+// cell. The grid is rebuilt from the window every `window` samples, and when
+// more than 4 q N + 1 samples fall outside it (the distribution moved).
 // With stride > 1 the mode is recomputed only every `stride` samples (at the
 // filter's own phase), so that several filters can take turns: the window is
 // still updated with every sample.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 namespace anmpc {
 
+enum class ModeMethod : std::uint8_t { exact, grid };
+constexpr const char* mode_method_names[] = {"exact", "grid"};
+
 struct ModeFilterConfig {
   int window = 200;     // N: the last N produced estimates
   int min_fill = 50;    // until then the filter reports its prior
-  double trim = 0.1;    // quantile cut at each end of the sorted window
+  double trim = 0.1;    // quantile cut at each end of the window
   int bins = 8;
   int levels = 3;
   int stride = 1;       // recompute the mode every `stride` samples; 1 = every sample
+  ModeMethod method = ModeMethod::exact;
+
+  // Cells of the grid method's histogram at all levels: bins + bins^2 + ... + bins^levels.
+  long grid_counts() const noexcept;
 };
 
 class ModeFilter {
  public:
-  // Allocates its two buffers here, never afterwards. The config must be valid
+  // Allocates its buffers here, never afterwards. The config must be valid
   // (ControllerConfig validation checks it).
   // `phase` in [0, stride) picks which of every `stride` samples refreshes the mode.
   ModeFilter(const ModeFilterConfig& config, double prior, int phase = 0);
 
   void reset(double prior) noexcept;
-  void push(double sample) noexcept;  // sample must be finite
+  // sample must be finite. `scratch` holds at least `window` doubles: the grid
+  // method sorts a copy of the window into it when it rebuilds (filters that
+  // run one after another may share it).
+  void push(double sample, double* scratch) noexcept;
 
   double value() const noexcept { return count_ >= config_.min_fill ? mode_ : prior_; }
   int size() const noexcept { return count_; }
+  // Grid method: rebuilds since reset (for tests and benchmarks).
+  long rebuilds() const noexcept { return rebuilds_; }
 
  private:
-  double compute_mode() const noexcept;
+  void insert_sorted(double sample, double leaving, bool full) noexcept;
+  double exact_mode() const noexcept;
+  // Grid method.
+  long cell_of(double x) const noexcept;  // -1 outside the grid
+  void count(double x, int delta) noexcept;
+  void rebuild(double* scratch) noexcept;
+  double grid_mode() const noexcept;
 
   ModeFilterConfig config_;
   double prior_;
   double mode_;
   std::vector<double> ring_;    // arrival order, to know which sample leaves
-  std::vector<double> sorted_;  // the same samples, ascending
+  std::vector<double> sorted_;  // exact: the same samples, ascending
+  // grid: counts per level, level l (1..levels) at offset bins + ... + bins^(l-1)
+  std::vector<std::uint16_t> counts_;
+  double grid_lo_ = 0.0;  // the grid spans [grid_lo_, grid_hi_]
+  double grid_hi_ = 0.0;
+  double cell_scale_ = 0.0;  // cells per unit of the estimate
+  long cells_ = 1;           // bins^levels
+  int outside_ = 0;          // window samples outside the grid
+  int since_rebuild_ = 0;
+  long rebuilds_ = 0;
   int count_ = 0;
   int oldest_ = 0;
   int phase_;
