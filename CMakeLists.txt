@@ -17,6 +17,7 @@ option(ANMPC_BUILD_BENCH "Build the C++ latency benchmarks" OFF)
 option(ANMPC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(ANMPC_BUILD_FUZZ "Build the libFuzzer harness (needs clang)" OFF)
 option(ANMPC_NATIVE "Compile for the build machine's CPU (-march=native); wheels must not" OFF)
+option(ANMPC_MCU "The real-time core alone and the bare-metal paper loop (preset cortex-m7)" OFF)
 
 # A subproject never changes its parent's build type.
 if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -44,17 +45,29 @@ function(anmpc_set_warnings target)
   endif()
 endfunction()
 
-add_library(anmpc_core STATIC
+# The real-time core: no exceptions, strings or heap needed (a microcontroller
+# build compiles these alone); the host part adds messages, the encoder model,
+# the knotted trajectories and the simulator.
+set(ANMPC_REALTIME_SOURCES
   cpp/src/arm_model.cpp
   cpp/src/plant.cpp
   cpp/src/mode_filter.cpp
   cpp/src/controller_config.cpp
   cpp/src/supervisor.cpp
   cpp/src/controller.cpp
-  cpp/src/trajectory.cpp
-  cpp/src/encoder.cpp
+  cpp/src/cosine_trajectory.cpp
   cpp/src/momentum_estimator.cpp
   cpp/src/residual_detector.cpp
+  cpp/src/validation.cpp)
+if(ANMPC_MCU)
+  include(cmake/mcu.cmake)
+  return()
+endif()
+add_library(anmpc_core STATIC
+  ${ANMPC_REALTIME_SOURCES}
+  cpp/src/validation_messages.cpp
+  cpp/src/trajectory.cpp
+  cpp/src/encoder.cpp
   cpp/src/simulator.cpp)
 add_library(anmpc::core ALIAS anmpc_core)
 set_target_properties(anmpc_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)

@@ -10,6 +10,7 @@
 
 #include "anmpc/arm_model.hpp"
 #include "anmpc/plant.hpp"
+#include "anmpc/validation_messages.hpp"
 #include "expose.hpp"
 
 namespace py = pybind11;

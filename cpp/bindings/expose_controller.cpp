@@ -8,6 +8,7 @@
 #include <pybind11/stl.h>
 
 #include "anmpc/controller.hpp"
+#include "anmpc/validation_messages.hpp"
 #include "expose.hpp"
 
 namespace py = pybind11;

@@ -10,6 +10,7 @@
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include "anmpc/controller.hpp"
+#include "anmpc/validation_messages.hpp"
 
 namespace {
 

@@ -1,8 +1,7 @@
 #include "anmpc/controller.hpp"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
+#include <cstring>
 
 #include "anmpc/control_law.hpp"
 #include "anmpc/reference.hpp"
@@ -18,45 +17,58 @@ constexpr double link1_length = 0.243;
 // rad: a desired path that moves less than this over the horizon is still.
 constexpr double hold_tolerance = 1e-12;
 
-const ControllerConfig& validated(const ControllerConfig& config) {
-  const std::string error = validation_error(config);
-  if (!error.empty()) throw std::invalid_argument(error);
-  return config;
+// What the controller is built from: the arguments when valid. Else host
+// builds throw (refused), and builds without exceptions build from the
+// defaults and start latched in SAFE_STOP (reason invalid_config).
+ControllerConfig usable(const ControllerConfig& config) {
+  return refused(check(config)) ? ControllerConfig{} : config;
 }
 
-const ArmParams& validated(const ArmParams& estimate) {
-  const std::string error = validation_error(estimate);
-  if (!error.empty()) throw std::invalid_argument("initial_estimate." + error);
-  return estimate;
+// The estimate's fields as the controller's argument names them.
+const char* as_initial_estimate(const char* field) noexcept {
+  static constexpr const char* names[][2] = {{"c1", "initial_estimate.c1"}, {"c2", "initial_estimate.c2"},
+                                             {"c3", "initial_estimate.c3"}, {"mu1", "initial_estimate.mu1"},
+                                             {"mu2", "initial_estimate.mu2"}};
+  for (const auto& name : names) {
+    if (std::strcmp(name[0], field) == 0) return name[1];
+  }
+  return field;
+}
+
+ArmParams usable(const ArmParams& estimate) {
+  Issue issue = check(estimate);
+  if (issue) issue.field = as_initial_estimate(issue.field);
+  return refused(issue) ? ArmParams::nominal() : estimate;
 }
 
 }  // namespace
 
 Controller::Controller(const ControllerConfig& config, const ArmParams& initial_estimate)
-    : config_(validated(config)),
-      initial_estimate_(validated(initial_estimate)),
-      differentiator_(config.dt),
-      estimator1_(config.tau_min, config.cond_max),
-      estimator2_(config.tau_min, config.cond_max),
+    : config_(usable(config)),
+      initial_estimate_(usable(initial_estimate)),
+      differentiator_(config_.dt),
+      estimator1_(config_.tau_min, config_.cond_max),
+      estimator2_(config_.tau_min, config_.cond_max),
       // Phases 0..6: with mode_stride = 7 the seven filters take turns.
-      filters1_{ModeFilter(config.mode_filter, initial_estimate.c1, 0),
-                ModeFilter(config.mode_filter, initial_estimate.c2, 1),
-                ModeFilter(config.mode_filter, initial_estimate.c3, 2),
-                ModeFilter(config.mode_filter, initial_estimate.mu1, 3)},
-      filters2_{ModeFilter(config.mode_filter, initial_estimate.c2, 4),
-                ModeFilter(config.mode_filter, initial_estimate.c3, 5),
-                ModeFilter(config.mode_filter, initial_estimate.mu2, 6)},
-      filter_scratch_(static_cast<std::size_t>(config.mode_filter.window)),
-      detector_(config.v_threshold, config.confirm_steps),
-      velocity_filter_(config.momentum.velocity_bandwidth, config.dt),
-      torque_filter_(config.momentum.velocity_bandwidth, config.dt),
-      momentum_(config.dt, config.momentum),
-      residual_(config.dt, link1_length, config.residual),
-      supervisor_(config),
-      law_estimate_(initial_estimate),
-      fitted_p1_(initial_estimate.c1, initial_estimate.c2, initial_estimate.c3, initial_estimate.mu1),
-      fitted_p2_(initial_estimate.c2, initial_estimate.c3, initial_estimate.mu2) {
-  info_.estimate = initial_estimate_;
+      filters1_{ModeFilter(config_.mode_filter, initial_estimate_.c1, 0),
+                ModeFilter(config_.mode_filter, initial_estimate_.c2, 1),
+                ModeFilter(config_.mode_filter, initial_estimate_.c3, 2),
+                ModeFilter(config_.mode_filter, initial_estimate_.mu1, 3)},
+      filters2_{ModeFilter(config_.mode_filter, initial_estimate_.c2, 4),
+                ModeFilter(config_.mode_filter, initial_estimate_.c3, 5),
+                ModeFilter(config_.mode_filter, initial_estimate_.mu2, 6)},
+      filter_scratch_(static_cast<std::size_t>(config_.mode_filter.window)),
+      detector_(config_.v_threshold, config_.confirm_steps),
+      velocity_filter_(config_.momentum.velocity_bandwidth, config_.dt),
+      torque_filter_(config_.momentum.velocity_bandwidth, config_.dt),
+      momentum_(config_.dt, config_.momentum),
+      residual_(config_.dt, link1_length, config_.residual),
+      supervisor_(config_),
+      law_estimate_(initial_estimate_),
+      fitted_p1_(initial_estimate_.c1, initial_estimate_.c2, initial_estimate_.c3, initial_estimate_.mu1),
+      fitted_p2_(initial_estimate_.c2, initial_estimate_.c3, initial_estimate_.mu2) {
+  built_invalid_ = static_cast<bool>(check(config)) || static_cast<bool>(check(initial_estimate));
+  reset();
 }
 
 void Controller::reset() noexcept {
@@ -90,6 +102,9 @@ void Controller::reset() noexcept {
   torque_lag2_.setZero();
   last_time_ = 0.0;
   has_stepped_ = false;
+  if (built_invalid_) supervisor_.stop(StopReason::invalid_config);  // latched for good
+  info_.mode = supervisor_.mode();
+  info_.reason = supervisor_.reason();
 }
 
 Vec4 Controller::filtered_p1() const noexcept {

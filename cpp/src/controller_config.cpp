@@ -1,7 +1,6 @@
 #include "anmpc/controller_config.hpp"
 
 #include <cmath>
-#include <sstream>
 
 namespace anmpc {
 
@@ -10,144 +9,149 @@ namespace {
 class Checker {
  public:
   // Records the first failed rule only.
-  void require(bool ok, const char* field, const char* rule, double got) {
-    if (ok || !error_.empty()) return;
-    std::ostringstream out;
-    out.precision(17);
-    out << field << ": " << rule << " (got " << got << ")";
-    error_ = out.str();
+  void require(bool ok, const char* field, const char* rule, double got) noexcept {
+    if (!ok && !issue_) issue_ = Issue{field, rule, got};
   }
-  void require_pair(bool ok0, bool ok1, const char* field, const char* rule, const Vec2& got) {
+  void require_pair(bool ok0, bool ok1, const char* field, const char* rule, const Vec2& got) noexcept {
     require(ok0, field, rule, got(0));
     require(ok1, field, rule, got(1));
   }
-  const std::string& error() const { return error_; }
+  const Issue& issue() const noexcept { return issue_; }
 
  private:
-  std::string error_;
+  Issue issue_;
 };
 
-bool finite_positive(double x) { return std::isfinite(x) && x > 0.0; }
-bool positive_or_unbounded(double x) { return x > 0.0 && !std::isnan(x); }
+bool finite_positive(double x) noexcept { return std::isfinite(x) && x > 0.0; }
+bool positive_or_unbounded(double x) noexcept { return x > 0.0 && !std::isnan(x); }
 
 }  // namespace
 
-std::string validation_error(const ControllerConfig& c) {
-  Checker check;
-  check.require(finite_positive(c.dt), "dt", "must be finite and > 0", c.dt);
-  check.require(c.horizon >= 1, "horizon", "must be >= 1", c.horizon);
-  check.require_pair(std::isfinite(c.t_min(0)) && c.t_min(0) >= 0.0,
+Issue check(const ControllerConfig& c) noexcept {
+  Checker rules;
+  rules.require(finite_positive(c.dt), "dt", "must be finite and > 0", c.dt);
+  rules.require(c.horizon >= 1, "horizon", "must be >= 1", c.horizon);
+  rules.require_pair(std::isfinite(c.t_min(0)) && c.t_min(0) >= 0.0,
                      std::isfinite(c.t_min(1)) && c.t_min(1) >= 0.0, "t_min",
                      "must be finite and >= 0", c.t_min);
-  check.require_pair(std::isfinite(c.t_max(0)) && c.t_max(0) >= c.t_min(0),
+  rules.require_pair(std::isfinite(c.t_max(0)) && c.t_max(0) >= c.t_min(0),
                      std::isfinite(c.t_max(1)) && c.t_max(1) >= c.t_min(1), "t_max",
                      "must be finite and >= t_min", c.t_max);
-  check.require_pair(finite_positive(c.beta(0)), finite_positive(c.beta(1)), "beta",
+  rules.require_pair(finite_positive(c.beta(0)), finite_positive(c.beta(1)), "beta",
                      "must be finite and > 0", c.beta);
-  check.require(std::isfinite(c.tau_min) && c.tau_min >= 0.0, "tau_min",
+  rules.require(std::isfinite(c.tau_min) && c.tau_min >= 0.0, "tau_min",
                 "must be finite and >= 0", c.tau_min);
-  check.require(c.cond_max >= 1.0 && !std::isnan(c.cond_max), "cond_max", "must be >= 1",
+  rules.require(c.cond_max >= 1.0 && !std::isnan(c.cond_max), "cond_max", "must be >= 1",
                 c.cond_max);
   const ModeFilterConfig& m = c.mode_filter;
   // The bound keeps a typo from allocating gigabytes (7 filters x 2 x window doubles).
-  check.require(m.window >= 1 && m.window <= 1000000, "window", "must be in [1, 1000000]",
+  rules.require(m.window >= 1 && m.window <= 1000000, "window", "must be in [1, 1000000]",
                 m.window);
-  check.require(m.min_fill >= 1 && m.min_fill <= m.window, "min_fill",
+  rules.require(m.min_fill >= 1 && m.min_fill <= m.window, "min_fill",
                 "must be in [1, window]", m.min_fill);
-  check.require(m.trim >= 0.0 && m.trim < 0.5, "mode_trim", "must be in [0, 0.5)", m.trim);
-  check.require(m.bins >= 1 && m.bins <= 1024, "mode_bins", "must be in [1, 1024]", m.bins);
-  check.require(m.levels >= 1 && m.levels <= 16, "mode_levels", "must be in [1, 16]", m.levels);
-  check.require(m.stride >= 1 && m.stride <= m.window, "mode_stride", "must be in [1, window]",
+  rules.require(m.trim >= 0.0 && m.trim < 0.5, "mode_trim", "must be in [0, 0.5)", m.trim);
+  rules.require(m.bins >= 1 && m.bins <= 1024, "mode_bins", "must be in [1, 1024]", m.bins);
+  rules.require(m.levels >= 1 && m.levels <= 16, "mode_levels", "must be in [1, 16]", m.levels);
+  rules.require(m.stride >= 1 && m.stride <= m.window, "mode_stride", "must be in [1, window]",
                 m.stride);
+#if defined(ANMPC_STATIC_WINDOW)
+  // The buffers' capacities are fixed at build time (storage.hpp).
+  rules.require(m.window <= static_cast<int>(static_window), "window",
+                "must be <= ANMPC_STATIC_WINDOW, the capacity this build was made with", m.window);
+  rules.require(m.method == ModeMethod::grid ? m.grid_counts() <= static_cast<long>(static_grid_counts)
+                                             : m.window <= static_cast<int>(static_sorted),
+                "mode_method", "this build keeps storage for the other method only (ANMPC_STATIC_GRID)",
+                static_cast<double>(m.method));
+#endif
   // The grid's counts are 16-bit, and its cells few enough to keep in RAM.
   const bool grid = m.method == ModeMethod::grid;
-  check.require(!grid || m.window <= 65535, "window", "must be <= 65535 with mode_method='grid'",
+  rules.require(!grid || m.window <= 65535, "window", "must be <= 65535 with mode_method='grid'",
                 m.window);
-  check.require(!grid || std::pow(static_cast<double>(m.bins), m.levels) <= 65536.0, "mode_levels",
+  rules.require(!grid || std::pow(static_cast<double>(m.bins), m.levels) <= 65536.0, "mode_levels",
                 "must keep mode_bins ** mode_levels <= 65536 with mode_method='grid'", m.levels);
-  check.require_pair(finite_positive(c.v_threshold(0)), finite_positive(c.v_threshold(1)),
+  rules.require_pair(finite_positive(c.v_threshold(0)), finite_positive(c.v_threshold(1)),
                      "v_threshold", "must be finite and > 0", c.v_threshold);
-  check.require(c.confirm_steps >= 1, "confirm_steps", "must be >= 1", c.confirm_steps);
-  check.require(positive_or_unbounded(c.trip_error), "trip_error", "must be > 0 (inf disables)",
+  rules.require(c.confirm_steps >= 1, "confirm_steps", "must be >= 1", c.confirm_steps);
+  rules.require(positive_or_unbounded(c.trip_error), "trip_error", "must be > 0 (inf disables)",
                 c.trip_error);
-  check.require(positive_or_unbounded(c.trip_velocity), "trip_velocity",
+  rules.require(positive_or_unbounded(c.trip_velocity), "trip_velocity",
                 "must be > 0 (inf disables)", c.trip_velocity);
-  check.require_pair(std::isfinite(c.excitation_amplitude(0)),
+  rules.require_pair(std::isfinite(c.excitation_amplitude(0)),
                      std::isfinite(c.excitation_amplitude(1)), "excitation_amplitude",
                      "must be finite", c.excitation_amplitude);
-  check.require(std::isfinite(c.excitation_frequency), "excitation_frequency", "must be finite",
+  rules.require(std::isfinite(c.excitation_frequency), "excitation_frequency", "must be finite",
                 c.excitation_frequency);
-  check.require(std::isfinite(c.excitation_duration) && c.excitation_duration >= 0.0,
+  rules.require(std::isfinite(c.excitation_duration) && c.excitation_duration >= 0.0,
                 "excitation_duration", "must be finite and >= 0", c.excitation_duration);
-  check.require_pair(positive_or_unbounded(c.tau_max(0)), positive_or_unbounded(c.tau_max(1)),
+  rules.require_pair(positive_or_unbounded(c.tau_max(0)), positive_or_unbounded(c.tau_max(1)),
                      "tau_max", "must be > 0 (inf for none)", c.tau_max);
-  check.require(std::isfinite(c.hold_horizon) && c.hold_horizon >= 0.0, "hold_horizon",
+  rules.require(std::isfinite(c.hold_horizon) && c.hold_horizon >= 0.0, "hold_horizon",
                 "must be finite and >= 0", c.hold_horizon);
   const bool momentum_chain = c.estimator == Estimator::momentum;
-  check.require(momentum_chain == (c.detector == Detector::residual), "detector",
+  rules.require(momentum_chain == (c.detector == Detector::residual), "detector",
                 "'residual' goes with estimator='momentum', 'paper' with estimator='paper'",
                 static_cast<double>(c.detector));
-  check.require(!momentum_chain || c.differentiation == Differentiation::backward,
+  rules.require(!momentum_chain || c.differentiation == Differentiation::backward,
                 "differentiation", "the momentum chain estimates velocity itself: needs 'backward'",
                 static_cast<double>(c.differentiation));
   const MomentumConfig& mo = c.momentum;
-  check.require(finite_positive(mo.velocity_bandwidth) && mo.velocity_bandwidth * c.dt < 20.0,
+  rules.require(finite_positive(mo.velocity_bandwidth) && mo.velocity_bandwidth * c.dt < 20.0,
                 "velocity_bandwidth", "must be finite, > 0 and below 20 / dt", mo.velocity_bandwidth);
-  check.require(finite_positive(mo.block) && mo.block >= c.dt, "momentum_block",
+  rules.require(finite_positive(mo.block) && mo.block >= c.dt, "momentum_block",
                 "must be finite and >= dt", mo.block);
-  check.require(finite_positive(mo.span) && mo.span >= mo.block &&
+  rules.require(finite_positive(mo.span) && mo.span >= mo.block &&
                     mo.span <= MomentumConfig::max_blocks * mo.block,
                 "momentum_span", "must be finite, >= momentum_block and <= 64 blocks", mo.span);
-  check.require(finite_positive(mo.memory), "momentum_memory", "must be finite and > 0", mo.memory);
-  check.require(mo.min_pivot > 0.0 && mo.min_pivot < 1.0, "momentum_min_pivot", "must be in (0, 1)",
+  rules.require(finite_positive(mo.memory), "momentum_memory", "must be finite and > 0", mo.memory);
+  rules.require(mo.min_pivot > 0.0 && mo.min_pivot < 1.0, "momentum_min_pivot", "must be in (0, 1)",
                 mo.min_pivot);
-  check.require(finite_positive(mo.max_relative_error), "max_relative_error",
+  rules.require(finite_positive(mo.max_relative_error), "max_relative_error",
                 "must be finite and > 0", mo.max_relative_error);
-  check.require(std::isfinite(mo.min_speed) && mo.min_speed >= 0.0, "momentum_min_speed",
+  rules.require(std::isfinite(mo.min_speed) && mo.min_speed >= 0.0, "momentum_min_speed",
                 "must be finite and >= 0", mo.min_speed);
-  check.require(std::isfinite(mo.min_rows) && mo.min_rows >= 0.0, "momentum_min_rows",
+  rules.require(std::isfinite(mo.min_rows) && mo.min_rows >= 0.0, "momentum_min_rows",
                 "must be finite and >= 0", mo.min_rows);
-  check.require(finite_positive(mo.change_window), "change_window", "must be finite and > 0",
+  rules.require(finite_positive(mo.change_window), "change_window", "must be finite and > 0",
                 mo.change_window);
-  check.require(finite_positive(mo.change_threshold), "change_threshold", "must be finite and > 0",
+  rules.require(finite_positive(mo.change_threshold), "change_threshold", "must be finite and > 0",
                 mo.change_threshold);
-  check.require(std::isfinite(mo.change_floor) && mo.change_floor >= 0.0, "change_floor",
+  rules.require(std::isfinite(mo.change_floor) && mo.change_floor >= 0.0, "change_floor",
                 "must be finite and >= 0", mo.change_floor);
-  check.require(finite_positive(mo.change_ratio) && mo.change_ratio >= 1.0, "change_ratio",
+  rules.require(finite_positive(mo.change_ratio) && mo.change_ratio >= 1.0, "change_ratio",
                 "must be finite and >= 1", mo.change_ratio);
-  check.require(finite_positive(mo.change_history), "change_history", "must be finite and > 0",
+  rules.require(finite_positive(mo.change_history), "change_history", "must be finite and > 0",
                 mo.change_history);
   const ResidualConfig& r = c.residual;
-  check.require(finite_positive(r.bandwidth), "residual_bandwidth", "must be finite and > 0",
+  rules.require(finite_positive(r.bandwidth), "residual_bandwidth", "must be finite and > 0",
                 r.bandwidth);
-  check.require(finite_positive(r.window), "residual_window", "must be finite and > 0", r.window);
-  check.require(std::isfinite(r.confirm_time) && r.confirm_time >= 0.0, "confirm_time",
+  rules.require(finite_positive(r.window), "residual_window", "must be finite and > 0", r.window);
+  rules.require(std::isfinite(r.confirm_time) && r.confirm_time >= 0.0, "confirm_time",
                 "must be finite and >= 0", r.confirm_time);
-  check.require(r.partial_threshold > 0.0 && r.partial_threshold < 1.0, "partial_threshold",
+  rules.require(r.partial_threshold > 0.0 && r.partial_threshold < 1.0, "partial_threshold",
                 "must be in (0, 1)", r.partial_threshold);
-  check.require(r.total_threshold >= 0.0 && r.total_threshold <= r.partial_threshold,
+  rules.require(r.total_threshold >= 0.0 && r.total_threshold <= r.partial_threshold,
                 "total_threshold", "must be in [0, partial_threshold]", r.total_threshold);
-  check.require(std::isfinite(r.min_torque) && r.min_torque >= 0.0, "residual_min_torque",
+  rules.require(std::isfinite(r.min_torque) && r.min_torque >= 0.0, "residual_min_torque",
                 "must be finite and >= 0", r.min_torque);
-  check.require_pair(finite_positive(r.noise(0)), finite_positive(r.noise(1)), "residual_noise",
+  rules.require_pair(finite_positive(r.noise(0)), finite_positive(r.noise(1)), "residual_noise",
                      "must be finite and > 0", r.noise);
-  check.require(finite_positive(r.noise_time), "noise_time", "must be finite and > 0", r.noise_time);
-  check.require(std::isfinite(r.model_error) && r.model_error >= 0.0, "model_error",
+  rules.require(finite_positive(r.noise_time), "noise_time", "must be finite and > 0", r.noise_time);
+  rules.require(std::isfinite(r.model_error) && r.model_error >= 0.0, "model_error",
                 "must be finite and >= 0", r.model_error);
-  check.require(std::isfinite(r.significance) && r.significance >= 0.0, "residual_significance",
+  rules.require(std::isfinite(r.significance) && r.significance >= 0.0, "residual_significance",
                 "must be finite and >= 0", r.significance);
-  check.require(r.explained >= 0.0 && r.explained <= 1.0, "residual_explained", "must be in [0, 1]",
+  rules.require(r.explained >= 0.0 && r.explained <= 1.0, "residual_explained", "must be in [0, 1]",
                 r.explained);
-  check.require(finite_positive(r.quiet), "residual_quiet", "must be finite and > 0", r.quiet);
-  check.require(std::isfinite(r.payload_margin) && r.payload_margin >= 1.0, "payload_margin",
+  rules.require(finite_positive(r.quiet), "residual_quiet", "must be finite and > 0", r.quiet);
+  rules.require(std::isfinite(r.payload_margin) && r.payload_margin >= 1.0, "payload_margin",
                 "must be finite and >= 1", r.payload_margin);
-  check.require(finite_positive(r.refine_time), "refine_time", "must be finite and > 0",
+  rules.require(finite_positive(r.refine_time), "refine_time", "must be finite and > 0",
                 r.refine_time);
-  check.require(std::isfinite(r.refit_wait) && r.refit_wait >= 0.0, "refit_wait",
+  rules.require(std::isfinite(r.refit_wait) && r.refit_wait >= 0.0, "refit_wait",
                 "must be finite and >= 0", r.refit_wait);
-  check.require(finite_positive(r.ratio_agreement), "ratio_agreement", "must be finite and > 0",
+  rules.require(finite_positive(r.ratio_agreement), "ratio_agreement", "must be finite and > 0",
                 r.ratio_agreement);
-  return check.error();
+  return rules.issue();
 }
 
 }  // namespace anmpc

@@ -140,14 +140,14 @@ void ModeFilter::count(double x, int delta) noexcept {
 
 void ModeFilter::rebuild(double* scratch) noexcept {
   const int n = count_;
-  std::copy(ring_.begin(), ring_.begin() + n, scratch);
+  std::copy(ring_.data(), ring_.data() + n, scratch);
   const int cut = static_cast<int>(config_.trim * n);
   std::nth_element(scratch, scratch + cut, scratch + n);
   grid_lo_ = scratch[cut];
   std::nth_element(scratch + cut, scratch + (n - 1 - cut), scratch + n);
   grid_hi_ = scratch[n - 1 - cut];
   cell_scale_ = grid_hi_ > grid_lo_ ? static_cast<double>(cells_) / (grid_hi_ - grid_lo_) : 0.0;
-  std::fill(counts_.begin(), counts_.end(), std::uint16_t{0});
+  std::fill(counts_.data(), counts_.data() + counts_.size(), std::uint16_t{0});
   outside_ = 0;
   for (int i = 0; i < n; ++i) count(ring_[static_cast<std::size_t>(i)], +1);
   since_rebuild_ = 0;

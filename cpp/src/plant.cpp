@@ -1,47 +1,42 @@
 #include "anmpc/plant.hpp"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 namespace anmpc {
 
-namespace {
-void require_physical(const ArmParams& params) {
-  const std::string error = validation_error(params);
-  if (!error.empty()) throw std::invalid_argument(error);
-}
-}  // namespace
-
+// Refused arguments (validation.hpp): host builds throw; builds without
+// exceptions keep the previous value, or build the nominal arm at 1 ms.
 Plant::Plant(const ArmParams& params, double dt, int substeps)
     : params_(params), dt_(dt), substeps_(substeps) {
-  require_physical(params);
-  if (!(std::isfinite(dt) && dt > 0.0)) {
-    throw std::invalid_argument("dt: must be finite and > 0 (got " + std::to_string(dt) + ")");
-  }
-  if (substeps < 1) {
-    throw std::invalid_argument("substeps: must be >= 1 (got " + std::to_string(substeps) + ")");
+  const bool bad = refused(check(params)) ||
+                   refused(std::isfinite(dt) && dt > 0.0 ? Issue{} : Issue{"dt", "must be finite and > 0", dt}) ||
+                   refused(substeps >= 1 ? Issue{} : Issue{"substeps", "must be >= 1", double(substeps)});
+  if (bad) {
+    params_ = ArmParams::nominal();
+    dt_ = 1e-3;
+    substeps_ = 1;
   }
 }
 
 void Plant::reset(const Vec4& state, double time) {
-  if (!state.allFinite()) throw std::invalid_argument("state: every entry must be finite");
-  if (!std::isfinite(time)) throw std::invalid_argument("time: must be finite");
+  if (refused(state.allFinite() ? Issue{} : Issue{"state", "every entry must be finite", state.sum()}) ||
+      refused(std::isfinite(time) ? Issue{} : Issue{"time", "must be finite", time})) {
+    return;
+  }
   state_ = state;
   start_time_ = time;
   steps_ = 0;
 }
 
 void Plant::set_params(const ArmParams& params) {
-  require_physical(params);
-  params_ = params;
+  if (!refused(check(params))) params_ = params;
 }
 
 void Plant::set_fault_gains(const Vec2& gains) {
+  const char* names[] = {"h1", "h2"};
   for (int i = 0; i < 2; ++i) {
-    if (!(gains(i) >= 0.0 && gains(i) <= 1.0)) {
-      throw std::invalid_argument("h" + std::to_string(i + 1) + ": fault gain must be in [0, 1] (got " +
-                                  std::to_string(gains(i)) + ")");
+    if (refused(gains(i) >= 0.0 && gains(i) <= 1.0 ? Issue{} : Issue{names[i], "fault gain must be in [0, 1]", gains(i)})) {
+      return;
     }
   }
   gains_ = gains;

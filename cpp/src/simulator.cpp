@@ -1,4 +1,5 @@
 #include "anmpc/simulator.hpp"
+#include "anmpc/validation_messages.hpp"
 
 #include <algorithm>
 #include <cmath>

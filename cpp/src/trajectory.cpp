@@ -9,8 +9,6 @@ namespace anmpc {
 
 namespace {
 
-constexpr double two_pi = 6.283185307179586;
-
 // 10 s^3 - 15 s^4 + 6 s^5: the minimum-jerk blend from 0 to 1 over s in [0, 1].
 double minimum_jerk(double s) noexcept { return s * s * s * (10.0 + s * (-15.0 + 6.0 * s)); }
 
@@ -22,23 +20,6 @@ bool all_finite(const std::vector<Vec2>& rows) {
 }
 
 }  // namespace
-
-CosineTrajectory::CosineTrajectory(const Vec2& amplitude, const Vec2& frequency,
-                                   const Vec2& offset)
-    : amplitude_(amplitude), frequency_(frequency), offset_(offset) {
-  if (!amplitude.allFinite()) throw std::invalid_argument("amplitude: must be finite");
-  if (!frequency.allFinite()) throw std::invalid_argument("frequency: must be finite");
-  if (!offset.allFinite()) throw std::invalid_argument("offset: must be finite");
-}
-
-Vec2 CosineTrajectory::at(double t) const noexcept {
-  Vec2 out;
-  for (int i = 0; i < 2; ++i) {
-    out(i) = offset_(i) + amplitude_(i) * (1.0 - std::cos(two_pi * frequency_(i) * t));
-  }
-  return out;
-}
-
 
 KnotTable::KnotTable(std::vector<double> times, std::vector<Vec2> theta)
     : times_(std::move(times)), theta_(std::move(theta)) {

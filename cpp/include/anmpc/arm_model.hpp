@@ -3,11 +3,11 @@
 #pragma once
 
 #include <cmath>
-#include <string>
 
 #include <Eigen/Core>
 
 #include "anmpc/types.hpp"
+#include "anmpc/validation.hpp"
 
 namespace anmpc {
 
@@ -34,8 +34,8 @@ struct ArmParams {
   bool operator!=(const ArmParams& other) const noexcept { return !(*this == other); }
 };
 
-// Empty when the parameters are physical; otherwise "field: rule (got value)".
-std::string validation_error(const ArmParams& params);
+// No issue when the parameters are physical.
+Issue check(const ArmParams& params) noexcept;
 
 // cos and sin of theta2, computed once: every configuration-dependent term of
 // the dynamics and of the regressors needs only these two numbers.

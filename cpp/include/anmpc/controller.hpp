@@ -8,7 +8,6 @@
 
 #include <array>
 #include <cstdint>
-#include <vector>
 
 #include "anmpc/arm_model.hpp"
 #include "anmpc/controller_config.hpp"
@@ -49,7 +48,9 @@ struct StepInfo {
 
 class Controller {
  public:
-  // Throws std::invalid_argument naming the field on an invalid config or estimate.
+  // On an invalid config or estimate, host builds throw std::invalid_argument
+  // naming the field; builds without exceptions build from the defaults and
+  // stay in SAFE_STOP (reason invalid_config), reset() included.
   Controller(const ControllerConfig& config, const ArmParams& initial_estimate);
 
   void reset() noexcept;
@@ -103,7 +104,7 @@ class Controller {
   WindowEstimator<3> estimator2_;
   std::array<ModeFilter, 4> filters1_;  // c1, c2, c3, mu1 over h1
   std::array<ModeFilter, 3> filters2_;  // c2, c3, mu2 over h2
-  std::vector<double> filter_scratch_;  // the window's length: the filters' rebuilds share it
+  SampleBuffer filter_scratch_;  // the window's length: the filters' rebuilds share it
   FaultDetector detector_;
   KinematicFilter velocity_filter_;
   // The applied torque through the same filter as the angle, so that the
@@ -131,6 +132,7 @@ class Controller {
   Vec2 torque_lag2_ = Vec2::Zero();  // tau(k-2)
   double last_time_ = 0.0;
   bool has_stepped_ = false;
+  bool built_invalid_ = false;  // no-exceptions builds: made from an invalid config
 };
 
 }  // namespace anmpc

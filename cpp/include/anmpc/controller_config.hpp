@@ -2,13 +2,13 @@
 #pragma once
 
 #include <limits>
-#include <string>
 
 #include "anmpc/mode_filter.hpp"
 #include "anmpc/momentum_estimator.hpp"
 #include "anmpc/reference.hpp"
 #include "anmpc/residual_detector.hpp"
 #include "anmpc/types.hpp"
+#include "anmpc/validation.hpp"
 
 namespace anmpc {
 
@@ -72,7 +72,7 @@ struct ControllerConfig {
   double horizon_time() const noexcept { return horizon * dt; }
 };
 
-// Empty when valid; otherwise "field: rule (got value)".
-std::string validation_error(const ControllerConfig& config);
+// The first rule the config breaks, if any.
+Issue check(const ControllerConfig& config) noexcept;
 
 }  // namespace anmpc

@@ -21,7 +21,8 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
+
+#include "anmpc/storage.hpp"
 
 namespace anmpc {
 
@@ -71,10 +72,10 @@ class ModeFilter {
   ModeFilterConfig config_;
   double prior_;
   double mode_;
-  std::vector<double> ring_;    // arrival order, to know which sample leaves
-  std::vector<double> sorted_;  // exact: the same samples, ascending
+  SampleBuffer ring_;    // arrival order, to know which sample leaves
+  SortedBuffer sorted_;  // exact: the same samples, ascending
   // grid: counts per level, level l (1..levels) at offset bins + ... + bins^(l-1)
-  std::vector<std::uint16_t> counts_;
+  CountBuffer counts_;
   double grid_lo_ = 0.0;  // the grid spans [grid_lo_, grid_hi_]
   double grid_hi_ = 0.0;
   double cell_scale_ = 0.0;  // cells per unit of the estimate

@@ -22,10 +22,12 @@ enum class StopReason : std::uint8_t {
   time_not_advancing,  // non-finite, or not after the previous step's
   non_finite_torque,
   wrong_step,  // step() on a config with exact differentiation, or step_exact() on a backward one
+  invalid_config,  // built from an invalid config or estimate (builds without exceptions)
 };
 constexpr const char* stop_reason_names[] = {
     "none", "actuator_fault", "non_finite_measurement", "angle_out_of_range",
-    "non_finite_desired", "time_not_advancing", "non_finite_torque", "wrong_step"};
+    "non_finite_desired", "time_not_advancing", "non_finite_torque", "wrong_step",
+    "invalid_config"};
 
 class Supervisor {
  public:

@@ -8,6 +8,8 @@
 
 namespace anmpc {
 
+constexpr double two_pi = 6.283185307179586;
+
 class Trajectory {
  public:
   virtual ~Trajectory() = default;

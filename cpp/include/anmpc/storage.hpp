@@ -1,0 +1,55 @@
+// The mode filters' buffers. Host builds keep them on the heap, sized once at
+// construction. Built with ANMPC_STATIC_WINDOW=N (microcontrollers), they live
+// inside the objects with a capacity fixed at build time and no heap is used
+// at all; ANMPC_STATIC_GRID=1 keeps storage for the grid method only (else for
+// the exact method only), since both at once would double the RAM.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace anmpc {
+
+#if defined(ANMPC_STATIC_WINDOW)
+
+template <class T, std::size_t Capacity>
+class FixedBuffer {
+ public:
+  // Holds min(size, Capacity) elements; validation keeps sizes within Capacity.
+  explicit FixedBuffer(std::size_t size = 0) noexcept : size_(size < Capacity ? size : Capacity) {}
+  T* data() noexcept { return data_.data(); }
+  const T* data() const noexcept { return data_.data(); }
+  std::size_t size() const noexcept { return size_; }
+  T& operator[](std::size_t i) noexcept { return data_[i]; }
+  const T& operator[](std::size_t i) const noexcept { return data_[i]; }
+  T* begin() noexcept { return data_.data(); }
+  T* end() noexcept { return data_.data() + size_; }
+
+ private:
+  std::array<T, Capacity == 0 ? 1 : Capacity> data_{};
+  std::size_t size_;
+};
+
+constexpr std::size_t static_window = ANMPC_STATIC_WINDOW;
+#if defined(ANMPC_STATIC_GRID) && ANMPC_STATIC_GRID
+constexpr std::size_t static_sorted = 0;
+constexpr std::size_t static_grid_counts = 8 + 64 + 512;  // bins = 8, levels = 3
+#else
+constexpr std::size_t static_sorted = static_window;
+constexpr std::size_t static_grid_counts = 0;
+#endif
+using SampleBuffer = FixedBuffer<double, static_window>;
+using SortedBuffer = FixedBuffer<double, static_sorted>;
+using CountBuffer = FixedBuffer<std::uint16_t, static_grid_counts>;
+
+#else
+
+using SampleBuffer = std::vector<double>;
+using SortedBuffer = std::vector<double>;
+using CountBuffer = std::vector<std::uint16_t>;
+
+#endif
+
+}  // namespace anmpc

@@ -1,0 +1,17 @@
+// Host-side: the core's Issues as messages, "field: rule (got value)"; empty
+// when there is none. Not part of a microcontroller build (it needs <string>).
+#pragma once
+
+#include <string>
+
+#include "anmpc/arm_model.hpp"
+#include "anmpc/controller_config.hpp"
+#include "anmpc/validation.hpp"
+
+namespace anmpc {
+
+std::string message(const Issue& issue);
+std::string validation_error(const ArmParams& params);
+std::string validation_error(const ControllerConfig& config);
+
+}  // namespace anmpc
