@@ -55,11 +55,13 @@ Issue check(const ControllerConfig& c) noexcept {
   rules.require(m.stride >= 1 && m.stride <= m.window, "mode_stride", "must be in [1, window]",
                 m.stride);
 #if defined(ANMPC_STATIC_WINDOW)
-  // The buffers' capacities are fixed at build time (storage.hpp).
-  rules.require(m.window <= static_cast<int>(static_window), "window",
+  // The buffers' capacities are fixed at build time (storage.hpp); the
+  // momentum chain uses no mode filter.
+  const bool filtered = c.estimator == Estimator::paper;
+  rules.require(!filtered || m.window <= static_cast<int>(static_window), "window",
                 "must be <= ANMPC_STATIC_WINDOW, the capacity this build was made with", m.window);
-  rules.require(m.method == ModeMethod::grid ? m.grid_counts() <= static_cast<long>(static_grid_counts)
-                                             : m.window <= static_cast<int>(static_sorted),
+  rules.require(!filtered || (m.method == ModeMethod::grid ? m.grid_counts() <= static_cast<long>(static_grid_counts)
+                                                          : m.window <= static_cast<int>(static_sorted)),
                 "mode_method", "this build keeps storage for the other method only (ANMPC_STATIC_GRID)",
                 static_cast<double>(m.method));
 #endif
@@ -101,7 +103,7 @@ Issue check(const ControllerConfig& c) noexcept {
                 "must be finite and >= dt", mo.block);
   rules.require(finite_positive(mo.span) && mo.span >= mo.block &&
                     mo.span <= MomentumConfig::max_blocks * mo.block,
-                "momentum_span", "must be finite, >= momentum_block and <= 64 blocks", mo.span);
+                "momentum_span", "must be finite, >= momentum_block and <= 64 blocks (a build's ANMPC_STATIC_MOMENTUM_BLOCKS)", mo.span);
   rules.require(finite_positive(mo.memory), "momentum_memory", "must be finite and > 0", mo.memory);
   rules.require(mo.min_pivot > 0.0 && mo.min_pivot < 1.0, "momentum_min_pivot", "must be in (0, 1)",
                 mo.min_pivot);

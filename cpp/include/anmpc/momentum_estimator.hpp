@@ -40,7 +40,11 @@
 namespace anmpc {
 
 struct MomentumConfig {
+#if defined(ANMPC_STATIC_MOMENTUM_BLOCKS)
+  static constexpr int max_blocks = ANMPC_STATIC_MOMENTUM_BLOCKS;  // a microcontroller build's RAM
+#else
   static constexpr int max_blocks = 64;
+#endif
 
   double velocity_bandwidth = 250.0;  // rad/s, the kinematic filter's poles
   double span = 0.2;                  // s, the length of a row's interval

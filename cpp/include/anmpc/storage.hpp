@@ -32,10 +32,11 @@ class FixedBuffer {
   std::size_t size_;
 };
 
+// ANMPC_STATIC_WINDOW=0: no mode-filter storage (a momentum-chain-only build).
 constexpr std::size_t static_window = ANMPC_STATIC_WINDOW;
 #if defined(ANMPC_STATIC_GRID) && ANMPC_STATIC_GRID
 constexpr std::size_t static_sorted = 0;
-constexpr std::size_t static_grid_counts = 8 + 64 + 512;  // bins = 8, levels = 3
+constexpr std::size_t static_grid_counts = static_window == 0 ? 0 : 8 + 64 + 512;  // bins = 8, levels = 3
 #else
 constexpr std::size_t static_sorted = static_window;
 constexpr std::size_t static_grid_counts = 0;

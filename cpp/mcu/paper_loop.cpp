@@ -1,0 +1,86 @@
+// The paper scenario of section IV on a bare Cortex-M7: the nominal arm, the
+// 1 kg payload over 10-20 s, joint 2's actuator failing at 25 s, 30 s at 1 ms;
+// the simulated plant and the controller both on the target, as the host's
+// simulate() runs them. Prints the calls per mode and the flag times, which
+// .ci/mcu compares with the host's. Built once per chain (cmake/mcu.cmake).
+#include "anmpc/controller.hpp"
+#include "anmpc/plant.hpp"
+#include "anmpc/trajectory.hpp"
+#include "semihosting.hpp"
+
+namespace {
+
+using namespace anmpc;
+
+constexpr double dt = 1e-3;
+constexpr long steps = 30000;
+constexpr long payload_on = 10000, payload_off = 20000, fault_at = 25000;
+
+ControllerConfig chain_config() {
+  ControllerConfig config;
+  config.mode_filter.method = ModeMethod::grid;  // the storage this build keeps
+#if defined(ANMPC_MCU_CHAIN_PAPER)
+  return config;
+#else
+  // ControllerConfig.momentum_chain(); its mode filters are unused.
+  config.estimator = Estimator::momentum;
+  config.detector = Detector::residual;
+  config.hold_horizon = 0.15;
+  return config;
+#endif
+}
+
+// In .bss, not on the stack: the controller holds its windows.
+Controller controller(chain_config(), ArmParams::nominal());
+Plant plant(ArmParams::nominal(), dt, 4);
+const CosineTrajectory desired(Vec2(0.5, 0.4), Vec2(0.5, 0.7), Vec2(0.0, 0.0));
+
+void report(const char* label, long value) {
+  mcu::write(label);
+  mcu::write_int(value);
+}
+
+}  // namespace
+
+extern "C" int application() {
+  if (controller.mode() == Mode::safe_stop) {
+    mcu::write("invalid config for this build\n");
+    return 1;
+  }
+  const double horizon_time = controller.config().horizon_time();
+  Vec4 start;
+  start << desired.at(0.0), 0.0, 0.0;
+  plant.reset(start);
+  long calls[3] = {0, 0, 0};
+  long flagged[2] = {-1, -1};
+  for (long k = 0; k < steps; ++k) {
+    if (k == payload_on) plant.set_params(ArmParams::payload());
+    if (k == payload_off) plant.set_params(ArmParams::nominal());
+    if (k == fault_at) plant.set_fault_gains(Vec2(1.0, 0.0));
+    const double t = static_cast<double>(k) * dt;
+    const Vec2 tau = controller.step(t, plant.state().head<2>(), desired.at(t), desired.at(t + horizon_time));
+    const StepInfo& info = controller.info();
+    ++calls[static_cast<int>(info.mode)];
+    for (int j = 0; j < 2; ++j) {
+      if (info.fault[static_cast<unsigned>(j)] && flagged[j] < 0) flagged[j] = k;
+    }
+    plant.step(tau);
+  }
+#if defined(ANMPC_MCU_CHAIN_PAPER)
+  mcu::write("chain paper");
+#else
+  mcu::write("chain momentum");
+#endif
+  report(": steps ", steps);
+  report(", ANMPC ", calls[0]);
+  report(", EXCITATION ", calls[1]);
+  report(", SAFE_STOP ", calls[2]);
+  report(", joint 1 flagged at step ", flagged[0]);
+  report(", joint 2 flagged at step ", flagged[1]);
+  mcu::write(", final mode ");
+  mcu::write(mode_names[static_cast<int>(controller.mode())]);
+  mcu::write(", reason ");
+  mcu::write(stop_reason_names[static_cast<int>(controller.reason())]);
+  mcu::write("\n");
+  return 0;
+}
