@@ -15,10 +15,11 @@ foreach(chain paper momentum)
                       -Wl,-Map=paper_loop_${chain}.map)
   anmpc_set_warnings(paper_loop_${chain})
 endforeach()
-# The paper chain keeps 7 windows of N samples and the grid's counts; the
-# momentum chain needs no mode filter, and its ring holds the 20 blocks of
-# its default 0.2 s interval (0.01 s blocks).
-target_compile_definitions(anmpc_rt_paper PUBLIC ANMPC_STATIC_WINDOW=${ANMPC_MCU_WINDOW} ANMPC_STATIC_GRID=1)
+# The paper chain keeps 7 windows of N samples and the grid's counts (and no
+# momentum ring); the momentum chain needs no mode filter, and its ring holds
+# the 20 blocks of its default 0.2 s interval (0.01 s blocks).
+target_compile_definitions(anmpc_rt_paper PUBLIC ANMPC_STATIC_WINDOW=${ANMPC_MCU_WINDOW} ANMPC_STATIC_GRID=1
+                           ANMPC_STATIC_MOMENTUM_BLOCKS=1)
 target_compile_definitions(anmpc_rt_momentum PUBLIC ANMPC_STATIC_WINDOW=0 ANMPC_STATIC_GRID=1
                            ANMPC_STATIC_MOMENTUM_BLOCKS=20)
 target_compile_definitions(paper_loop_paper PRIVATE ANMPC_MCU_CHAIN_PAPER=1)

@@ -7,7 +7,7 @@ MEMORY
   RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 4M
 }
 ENTRY(reset_handler)
-STACK_SIZE = 3K;  /* 1.9 KB measured by the paint in startup.cpp */
+STACK_SIZE = 2560;  /* 1.9 KB measured by the paint in startup.cpp */
 SECTIONS
 {
   .text : {

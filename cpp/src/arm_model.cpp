@@ -30,19 +30,18 @@ bool ArmParams::operator==(const ArmParams& o) const noexcept {
   return c1 == o.c1 && c2 == o.c2 && c3 == o.c3 && mu1 == o.mu1 && mu2 == o.mu2;
 }
 
-Issue check(const ArmParams& p) noexcept {
-  const char* names[] = {"c1", "c2", "c3", "mu1", "mu2"};
+Issue check(const ArmParams& p, const ParamNames& names) noexcept {
   const double values[] = {p.c1, p.c2, p.c3, p.mu1, p.mu2};
   for (int i = 0; i < 5; ++i) {
     if (!std::isfinite(values[i])) return {names[i], "must be finite", values[i]};
   }
-  if (!(p.c1 > 0.0)) return {"c1", "must be > 0", p.c1};
-  if (!(p.c2 > 0.0)) return {"c2", "must be > 0", p.c2};
-  if (p.mu1 < 0.0) return {"mu1", "friction must be >= 0", p.mu1};
-  if (p.mu2 < 0.0) return {"mu2", "friction must be >= 0", p.mu2};
+  if (!(p.c1 > 0.0)) return {names[0], "must be > 0", p.c1};
+  if (!(p.c2 > 0.0)) return {names[1], "must be > 0", p.c2};
+  if (p.mu1 < 0.0) return {names[3], "friction must be >= 0", p.mu1};
+  if (p.mu2 < 0.0) return {names[4], "friction must be >= 0", p.mu2};
   const double det = p.c1 * p.c2 - p.c2 * p.c2 - p.c3 * p.c3;
   if (!(det > 0.0)) {
-    return {"c3", "mass matrix not positive definite for every theta2: c1*c2 - c2^2 - c3^2 must be > 0", det};
+    return {names[2], "mass matrix not positive definite for every theta2: c1*c2 - c2^2 - c3^2 must be > 0", det};
   }
   return {};
 }

@@ -1,7 +1,6 @@
 #include "anmpc/controller.hpp"
 
 #include <cmath>
-#include <cstring>
 
 #include "anmpc/control_law.hpp"
 #include "anmpc/reference.hpp"
@@ -25,20 +24,12 @@ ControllerConfig usable(const ControllerConfig& config) {
 }
 
 // The estimate's fields as the controller's argument names them.
-const char* as_initial_estimate(const char* field) noexcept {
-  static constexpr const char* names[][2] = {{"c1", "initial_estimate.c1"}, {"c2", "initial_estimate.c2"},
-                                             {"c3", "initial_estimate.c3"}, {"mu1", "initial_estimate.mu1"},
-                                             {"mu2", "initial_estimate.mu2"}};
-  for (const auto& name : names) {
-    if (std::strcmp(name[0], field) == 0) return name[1];
-  }
-  return field;
-}
+constexpr ParamNames initial_estimate_names = {"initial_estimate.c1", "initial_estimate.c2",
+                                               "initial_estimate.c3", "initial_estimate.mu1",
+                                               "initial_estimate.mu2"};
 
 ArmParams usable(const ArmParams& estimate) {
-  Issue issue = check(estimate);
-  if (issue) issue.field = as_initial_estimate(issue.field);
-  return refused(issue) ? ArmParams::nominal() : estimate;
+  return refused(check(estimate, initial_estimate_names)) ? ArmParams::nominal() : estimate;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "anmpc/controller_config.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace anmpc {
 
@@ -60,16 +61,18 @@ Issue check(const ControllerConfig& c) noexcept {
   const bool filtered = c.estimator == Estimator::paper;
   rules.require(!filtered || m.window <= static_cast<int>(static_window), "window",
                 "must be <= ANMPC_STATIC_WINDOW, the capacity this build was made with", m.window);
-  rules.require(!filtered || (m.method == ModeMethod::grid ? m.grid_counts() <= static_cast<long>(static_grid_counts)
+  rules.require(!filtered || (m.method == ModeMethod::grid ? m.grid_cells() <= 65536 &&
+                                                                m.grid_counts() <= static_cast<long>(static_grid_counts)
                                                           : m.window <= static_cast<int>(static_sorted)),
                 "mode_method", "this build keeps storage for the other method only (ANMPC_STATIC_GRID)",
                 static_cast<double>(m.method));
 #endif
   // The grid's counts are 16-bit, and its cells few enough to keep in RAM.
   const bool grid = m.method == ModeMethod::grid;
-  rules.require(!grid || m.window <= 65535, "window", "must be <= 65535 with mode_method='grid'",
+  rules.require(!grid || m.window <= std::numeric_limits<GridCount>::max(), "window",
+                "must fit the grid's counts with mode_method='grid' (65535; 255 in builds of a smaller capacity)",
                 m.window);
-  rules.require(!grid || std::pow(static_cast<double>(m.bins), m.levels) <= 65536.0, "mode_levels",
+  rules.require(!grid || m.grid_cells() <= 65536, "mode_levels",
                 "must keep mode_bins ** mode_levels <= 65536 with mode_method='grid'", m.levels);
   rules.require_pair(finite_positive(c.v_threshold(0)), finite_positive(c.v_threshold(1)),
                      "v_threshold", "must be finite and > 0", c.v_threshold);
@@ -96,13 +99,19 @@ Issue check(const ControllerConfig& c) noexcept {
   rules.require(!momentum_chain || c.differentiation == Differentiation::backward,
                 "differentiation", "the momentum chain estimates velocity itself: needs 'backward'",
                 static_cast<double>(c.differentiation));
+#if defined(ANMPC_STATIC_MOMENTUM_BLOCKS)
+  // A build's block ring bounds only the chain that uses it.
+  const bool ring_used = c.estimator == Estimator::momentum;
+#else
+  const bool ring_used = true;
+#endif
   const MomentumConfig& mo = c.momentum;
   rules.require(finite_positive(mo.velocity_bandwidth) && mo.velocity_bandwidth * c.dt < 20.0,
                 "velocity_bandwidth", "must be finite, > 0 and below 20 / dt", mo.velocity_bandwidth);
   rules.require(finite_positive(mo.block) && mo.block >= c.dt, "momentum_block",
                 "must be finite and >= dt", mo.block);
   rules.require(finite_positive(mo.span) && mo.span >= mo.block &&
-                    mo.span <= MomentumConfig::max_blocks * mo.block,
+                    (!ring_used || mo.span <= MomentumConfig::max_blocks * mo.block),
                 "momentum_span", "must be finite, >= momentum_block and <= 64 blocks (a build's ANMPC_STATIC_MOMENTUM_BLOCKS)", mo.span);
   rules.require(finite_positive(mo.memory), "momentum_memory", "must be finite and > 0", mo.memory);
   rules.require(mo.min_pivot > 0.0 && mo.min_pivot < 1.0, "momentum_min_pivot", "must be in (0, 1)",

@@ -33,6 +33,12 @@ const double* first_greater(const double* first, std::ptrdiff_t n, double x) noe
 
 }  // namespace
 
+long ModeFilterConfig::grid_cells() const noexcept {
+  long cells = 1;
+  for (int l = 0; l < levels && cells <= 65536; ++l) cells *= bins;
+  return cells;
+}
+
 long ModeFilterConfig::grid_counts() const noexcept {
   long total = 0;
   long size = 1;
@@ -131,7 +137,7 @@ void ModeFilter::count(double x, int delta) noexcept {
   long offset = static_cast<long>(counts_.size()) - size;
   for (int l = 0; l < config_.levels; ++l) {
     counts_[static_cast<std::size_t>(offset + cell)] =
-        static_cast<std::uint16_t>(counts_[static_cast<std::size_t>(offset + cell)] + delta);
+        static_cast<GridCount>(counts_[static_cast<std::size_t>(offset + cell)] + delta);
     cell /= config_.bins;
     size /= config_.bins;
     offset -= size;
@@ -147,7 +153,7 @@ void ModeFilter::rebuild(double* scratch) noexcept {
   std::nth_element(scratch + cut, scratch + (n - 1 - cut), scratch + n);
   grid_hi_ = scratch[n - 1 - cut];
   cell_scale_ = grid_hi_ > grid_lo_ ? static_cast<double>(cells_) / (grid_hi_ - grid_lo_) : 0.0;
-  std::fill(counts_.data(), counts_.data() + counts_.size(), std::uint16_t{0});
+  std::fill(counts_.data(), counts_.data() + counts_.size(), GridCount{0});
   outside_ = 0;
   for (int i = 0; i < n; ++i) count(ring_[static_cast<std::size_t>(i)], +1);
   since_rebuild_ = 0;
@@ -159,7 +165,7 @@ double ModeFilter::grid_mode() const noexcept {
   long offset = 0;
   long size = config_.bins;
   for (int l = 0; l < config_.levels; ++l) {
-    const std::uint16_t* const level = counts_.data() + offset;
+    const GridCount* const level = counts_.data() + offset;
     long best = group * config_.bins;
     for (long j = best + 1; j < (group + 1) * config_.bins; ++j) {
       if (level[j] > level[best]) best = j;  // the first on ties

@@ -6,7 +6,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SineSumTrajectory', 'StepInfo', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'mass_matrix', 'max_substeps', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate', 'simulation_error']
+__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SineSumTrajectory', 'StepInfo', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'mass_matrix', 'max_substeps', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate', 'simulation_error']
 class ArmParams:
     """
     Lumped parameters of the two-link arm (docs/design.md §1); immutable.
@@ -123,6 +123,7 @@ class StopReason(enum.IntEnum):
     """
     actuator_fault: typing.ClassVar[StopReason]
     angle_out_of_range: typing.ClassVar[StopReason]
+    invalid_config: typing.ClassVar[StopReason]
     non_finite_desired: typing.ClassVar[StopReason]
     non_finite_measurement: typing.ClassVar[StopReason]
     non_finite_torque: typing.ClassVar[StopReason]
@@ -202,6 +203,12 @@ class OnFault(enum.Enum):
     @classmethod
     def __new__(cls, value):
         ...
+class ModeMethod(enum.Enum):
+    exact: typing.ClassVar[ModeMethod]
+    grid: typing.ClassVar[ModeMethod]
+    @classmethod
+    def __new__(cls, value):
+        ...
 class WindowEstimator4:
     """
     Exact solve of the last N regressor rows (docs/design.md §5).
@@ -253,7 +260,7 @@ class ModeFilter:
         """
         Create and return a new object.  See help(type) for accurate signature.
         """
-    def __init__(self, window: typing.SupportsInt | typing.SupportsIndex = 200, min_fill: typing.SupportsInt | typing.SupportsIndex = 50, trim: typing.SupportsFloat | typing.SupportsIndex = 0.1, bins: typing.SupportsInt | typing.SupportsIndex = 8, levels: typing.SupportsInt | typing.SupportsIndex = 3, stride: typing.SupportsInt | typing.SupportsIndex = 1, phase: typing.SupportsInt | typing.SupportsIndex = 0, prior: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    def __init__(self, window: typing.SupportsInt | typing.SupportsIndex = 200, min_fill: typing.SupportsInt | typing.SupportsIndex = 50, trim: typing.SupportsFloat | typing.SupportsIndex = 0.1, bins: typing.SupportsInt | typing.SupportsIndex = 8, levels: typing.SupportsInt | typing.SupportsIndex = 3, stride: typing.SupportsInt | typing.SupportsIndex = 1, phase: typing.SupportsInt | typing.SupportsIndex = 0, prior: typing.SupportsFloat | typing.SupportsIndex = 0.0, method: ModeMethod = ...) -> None:
         ...
     def __reduce__(self) -> typing.Any:
         ...
@@ -261,6 +268,11 @@ class ModeFilter:
         ...
     def reset(self, prior: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def rebuilds(self) -> int:
+        """
+        Grid method: rebuilds of the grid since the last reset.
+        """
     @property
     def size(self) -> int:
         ...
@@ -274,6 +286,7 @@ class CoreConfig:
     detector: Detector
     differentiation: Differentiation
     estimator: Estimator
+    mode_method: ModeMethod
     on_fault: OnFault
     on_partial: OnPartial
     pairing: Pairing

@@ -34,8 +34,12 @@ struct ArmParams {
   bool operator!=(const ArmParams& other) const noexcept { return !(*this == other); }
 };
 
-// No issue when the parameters are physical.
-Issue check(const ArmParams& params) noexcept;
+// The fields' names in messages, in the order c1, c2, c3, mu1, mu2.
+using ParamNames = const char* const[5];
+constexpr ParamNames param_names = {"c1", "c2", "c3", "mu1", "mu2"};
+
+// No issue when the parameters are physical; `names` name the fields.
+Issue check(const ArmParams& params, const ParamNames& names = param_names) noexcept;
 
 // cos and sin of theta2, computed once: every configuration-dependent term of
 // the dynamics and of the regressors needs only these two numbers.

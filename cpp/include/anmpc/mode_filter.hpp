@@ -38,7 +38,9 @@ struct ModeFilterConfig {
   int stride = 1;       // recompute the mode every `stride` samples; 1 = every sample
   ModeMethod method = ModeMethod::exact;
 
-  // Cells of the grid method's histogram at all levels: bins + bins^2 + ... + bins^levels.
+  // bins^levels, the grid method's finest cells; saturates above 65536 (too many for it).
+  long grid_cells() const noexcept;
+  // Counts of the grid method at all levels: bins + bins^2 + ... + bins^levels (for at most 65536 cells).
   long grid_counts() const noexcept;
 };
 

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace anmpc {
@@ -41,15 +42,18 @@ constexpr std::size_t static_grid_counts = static_window == 0 ? 0 : 8 + 64 + 512
 constexpr std::size_t static_sorted = static_window;
 constexpr std::size_t static_grid_counts = 0;
 #endif
+// A grid count never exceeds the window: one byte when the capacity allows.
+using GridCount = std::conditional_t<(static_window < 256), std::uint8_t, std::uint16_t>;
 using SampleBuffer = FixedBuffer<double, static_window>;
 using SortedBuffer = FixedBuffer<double, static_sorted>;
-using CountBuffer = FixedBuffer<std::uint16_t, static_grid_counts>;
+using CountBuffer = FixedBuffer<GridCount, static_grid_counts>;
 
 #else
 
+using GridCount = std::uint16_t;
 using SampleBuffer = std::vector<double>;
 using SortedBuffer = std::vector<double>;
-using CountBuffer = std::vector<std::uint16_t>;
+using CountBuffer = std::vector<GridCount>;
 
 #endif
 
