@@ -136,6 +136,8 @@ void expose_controller(py::module_& m) {
   expose_estimator<4>(m, "WindowEstimator4");
   expose_estimator<3>(m, "WindowEstimator3");
   const ModeFilterConfig defaults{};
+  static const std::string default_method =
+      std::string("ModeMethod.") + mode_method_names[static_cast<int>(defaults.method)];
   guarded_class<StandaloneModeFilter>(m, "ModeFilter",
                                       "Histogram mode of the last `window` samples (docs/design.md §6).")
       .def(py::init([](int window, int min_fill, double trim, int bins, int levels, int stride,
@@ -151,7 +153,8 @@ void expose_controller(py::module_& m) {
            py::arg("window") = defaults.window, py::arg("min_fill") = defaults.min_fill,
            py::arg("trim") = defaults.trim, py::arg("bins") = defaults.bins,
            py::arg("levels") = defaults.levels, py::arg("stride") = defaults.stride,
-           py::arg("phase") = 0, py::arg("prior") = 0.0, py::arg("method") = defaults.method)
+           py::arg("phase") = 0, py::arg("prior") = 0.0,
+           py::arg_v("method", defaults.method, default_method.c_str()))
       .def("push", [](StandaloneModeFilter& f, double x) {
         require(std::isfinite(x), "sample: must be finite");
         f.filter.push(x, f.scratch.data());

@@ -1,20 +1,16 @@
 // The paper scenario of section IV on a bare Cortex-M7: the nominal arm, the
 // 1 kg payload over 10-20 s, joint 2's actuator failing at 25 s, 30 s at 1 ms;
-// the simulated plant and the controller both on the target, as the host's
-// simulate() runs them. Prints the calls per mode and the flag times, which
+// the simulated plant and the controller both on the target, in the loop the
+// C++ tests run (cpp/tests/paper_loop.hpp). Prints the calls per mode and the flag times, which
 // .ci/mcu compares with the host's. Built once per chain (cmake/mcu.cmake).
-#include "anmpc/controller.hpp"
-#include "anmpc/plant.hpp"
-#include "anmpc/trajectory.hpp"
+#include "../tests/paper_loop.hpp"
 #include "semihosting.hpp"
 
 namespace {
 
 using namespace anmpc;
 
-constexpr double dt = 1e-3;
-constexpr long steps = 30000;
-constexpr long payload_on = 10000, payload_off = 20000, fault_at = 25000;
+constexpr long steps = 30000, fault_at = 25000;
 
 ControllerConfig chain_config() {
   ControllerConfig config;
@@ -31,9 +27,7 @@ ControllerConfig chain_config() {
 }
 
 // In .bss, not on the stack: the controller holds its windows.
-Controller controller(chain_config(), ArmParams::nominal());
-Plant plant(ArmParams::nominal(), dt, 4);
-const CosineTrajectory desired(Vec2(0.5, 0.4), Vec2(0.5, 0.7), Vec2(0.0, 0.0));
+anmpc_test::PaperLoop loop(chain_config(), fault_at);
 
 void report(const char* label, long value) {
   mcu::write(label);
@@ -43,28 +37,20 @@ void report(const char* label, long value) {
 }  // namespace
 
 extern "C" int application() {
+  const Controller& controller = loop.controller;
   if (controller.mode() == Mode::safe_stop) {
     mcu::write("invalid config for this build\n");
     return 1;
   }
-  const double horizon_time = controller.config().horizon_time();
-  Vec4 start;
-  start << desired.at(0.0), 0.0, 0.0;
-  plant.reset(start);
   long calls[3] = {0, 0, 0};
   long flagged[2] = {-1, -1};
   for (long k = 0; k < steps; ++k) {
-    if (k == payload_on) plant.set_params(ArmParams::payload());
-    if (k == payload_off) plant.set_params(ArmParams::nominal());
-    if (k == fault_at) plant.set_fault_gains(Vec2(1.0, 0.0));
-    const double t = static_cast<double>(k) * dt;
-    const Vec2 tau = controller.step(t, plant.state().head<2>(), desired.at(t), desired.at(t + horizon_time));
+    loop.step();
     const StepInfo& info = controller.info();
     ++calls[static_cast<int>(info.mode)];
     for (int j = 0; j < 2; ++j) {
       if (info.fault[static_cast<unsigned>(j)] && flagged[j] < 0) flagged[j] = k;
     }
-    plant.step(tau);
   }
 #if defined(ANMPC_MCU_CHAIN_PAPER)
   mcu::write("chain paper");
