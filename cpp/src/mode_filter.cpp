@@ -52,7 +52,12 @@ ModeFilter::ModeFilter(const ModeFilterConfig& config, double prior, int phase)
       sorted_(config.method == ModeMethod::exact ? static_cast<std::size_t>(config.window) : 0),
       counts_(config.method == ModeMethod::grid ? static_cast<std::size_t>(config.grid_counts()) : 0),
       phase_(phase % config.stride) {
-  for (int l = 0; l < config.levels; ++l) cells_ *= config.bins;
+  int offset = 0;
+  for (int l = 0; l < config.levels; ++l) {
+    level_offset_[static_cast<std::size_t>(l)] = offset;
+    cells_ *= config.bins;
+    offset += cells_;
+  }
 }
 
 void ModeFilter::reset(double prior) noexcept {
@@ -64,6 +69,7 @@ void ModeFilter::reset(double prior) noexcept {
   outside_ = 0;
   since_rebuild_ = 0;
   rebuilds_ = 0;
+  path_valid_ = false;
 }
 
 void ModeFilter::push(double sample, double* scratch) noexcept {
@@ -120,28 +126,43 @@ void ModeFilter::insert_sorted(double sample, double leaving, bool full) noexcep
   }
 }
 
-long ModeFilter::cell_of(double x) const noexcept {
+int ModeFilter::cell_of(double x) const noexcept {
   if (!(x >= grid_lo_ && x <= grid_hi_)) return -1;
-  const long cell = static_cast<long>((x - grid_lo_) * cell_scale_);
+  const int cell = static_cast<int>((x - grid_lo_) * cell_scale_);
   return cell < cells_ ? cell : cells_ - 1;  // the top end closes the last cell
 }
 
 void ModeFilter::count(double x, int delta) noexcept {
-  long cell = cell_of(x);
+  int cell = cell_of(x);
   if (cell < 0) {
     outside_ += delta;
     return;
   }
   // From the finest level to the coarsest: a cell's parent is cell / bins.
-  long size = cells_;
-  long offset = static_cast<long>(counts_.size()) - size;
-  for (int l = 0; l < config_.levels; ++l) {
-    counts_[static_cast<std::size_t>(offset + cell)] =
-        static_cast<GridCount>(counts_[static_cast<std::size_t>(offset + cell)] + delta);
+  int index[16];
+  for (int l = config_.levels - 1; l >= 0; --l) {
+    index[l] = cell;
+    GridCount& n = counts_[static_cast<std::size_t>(level_offset_[static_cast<std::size_t>(l)] + cell)];
+    n = static_cast<GridCount>(n + delta);
     cell /= config_.bins;
-    size /= config_.bins;
-    offset -= size;
   }
+  if (path_valid_) path_valid_ = path_survives(index, delta);
+}
+
+bool ModeFilter::path_survives(const int* index, int delta) const noexcept {
+  for (int l = 0; l < config_.levels; ++l) {
+    const int on_path = path_[static_cast<std::size_t>(l)];
+    if (l > 0 && index[l - 1] != path_[static_cast<std::size_t>(l - 1)]) return true;  // another subtree
+    const GridCount* const level = counts_.data() + level_offset_[static_cast<std::size_t>(l)];
+    const int changed = index[l];
+    if (changed == on_path) {
+      if (delta < 0) return false;  // the densest lost one: another may lead now
+      continue;                     // it gained: still the densest; look one level down
+    }
+    // Another cell of the same group: it may now lead (the first on ties).
+    return !(delta > 0 && (level[changed] > level[on_path] || (level[changed] == level[on_path] && changed < on_path)));
+  }
+  return true;
 }
 
 void ModeFilter::rebuild(double* scratch) noexcept {
@@ -155,27 +176,27 @@ void ModeFilter::rebuild(double* scratch) noexcept {
   cell_scale_ = grid_hi_ > grid_lo_ ? static_cast<double>(cells_) / (grid_hi_ - grid_lo_) : 0.0;
   std::fill(counts_.data(), counts_.data() + counts_.size(), GridCount{0});
   outside_ = 0;
+  path_valid_ = false;
   for (int i = 0; i < n; ++i) count(ring_[static_cast<std::size_t>(i)], +1);
   since_rebuild_ = 0;
   ++rebuilds_;
 }
 
-double ModeFilter::grid_mode() const noexcept {
-  long group = 0;  // the densest cell's index at the current level
-  long offset = 0;
-  long size = config_.bins;
-  for (int l = 0; l < config_.levels; ++l) {
-    const GridCount* const level = counts_.data() + offset;
-    long best = group * config_.bins;
-    for (long j = best + 1; j < (group + 1) * config_.bins; ++j) {
-      if (level[j] > level[best]) best = j;  // the first on ties
+double ModeFilter::grid_mode() noexcept {
+  if (!path_valid_) {
+    int group = 0;  // the densest cell's index at the current level
+    for (int l = 0; l < config_.levels; ++l) {
+      const GridCount* const level = counts_.data() + level_offset_[static_cast<std::size_t>(l)];
+      int best = group * config_.bins;
+      for (int j = best + 1; j < (group + 1) * config_.bins; ++j) {
+        if (level[j] > level[best]) best = j;  // the first on ties
+      }
+      path_[static_cast<std::size_t>(l)] = group = best;
     }
-    group = best;
-    offset += size;
-    size *= config_.bins;
+    path_valid_ = true;
   }
   if (!(cell_scale_ > 0.0)) return grid_lo_;
-  return grid_lo_ + (static_cast<double>(group) + 0.5) / cell_scale_;
+  return grid_lo_ + (static_cast<double>(path_[static_cast<std::size_t>(config_.levels - 1)]) + 0.5) / cell_scale_;
 }
 
 double ModeFilter::exact_mode() const noexcept {

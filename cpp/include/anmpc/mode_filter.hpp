@@ -20,6 +20,7 @@
 // still updated with every sample.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "anmpc/storage.hpp"
@@ -66,10 +67,13 @@ class ModeFilter {
   void insert_sorted(double sample, double leaving, bool full) noexcept;
   double exact_mode() const noexcept;
   // Grid method.
-  long cell_of(double x) const noexcept;  // -1 outside the grid
+  int cell_of(double x) const noexcept;  // -1 outside the grid
   void count(double x, int delta) noexcept;
+  // Whether the densest path can survive a change of `delta` at the cells
+  // `index` (one per level, coarse to fine).
+  bool path_survives(const int* index, int delta) const noexcept;
   void rebuild(double* scratch) noexcept;
-  double grid_mode() const noexcept;
+  double grid_mode() noexcept;
 
   ModeFilterConfig config_;
   double prior_;
@@ -78,10 +82,15 @@ class ModeFilter {
   SortedBuffer sorted_;  // exact: the same samples, ascending
   // grid: counts per level, level l (1..levels) at offset bins + ... + bins^(l-1)
   CountBuffer counts_;
+  std::array<int, 16> level_offset_{};  // where each level's counts start (levels <= 16)
+  // The densest cell per level (coarse to fine) of the last descent, kept
+  // while no change of the counts can alter it: most samples then need none.
+  std::array<int, 16> path_{};
+  bool path_valid_ = false;
   double grid_lo_ = 0.0;  // the grid spans [grid_lo_, grid_hi_]
   double grid_hi_ = 0.0;
   double cell_scale_ = 0.0;  // cells per unit of the estimate
-  long cells_ = 1;           // bins^levels
+  int cells_ = 1;            // bins^levels
   int outside_ = 0;          // window samples outside the grid
   int since_rebuild_ = 0;
   long rebuilds_ = 0;
