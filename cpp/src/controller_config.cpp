@@ -62,7 +62,8 @@ Issue check(const ControllerConfig& c) noexcept {
   rules.require(!filtered || m.window <= static_cast<int>(static_window), "window",
                 "must be <= ANMPC_STATIC_WINDOW, the capacity this build was made with", m.window);
   rules.require(!filtered || (m.method == ModeMethod::grid ? m.grid_cells() <= 65536 &&
-                                                                m.grid_counts() <= static_cast<long>(static_grid_counts)
+                                                                m.grid_counts() <= static_cast<long>(static_grid_counts) &&
+                                                                m.levels <= static_cast<int>(grid_levels_capacity)
                                                           : m.window <= static_cast<int>(static_sorted)),
                 "mode_method", "this build keeps storage for the other method only (ANMPC_STATIC_GRID)",
                 static_cast<double>(m.method));

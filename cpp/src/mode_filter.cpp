@@ -54,7 +54,7 @@ ModeFilter::ModeFilter(const ModeFilterConfig& config, double prior, int phase)
       phase_(phase % config.stride) {
   int offset = 0;
   for (int l = 0; l < config.levels; ++l) {
-    level_offset_[static_cast<std::size_t>(l)] = offset;
+    level_offset_[static_cast<std::size_t>(l)] = static_cast<GridIndex>(offset);
     cells_ *= config.bins;
     offset += cells_;
   }
@@ -139,7 +139,7 @@ void ModeFilter::count(double x, int delta) noexcept {
     return;
   }
   // From the finest level to the coarsest: a cell's parent is cell / bins.
-  int index[16];
+  int index[grid_levels_capacity];
   for (int l = config_.levels - 1; l >= 0; --l) {
     index[l] = cell;
     GridCount& n = counts_[static_cast<std::size_t>(level_offset_[static_cast<std::size_t>(l)] + cell)];
@@ -191,7 +191,8 @@ double ModeFilter::grid_mode() noexcept {
       for (int j = best + 1; j < (group + 1) * config_.bins; ++j) {
         if (level[j] > level[best]) best = j;  // the first on ties
       }
-      path_[static_cast<std::size_t>(l)] = group = best;
+      group = best;
+      path_[static_cast<std::size_t>(l)] = static_cast<GridIndex>(group);
     }
     path_valid_ = true;
   }

@@ -82,10 +82,10 @@ class ModeFilter {
   SortedBuffer sorted_;  // exact: the same samples, ascending
   // grid: counts per level, level l (1..levels) at offset bins + ... + bins^(l-1)
   CountBuffer counts_;
-  std::array<int, 16> level_offset_{};  // where each level's counts start (levels <= 16)
   // The densest cell per level (coarse to fine) of the last descent, kept
   // while no change of the counts can alter it: most samples then need none.
-  std::array<int, 16> path_{};
+  std::array<GridIndex, grid_levels_capacity> path_{};
+  std::array<GridIndex, grid_levels_capacity> level_offset_{};  // where each level's counts start
   bool path_valid_ = false;
   double grid_lo_ = 0.0;  // the grid spans [grid_lo_, grid_hi_]
   double grid_hi_ = 0.0;

@@ -29,7 +29,7 @@ class FixedBuffer {
   T* end() noexcept { return data_.data() + size_; }
 
  private:
-  std::array<T, Capacity == 0 ? 1 : Capacity> data_{};
+  std::array<T, Capacity> data_{};  // empty for a capacity of 0
   std::size_t size_;
 };
 
@@ -44,6 +44,10 @@ constexpr std::size_t static_grid_counts = 0;
 #endif
 // A grid count never exceeds the window: one byte when the capacity allows.
 using GridCount = std::conditional_t<(static_window < 256), std::uint8_t, std::uint16_t>;
+// The grid's levels and the index of a count: this build's layout is bins = 8,
+// levels = 3, 584 counts.
+constexpr std::size_t grid_levels_capacity = 3;
+using GridIndex = std::uint16_t;
 using SampleBuffer = FixedBuffer<double, static_window>;
 using SortedBuffer = FixedBuffer<double, static_sorted>;
 using CountBuffer = FixedBuffer<GridCount, static_grid_counts>;
@@ -51,6 +55,8 @@ using CountBuffer = FixedBuffer<GridCount, static_grid_counts>;
 #else
 
 using GridCount = std::uint16_t;
+constexpr std::size_t grid_levels_capacity = 16;  // mode_levels' bound
+using GridIndex = std::int32_t;
 using SampleBuffer = std::vector<double>;
 using SortedBuffer = std::vector<double>;
 using CountBuffer = std::vector<GridCount>;
