@@ -2,7 +2,7 @@
 called from Python on a replayed healthy closed loop (its calls counted by
 mode), and the numpy baseline loop of the same scenario.
 
-    python bench/bench_python.py [--repeats 7] [--skip-numpy]
+    python bench/bench_python.py [--repeats 7] [--skip-numpy] [--mode-method exact|grid]
 """
 
 import argparse
@@ -29,11 +29,12 @@ def median_time(function, repeats):
     return statistics.median(times)
 
 
-def controller_step_replay(duration=20.0):
+def controller_step_replay(mode_method, duration=20.0):
     """Controller.step from Python on the inputs of a healthy closed loop (the
     paper scenario without its fault), replayed: the replay must reproduce the
     run's torques bit for bit, and every timed call is counted by its mode."""
-    scenario = anmpc.scenarios.paper(duration=duration, fault_time=None)
+    config = anmpc.ControllerConfig(mode_method=mode_method)
+    scenario = anmpc.scenarios.paper(duration=duration, fault_time=None, controller=config)
     run = anmpc.simulate(scenario)
     ahead = scenario.desired.sample(run.t + scenario.controller.horizon * scenario.dt)
     report = {}
@@ -65,13 +66,16 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--repeats", type=int, default=7)
     parser.add_argument("--skip-numpy", action="store_true")
+    parser.add_argument("--mode-method", choices=anmpc.config._CHOICES["mode_method"],
+                        default=anmpc.ControllerConfig().mode_method,
+                        help="the mode filter of the replayed Controller.step calls")
     args = parser.parse_args()
     report = {}
     for stride in (1, 7):
         scenario = anmpc.scenarios.paper(controller=anmpc.ControllerConfig(mode_stride=stride))
         report[f"simulate_paper_s_stride{stride}"] = median_time(lambda: anmpc.simulate(scenario), args.repeats)
 
-    report.update(controller_step_replay())
+    report.update(controller_step_replay(args.mode_method))
 
     if not args.skip_numpy:
         start = time.perf_counter()
