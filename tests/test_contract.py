@@ -4,7 +4,6 @@ scenario rules, memory, Ctrl-C."""
 
 import dataclasses
 import math
-import pickle
 import signal
 import subprocess
 import sys
