@@ -55,6 +55,7 @@ ControllerConfig make_config(FuzzedDataProvider& in) {
   c.mode_filter.bins = in.ConsumeIntegralInRange(-1, 40);
   c.mode_filter.levels = in.ConsumeIntegralInRange(-1, 8);
   c.mode_filter.stride = in.ConsumeIntegralInRange(-1, 9);
+  c.mode_filter.method = in.ConsumeBool() ? ModeMethod::exact : ModeMethod::grid;
   c.v_threshold = pair(in, -1.0, 2.0);
   c.confirm_steps = in.ConsumeIntegralInRange(-1, 5);
   c.on_fault = in.ConsumeBool() ? OnFault::stop_all : OnFault::stop_faulted;

@@ -52,6 +52,7 @@ ModeFilter::ModeFilter(const ModeFilterConfig& config, double prior, int phase)
       sorted_(config.method == ModeMethod::exact ? static_cast<std::size_t>(config.window) : 0),
       counts_(config.method == ModeMethod::grid ? static_cast<std::size_t>(config.grid_counts()) : 0),
       phase_(phase % config.stride) {
+  if (config.method != ModeMethod::grid) return;  // bins^levels may not even fit an int then
   int offset = 0;
   for (int l = 0; l < config.levels; ++l) {
     level_offset_[static_cast<std::size_t>(l)] = static_cast<GridIndex>(offset);

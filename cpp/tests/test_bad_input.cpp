@@ -48,6 +48,18 @@ void expect_wrong_step_stops() {
   CHECK(b.mode() == Mode::safe_stop && b.reason() == StopReason::wrong_step);
 }
 
+// The exact mode filter accepts any bins and levels in range, whose grid
+// (bins^levels cells) would not fit an int: nothing may compute it (UBSan, in
+// the debug-sanitize preset; found by the fuzzer).
+void expect_wide_exact_filter_builds() {
+  anmpc::ControllerConfig wide;
+  wide.mode_filter.bins = 27;
+  wide.mode_filter.levels = 7;
+  CHECK(!anmpc::check(wide));
+  Controller c(wide, anmpc::ArmParams::nominal());
+  CHECK(c.mode() == Mode::anmpc);
+}
+
 // Streak counters stop at the largest int (2^31 periods above threshold).
 void expect_saturating_count() {
   constexpr int top = std::numeric_limits<int>::max();
@@ -61,6 +73,7 @@ void expect_saturating_count() {
 int main() {
   expect_wrong_step_stops();
   expect_saturating_count();
+  expect_wide_exact_filter_builds();
   const Vec2 ok(0.1, 0.2);
   expect_stop(0.001, Vec2(kNaN, 0.0), ok, StopReason::non_finite_measurement);
   expect_stop(0.001, Vec2(0.0, kInf), ok, StopReason::non_finite_measurement);
