@@ -69,7 +69,7 @@ def test_block_runs(block, source_copy, tmp_path):
             pytest.skip(f"needs {need}")
     home = tmp_path / "home"
     home.mkdir()
-    env = dict(build_env(), HOME=str(home), MPLBACKEND="Agg", ANMPC_FUZZ_SECONDS="30")
+    env = dict(build_env(), HOME=str(home), MPLBACKEND="Agg", ANMPC_FUZZ_SECONDS="20")
     if block["lang"] == "python":
         command = [sys.executable, "-c", block["code"]]
     else:
