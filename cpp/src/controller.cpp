@@ -55,7 +55,6 @@ Controller::Controller(const ControllerConfig& config, const ArmParams& initial_
       momentum_(config_.dt, config_.momentum),
       residual_(config_.dt, link1_length, config_.residual),
       supervisor_(config_),
-      law_estimate_(initial_estimate_),
       fitted_p1_(initial_estimate_.c1, initial_estimate_.c2, initial_estimate_.c3, initial_estimate_.mu1),
       fitted_p2_(initial_estimate_.c2, initial_estimate_.c3, initial_estimate_.mu2) {
   built_invalid_ = static_cast<bool>(check(config)) || static_cast<bool>(check(initial_estimate));
@@ -82,12 +81,8 @@ void Controller::reset() noexcept {
   refitted_[0] = refitted_[1] = true;
   supervisor_.reset();
   measurement_ = Measurement{};
-  law_estimate_ = p;
   info_ = StepInfo{};
   info_.estimate = p;
-  raw_p1_.setZero();
-  raw_p2_.setZero();
-  status_p1_ = status_p2_ = EstimateStatus::filling;
   estimates_produced_ = 0;
   torque_lag1_.setZero();
   torque_lag2_.setZero();
@@ -143,7 +138,7 @@ bool Controller::accept_input(double t, const Vec2& theta, const Vec2& desired,
     supervisor_.stop(StopReason::non_finite_desired);
   }
   if (supervisor_.mode() != Mode::safe_stop) return true;
-  status_p1_ = status_p2_ = EstimateStatus::stopped;
+  info_.status_p1 = info_.status_p2 = EstimateStatus::stopped;
   return false;
 }
 
@@ -180,7 +175,7 @@ Vec2 Controller::run(double t, const Vec2& desired, const Vec2& desired_ahead) n
   // P2, but only as a set that is physical: joints' filters settle at different
   // steps after a change, and a mixed set can have an indefinite mass matrix.
   const ArmParams candidate{p1(0), p2(0), p2(1), p1(3), p2(2)};
-  if (candidate.is_physical()) law_estimate_ = candidate;
+  if (candidate.is_physical()) info_.estimate = candidate;
   detect();
 
   // A joint whose torque is off swings freely: its error says nothing of tracking.
@@ -201,7 +196,7 @@ void Controller::estimate_parameters(const ElbowAngle& elbow) noexcept {
   } else {
     estimate_paper(elbow);
   }
-  if (status_p1_ == EstimateStatus::ok && status_p2_ == EstimateStatus::ok) ++estimates_produced_;
+  if (info_.status_p1 == EstimateStatus::ok && info_.status_p2 == EstimateStatus::ok) ++estimates_produced_;
 }
 
 void Controller::estimate_momentum(const ElbowAngle& elbow) noexcept {
@@ -221,15 +216,15 @@ void Controller::estimate_momentum(const ElbowAngle& elbow) noexcept {
     refit_wait_ = std::llround(config_.residual.refit_wait / config_.dt);
     refitted_[0] = refitted_[1] = false;
   }
-  status_p1_ = momentum_.status_p1();
-  status_p2_ = momentum_.status_p2();
-  if (status_p1_ == EstimateStatus::ok) raw_p1_ = momentum_.p1();
-  if (status_p2_ == EstimateStatus::ok) raw_p2_ = momentum_.p2();
+  info_.status_p1 = momentum_.status_p1();
+  info_.status_p2 = momentum_.status_p2();
+  if (info_.status_p1 == EstimateStatus::ok) info_.raw_p1 = momentum_.p1();
+  if (info_.status_p2 == EstimateStatus::ok) info_.raw_p2 = momentum_.p2();
   // A flagged joint's row no longer describes the arm alone: keep its last fit.
-  if (status_p1_ == EstimateStatus::ok && !fault(0)) fitted_p1_ = raw_p1_;
-  if (status_p2_ == EstimateStatus::ok && !fault(1)) fitted_p2_ = raw_p2_;
-  refitted_[0] = refitted_[0] || status_p1_ == EstimateStatus::ok;
-  refitted_[1] = refitted_[1] || status_p2_ == EstimateStatus::ok;
+  if (info_.status_p1 == EstimateStatus::ok && !fault(0)) fitted_p1_ = info_.raw_p1;
+  if (info_.status_p2 == EstimateStatus::ok && !fault(1)) fitted_p2_ = info_.raw_p2;
+  refitted_[0] = refitted_[0] || info_.status_p1 == EstimateStatus::ok;
+  refitted_[1] = refitted_[1] || info_.status_p2 == EstimateStatus::ok;
   if (refitted_[1] && !refitted_[0] && !fault(0)) fitted_p1_ = joint1_from_point_mass(fitted_p2_);
   if (refitted_[0] && refitted_[1]) refit_wait_ = 0;
   if (refit_wait_ > 0) --refit_wait_;
@@ -289,13 +284,13 @@ void Controller::estimate_paper(const ElbowAngle& elbow) noexcept {
   const Vec2 u = lag1 ? torque_lag1_ : Vec2(0.5 * (torque_lag1_ + torque_lag2_));
   estimator1_.push(regressor_joint1(elbow, m.velocity, m.acceleration), u(0));
   estimator2_.push(regressor_joint2(elbow, m.velocity, m.acceleration), u(1));
-  status_p1_ = estimator1_.solve(raw_p1_);
-  status_p2_ = estimator2_.solve(raw_p2_);
-  if (status_p1_ == EstimateStatus::ok) {
-    for (int i = 0; i < 4; ++i) filters1_[i].push(raw_p1_(i), filter_scratch_.data());
+  info_.status_p1 = estimator1_.solve(info_.raw_p1);
+  info_.status_p2 = estimator2_.solve(info_.raw_p2);
+  if (info_.status_p1 == EstimateStatus::ok) {
+    for (int i = 0; i < 4; ++i) filters1_[i].push(info_.raw_p1(i), filter_scratch_.data());
   }
-  if (status_p2_ == EstimateStatus::ok) {
-    for (int i = 0; i < 3; ++i) filters2_[i].push(raw_p2_(i), filter_scratch_.data());
+  if (info_.status_p2 == EstimateStatus::ok) {
+    for (int i = 0; i < 3; ++i) filters2_[i].push(info_.raw_p2(i), filter_scratch_.data());
   }
 }
 
@@ -321,7 +316,7 @@ Vec2 Controller::control_torque(double t, const Vec2& desired, const Vec2& desir
                                                config_.t_max(i), config_.beta(i));
     reference(i) = reference_point(desired_ahead(i), error(i), time_coeff, horizon_time);
   }
-  return predictive_torque(law_estimate_, measurement_, elbow, reference, horizon_time);
+  return predictive_torque(info_.estimate, measurement_, elbow, reference, horizon_time);
 }
 
 bool Controller::compensated(int i) const noexcept {
@@ -357,11 +352,6 @@ Vec2 Controller::finish(Vec2 torque) noexcept {
 void Controller::fill_info() noexcept {
   info_.mode = supervisor_.mode();
   info_.reason = supervisor_.reason();
-  info_.estimate = law_estimate_;
-  info_.raw_p1 = raw_p1_;
-  info_.raw_p2 = raw_p2_;
-  info_.status_p1 = status_p1_;
-  info_.status_p2 = status_p2_;
   info_.v = detector_.v();
   info_.statistic = statistic();
   info_.h_hat = h_hat();

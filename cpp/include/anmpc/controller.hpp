@@ -115,12 +115,9 @@ class Controller {
   Supervisor supervisor_;
 
   Measurement measurement_;
+  // The step's outcome; its estimate, raw estimates and statuses are also the
+  // state the next step works from.
   StepInfo info_;
-  ArmParams law_estimate_;
-  Vec4 raw_p1_ = Vec4::Zero();
-  Vec3 raw_p2_ = Vec3::Zero();
-  EstimateStatus status_p1_ = EstimateStatus::filling;
-  EstimateStatus status_p2_ = EstimateStatus::filling;
   Vec4 fitted_p1_;  // momentum chain: the last accepted solutions
   Vec3 fitted_p2_;
   // Momentum chain: periods left in which, after a restart of the fits, the
