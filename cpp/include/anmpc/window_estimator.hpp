@@ -6,7 +6,8 @@
 #include <cmath>
 
 #include <Eigen/Core>
-#include <Eigen/LU>
+
+#include "anmpc/small_lu.hpp"
 
 namespace anmpc {
 
@@ -52,8 +53,8 @@ class WindowEstimator {
     // Hadamard's inequality: |det A| <= prod ||row_i||, with equality for
     // orthogonal rows. The ratio is a scale-free proxy for 1 / cond(A).
     const double row_norms = rows_.rowwise().norm().prod();
-    const Eigen::PartialPivLU<Matrix> lu(rows_);
-    const double det = std::fabs(lu.determinant());
+    const SmallLU<N> lu(rows_);
+    const double det = lu.abs_determinant();
     if (!(det > 0.0) || row_norms > cond_max_ * det) return EstimateStatus::ill_conditioned;
     const Vector solution = lu.solve(torques_);
     if (!solution.allFinite()) return EstimateStatus::non_finite;
