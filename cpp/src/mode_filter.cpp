@@ -59,6 +59,11 @@ ModeFilter::ModeFilter(const ModeFilterConfig& config, double prior, int phase)
     cells_ *= config.bins;
     offset += cells_;
   }
+  // A shift finds a cell's parent when bins is a power of two (the default 8):
+  // an integer division costs tens of cycles, and a sample takes 2 (levels - 1).
+  for (int shift = 0; shift < 11; ++shift) {
+    if (config.bins == 1 << shift) parent_shift_ = shift;
+  }
 }
 
 void ModeFilter::reset(double prior) noexcept {
@@ -127,12 +132,6 @@ void ModeFilter::insert_sorted(double sample, double leaving, bool full) noexcep
   }
 }
 
-int ModeFilter::cell_of(double x) const noexcept {
-  if (!(x >= grid_lo_ && x <= grid_hi_)) return -1;
-  const int cell = static_cast<int>((x - grid_lo_) * cell_scale_);
-  return cell < cells_ ? cell : cells_ - 1;  // the top end closes the last cell
-}
-
 void ModeFilter::count(double x, int delta) noexcept {
   int cell = cell_of(x);
   if (cell < 0) {
@@ -141,27 +140,33 @@ void ModeFilter::count(double x, int delta) noexcept {
   }
   // From the finest level to the coarsest: a cell's parent is cell / bins.
   int index[grid_levels_capacity];
+  GridCount* const counts = counts_.data();
   for (int l = config_.levels - 1; l >= 0; --l) {
     index[l] = cell;
-    GridCount& n = counts_[static_cast<std::size_t>(level_offset_[static_cast<std::size_t>(l)] + cell)];
+    GridCount& n = counts[level_offset_[static_cast<std::size_t>(l)] + cell];
     n = static_cast<GridCount>(n + delta);
-    cell /= config_.bins;
+    cell = parent(cell);
   }
   if (path_valid_) path_valid_ = path_survives(index, delta);
 }
 
-bool ModeFilter::path_survives(const int* index, int delta) const noexcept {
+bool ModeFilter::path_survives(const int* index, int delta) noexcept {
   for (int l = 0; l < config_.levels; ++l) {
-    const int on_path = path_[static_cast<std::size_t>(l)];
-    if (l > 0 && index[l - 1] != path_[static_cast<std::size_t>(l - 1)]) return true;  // another subtree
-    const GridCount* const level = counts_.data() + level_offset_[static_cast<std::size_t>(l)];
+    const auto level_index = static_cast<std::size_t>(l);
+    if (l > 0 && index[l - 1] != path_[level_index - 1]) return true;  // another subtree
+    const GridCount* const level = counts_.data() + level_offset_[level_index];
+    const int on_path = path_[level_index];
     const int changed = index[l];
     if (changed == on_path) {
-      if (delta < 0) return false;  // the densest lost one: another may lead now
-      continue;                     // it gained: still the densest; look one level down
+      // It lost one: it still leads if it stays above every other cell of its group.
+      if (delta < 0 && !(level[on_path] > runner_up_[level_index])) return false;
+      continue;  // look one level down
     }
     // Another cell of the same group: it may now lead (the first on ties).
-    return !(delta > 0 && (level[changed] > level[on_path] || (level[changed] == level[on_path] && changed < on_path)));
+    if (delta < 0) return true;  // runner_up_ stays an upper bound
+    if (level[changed] > level[on_path] || (level[changed] == level[on_path] && changed < on_path)) return false;
+    if (level[changed] > runner_up_[level_index]) runner_up_[level_index] = level[changed];
+    return true;
   }
   return true;
 }
@@ -178,7 +183,27 @@ void ModeFilter::rebuild(double* scratch) noexcept {
   std::fill(counts_.data(), counts_.data() + counts_.size(), GridCount{0});
   outside_ = 0;
   path_valid_ = false;
-  for (int i = 0; i < n; ++i) count(ring_[static_cast<std::size_t>(i)], +1);
+  // The finest level sample by sample, then each coarser level as its children's sums.
+  GridCount* const counts = counts_.data();
+  GridCount* const finest = counts + level_offset_[static_cast<std::size_t>(config_.levels - 1)];
+  for (int i = 0; i < n; ++i) {
+    const int cell = cell_of(ring_[static_cast<std::size_t>(i)]);
+    if (cell < 0) {
+      ++outside_;
+    } else {
+      ++finest[cell];
+    }
+  }
+  for (int l = config_.levels - 2; l >= 0; --l) {
+    GridCount* const level = counts + level_offset_[static_cast<std::size_t>(l)];
+    const GridCount* const children = counts + level_offset_[static_cast<std::size_t>(l + 1)];
+    const int size = level_offset_[static_cast<std::size_t>(l + 1)] - level_offset_[static_cast<std::size_t>(l)];
+    for (int c = 0; c < size; ++c) {
+      int sum = 0;
+      for (int j = 0; j < config_.bins; ++j) sum += children[c * config_.bins + j];
+      level[c] = static_cast<GridCount>(sum);
+    }
+  }
   since_rebuild_ = 0;
   ++rebuilds_;
 }
@@ -189,11 +214,18 @@ double ModeFilter::grid_mode() noexcept {
     for (int l = 0; l < config_.levels; ++l) {
       const GridCount* const level = counts_.data() + level_offset_[static_cast<std::size_t>(l)];
       int best = group * config_.bins;
+      GridCount second = 0;  // the largest count of the group's other cells
       for (int j = best + 1; j < (group + 1) * config_.bins; ++j) {
-        if (level[j] > level[best]) best = j;  // the first on ties
+        if (level[j] > level[best]) {  // the first on ties
+          second = level[best];
+          best = j;
+        } else if (level[j] > second) {
+          second = level[j];
+        }
       }
       group = best;
       path_[static_cast<std::size_t>(l)] = static_cast<GridIndex>(group);
+      runner_up_[static_cast<std::size_t>(l)] = second;
     }
     path_valid_ = true;
   }

@@ -67,11 +67,17 @@ class ModeFilter {
   void insert_sorted(double sample, double leaving, bool full) noexcept;
   double exact_mode() const noexcept;
   // Grid method.
-  int cell_of(double x) const noexcept;  // -1 outside the grid
+  int cell_of(double x) const noexcept {  // -1 outside the grid
+    if (!(x >= grid_lo_ && x <= grid_hi_)) return -1;
+    const int cell = static_cast<int>((x - grid_lo_) * cell_scale_);
+    return cell < cells_ ? cell : cells_ - 1;  // the top end closes the last cell
+  }
+  int parent(int cell) const noexcept { return parent_shift_ >= 0 ? cell >> parent_shift_ : cell / config_.bins; }
   void count(double x, int delta) noexcept;
-  // Whether the densest path can survive a change of `delta` at the cells
-  // `index` (one per level, coarse to fine).
-  bool path_survives(const int* index, int delta) const noexcept;
+  // Whether the densest path survives a change of `delta` at the cells `index`
+  // (one per level, coarse to fine), the counts already changed; keeps
+  // runner_up_ an upper bound of the path's rivals.
+  bool path_survives(const int* index, int delta) noexcept;
   void rebuild(double* scratch) noexcept;
   double grid_mode() noexcept;
 
@@ -85,12 +91,17 @@ class ModeFilter {
   // The densest cell per level (coarse to fine) of the last descent, kept
   // while no change of the counts can alter it: most samples then need none.
   std::array<GridIndex, grid_levels_capacity> path_{};
+  // Per level, at least the largest count among the path cell's rivals (the
+  // other cells of its group): a path cell that loses a sample but stays above
+  // it still leads, which spares most descents.
+  std::array<GridCount, grid_levels_capacity> runner_up_{};
   std::array<GridIndex, grid_levels_capacity> level_offset_{};  // where each level's counts start
   bool path_valid_ = false;
   double grid_lo_ = 0.0;  // the grid spans [grid_lo_, grid_hi_]
   double grid_hi_ = 0.0;
   double cell_scale_ = 0.0;  // cells per unit of the estimate
   int cells_ = 1;            // bins^levels
+  int parent_shift_ = -1;    // log2(bins) when bins is a power of two
   int outside_ = 0;          // window samples outside the grid
   int since_rebuild_ = 0;
   long rebuilds_ = 0;
