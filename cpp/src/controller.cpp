@@ -37,48 +37,27 @@ ArmParams usable(const ArmParams& estimate) {
 Controller::Controller(const ControllerConfig& config, const ArmParams& initial_estimate)
     : config_(usable(config)),
       initial_estimate_(usable(initial_estimate)),
-      differentiator_(config_.dt),
-      estimator1_(config_.tau_min, config_.cond_max),
-      estimator2_(config_.tau_min, config_.cond_max),
-      // Phases 0..6: with mode_stride = 7 the seven filters take turns.
-      filters1_{ModeFilter(config_.mode_filter, initial_estimate_.c1, 0),
-                ModeFilter(config_.mode_filter, initial_estimate_.c2, 1),
-                ModeFilter(config_.mode_filter, initial_estimate_.c3, 2),
-                ModeFilter(config_.mode_filter, initial_estimate_.mu1, 3)},
-      filters2_{ModeFilter(config_.mode_filter, initial_estimate_.c2, 4),
-                ModeFilter(config_.mode_filter, initial_estimate_.c3, 5),
-                ModeFilter(config_.mode_filter, initial_estimate_.mu2, 6)},
-      filter_scratch_(static_cast<std::size_t>(config_.mode_filter.window)),
-      detector_(config_.v_threshold, config_.confirm_steps),
-      velocity_filter_(config_.momentum.velocity_bandwidth, config_.dt),
-      torque_filter_(config_.momentum.velocity_bandwidth, config_.dt),
-      momentum_(config_.dt, config_.momentum),
-      residual_(config_.dt, link1_length, config_.residual),
-      supervisor_(config_),
-      fitted_p1_(initial_estimate_.c1, initial_estimate_.c2, initial_estimate_.c3, initial_estimate_.mu1),
-      fitted_p2_(initial_estimate_.c2, initial_estimate_.c3, initial_estimate_.mu2) {
+      stages_(make_stages(config_, initial_estimate_)),
+      supervisor_(config_) {
   built_invalid_ = static_cast<bool>(check(config)) || static_cast<bool>(check(initial_estimate));
   reset();
 }
 
+Controller::Stages Controller::make_stages(const ControllerConfig& config, const ArmParams& initial_estimate) {
+  if (config.estimator == Estimator::momentum) {
+    return Stages(std::in_place_type<MomentumStages>, config, initial_estimate, link1_length);
+  }
+  return Stages(std::in_place_type<PaperStages>, config, initial_estimate);
+}
+
 void Controller::reset() noexcept {
   const ArmParams& p = initial_estimate_;
-  differentiator_.reset();
-  estimator1_.reset();
-  estimator2_.reset();
-  const double priors1[] = {p.c1, p.c2, p.c3, p.mu1};
-  const double priors2[] = {p.c2, p.c3, p.mu2};
-  for (int i = 0; i < 4; ++i) filters1_[i].reset(priors1[i]);
-  for (int i = 0; i < 3; ++i) filters2_[i].reset(priors2[i]);
-  detector_.reset();
-  velocity_filter_.reset();
-  torque_filter_.reset();
-  momentum_.reset();
-  residual_.reset();
-  fitted_p1_ << p.c1, p.c2, p.c3, p.mu1;
-  fitted_p2_ << p.c2, p.c3, p.mu2;
-  refit_wait_ = 0;
-  refitted_[0] = refitted_[1] = true;
+  // Not std::visit: it may throw (abort, without exceptions) on a valueless variant.
+  if (config_.estimator == Estimator::momentum) {
+    momentum().reset(p);
+  } else {
+    paper().reset(p);
+  }
   supervisor_.reset();
   measurement_ = Measurement{};
   info_ = StepInfo{};
@@ -94,34 +73,36 @@ void Controller::reset() noexcept {
 }
 
 Vec4 Controller::filtered_p1() const noexcept {
-  if (config_.estimator == Estimator::momentum) return fitted_p1_;
-  return Vec4(filters1_[0].value(), filters1_[1].value(), filters1_[2].value(),
-              filters1_[3].value());
+  if (config_.estimator == Estimator::momentum) return momentum().fitted_p1;
+  const auto& f = paper().filters1;
+  return Vec4(f[0].value(), f[1].value(), f[2].value(), f[3].value());
 }
 
 Vec3 Controller::filtered_p2() const noexcept {
-  if (config_.estimator == Estimator::momentum) return fitted_p2_;
-  return Vec3(filters2_[0].value(), filters2_[1].value(), filters2_[2].value());
+  if (config_.estimator == Estimator::momentum) return momentum().fitted_p2;
+  const auto& f = paper().filters2;
+  return Vec3(f[0].value(), f[1].value(), f[2].value());
 }
 
 Vec2 Controller::statistic() const noexcept {
-  if (config_.detector == Detector::residual) return residual_.statistic();
-  return detector_.v().cwiseQuotient(config_.v_threshold);
+  if (config_.detector == Detector::residual) return momentum().residual.statistic();
+  return paper().detector.v().cwiseQuotient(config_.v_threshold);
 }
 
 bool Controller::fault(int joint_index) const noexcept {
-  if (config_.detector == Detector::residual) return residual_.fault(joint_index);
-  return detector_.fault(joint_index);
+  if (config_.detector == Detector::residual) return momentum().residual.fault(joint_index);
+  return paper().detector.fault(joint_index);
 }
 
 FaultKind Controller::fault_kind(int joint_index) const noexcept {
-  if (config_.detector == Detector::residual) return residual_.kind(joint_index);
-  return detector_.fault(joint_index) ? FaultKind::total : FaultKind::none;
+  if (config_.detector == Detector::residual) return momentum().residual.kind(joint_index);
+  return paper().detector.fault(joint_index) ? FaultKind::total : FaultKind::none;
 }
 
 Vec2 Controller::h_hat() const noexcept {
-  if (config_.detector == Detector::residual) return residual_.h_hat();
-  return Vec2(detector_.fault(0) ? 0.0 : 1.0, detector_.fault(1) ? 0.0 : 1.0);
+  if (config_.detector == Detector::residual) return momentum().residual.h_hat();
+  const FaultDetector& d = paper().detector;
+  return Vec2(d.fault(0) ? 0.0 : 1.0, d.fault(1) ? 0.0 : 1.0);
 }
 
 bool Controller::accept_input(double t, const Vec2& theta, const Vec2& desired,
@@ -147,8 +128,8 @@ Vec2 Controller::step(double t, const Vec2& theta, const Vec2& desired,
   // Backward differences of theta would be paired with exact-mode torque lags.
   if (config_.differentiation != Differentiation::backward) supervisor_.stop(StopReason::wrong_step);
   if (!accept_input(t, theta, desired, desired_ahead)) return finish(Vec2::Zero());
-  measurement_ = config_.estimator == Estimator::momentum ? velocity_filter_.update(theta)
-                                                          : differentiator_.update(theta);
+  measurement_ = config_.estimator == Estimator::momentum ? momentum().velocity_filter.update(theta)
+                                                          : paper().differentiator.update(theta);
   return run(t, desired, desired_ahead);
 }
 
@@ -200,50 +181,51 @@ void Controller::estimate_parameters(const ElbowAngle& elbow) noexcept {
 }
 
 void Controller::estimate_momentum(const ElbowAngle& elbow) noexcept {
+  MomentumStages& m = momentum();
   // The rows pair the motion with the torque the joints were believed to
   // receive: after a compensated partial fault, h_hat times the command.
-  const Vec2& torque = torque_filter_.update(torque_lag1_).theta;
+  const Vec2& torque = m.torque_filter.update(torque_lag1_).theta;
   // Changes are judged against the models in use, once joint 2 (and through
   // it joint 1) has a model fitted after the last change.
-  if (momentum_.update(measurement_, elbow, h_hat().cwiseProduct(torque), fitted_p1_, fitted_p2_,
-                       refitted_[1])) {
+  if (m.momentum.update(measurement_, elbow, h_hat().cwiseProduct(torque), m.fitted_p1, m.fitted_p2,
+                        m.refitted[1])) {
     // The arm changed (a payload taken or dropped). Until the fits hold new
     // rows, the law uses the initial estimate: overestimated inertia makes the
     // law's loop gain too high, so a stale heavier model must not linger.
     const ArmParams& p = initial_estimate_;
-    fitted_p1_ << p.c1, p.c2, p.c3, p.mu1;
-    fitted_p2_ << p.c2, p.c3, p.mu2;
-    refit_wait_ = std::llround(config_.residual.refit_wait / config_.dt);
-    refitted_[0] = refitted_[1] = false;
+    m.fitted_p1 << p.c1, p.c2, p.c3, p.mu1;
+    m.fitted_p2 << p.c2, p.c3, p.mu2;
+    m.refit_wait = std::llround(config_.residual.refit_wait / config_.dt);
+    m.refitted[0] = m.refitted[1] = false;
   }
-  info_.status_p1 = momentum_.status_p1();
-  info_.status_p2 = momentum_.status_p2();
-  if (info_.status_p1 == EstimateStatus::ok) info_.raw_p1 = momentum_.p1();
-  if (info_.status_p2 == EstimateStatus::ok) info_.raw_p2 = momentum_.p2();
+  info_.status_p1 = m.momentum.status_p1();
+  info_.status_p2 = m.momentum.status_p2();
+  if (info_.status_p1 == EstimateStatus::ok) info_.raw_p1 = m.momentum.p1();
+  if (info_.status_p2 == EstimateStatus::ok) info_.raw_p2 = m.momentum.p2();
   // A flagged joint's row no longer describes the arm alone: keep its last fit.
-  if (info_.status_p1 == EstimateStatus::ok && !fault(0)) fitted_p1_ = info_.raw_p1;
-  if (info_.status_p2 == EstimateStatus::ok && !fault(1)) fitted_p2_ = info_.raw_p2;
-  refitted_[0] = refitted_[0] || info_.status_p1 == EstimateStatus::ok;
-  refitted_[1] = refitted_[1] || info_.status_p2 == EstimateStatus::ok;
-  if (refitted_[1] && !refitted_[0] && !fault(0)) fitted_p1_ = joint1_from_point_mass(fitted_p2_);
-  if (refitted_[0] && refitted_[1]) refit_wait_ = 0;
-  if (refit_wait_ > 0) --refit_wait_;
+  if (info_.status_p1 == EstimateStatus::ok && !fault(0)) m.fitted_p1 = info_.raw_p1;
+  if (info_.status_p2 == EstimateStatus::ok && !fault(1)) m.fitted_p2 = info_.raw_p2;
+  m.refitted[0] = m.refitted[0] || info_.status_p1 == EstimateStatus::ok;
+  m.refitted[1] = m.refitted[1] || info_.status_p2 == EstimateStatus::ok;
+  if (m.refitted[1] && !m.refitted[0] && !fault(0)) m.fitted_p1 = joint1_from_point_mass(m.fitted_p2);
+  if (m.refitted[0] && m.refitted[1]) m.refit_wait = 0;
+  if (m.refit_wait > 0) --m.refit_wait;
 }
 
 void Controller::detect() noexcept {
-  if (config_.detector == Detector::residual) {
-    residual_.update(measurement_, fitted_p1_, fitted_p2_, torque_filter_.estimate().theta,
-                     refit_wait_ == 0);
-    // Only fits of this arm, not P2 standing in for P1 after a restart.
-    if (refit_wait_ == 0 && refitted_[0] && refitted_[1]) {
-      // A fit that has absorbed its joint's fault holds c / h: scaled back by
-      // h it is the arm's model again, for the residual and the law.
-      const int flagged = residual_.compare_fits(fitted_p1_.segment<2>(1), fitted_p2_.head<2>());
-      if (flagged == 0) fitted_p1_ *= residual_.h_hat()(0);
-      if (flagged == 1) fitted_p2_ *= residual_.h_hat()(1);
-    }
-  } else {
-    detector_.update(filtered_p1(), filtered_p2());
+  if (config_.detector != Detector::residual) {
+    paper().detector.update(filtered_p1(), filtered_p2());
+    return;
+  }
+  MomentumStages& m = momentum();
+  m.residual.update(measurement_, m.fitted_p1, m.fitted_p2, m.torque_filter.estimate().theta, m.refit_wait == 0);
+  // Only fits of this arm, not P2 standing in for P1 after a restart.
+  if (m.refit_wait == 0 && m.refitted[0] && m.refitted[1]) {
+    // A fit that has absorbed its joint's fault holds c / h: scaled back by
+    // h it is the arm's model again, for the residual and the law.
+    const int flagged = m.residual.compare_fits(m.fitted_p1.segment<2>(1), m.fitted_p2.head<2>());
+    if (flagged == 0) m.fitted_p1 *= m.residual.h_hat()(0);
+    if (flagged == 1) m.fitted_p2 *= m.residual.h_hat()(1);
   }
 }
 
@@ -276,21 +258,23 @@ bool Controller::fault_stop() const noexcept {
 }
 
 void Controller::estimate_paper(const ElbowAngle& elbow) noexcept {
+  PaperStages& stages = paper();
   const Measurement& m = measurement_;
   // Row j pairs with the torque that drove the samples behind its differences
   // (docs/design.md §5): tau(j-1) for exact derivatives, else the chosen pairing.
   const bool lag1 = config_.differentiation == Differentiation::exact ||
                     config_.pairing == Pairing::lag1;
   const Vec2 u = lag1 ? torque_lag1_ : Vec2(0.5 * (torque_lag1_ + torque_lag2_));
-  estimator1_.push(regressor_joint1(elbow, m.velocity, m.acceleration), u(0));
-  estimator2_.push(regressor_joint2(elbow, m.velocity, m.acceleration), u(1));
-  info_.status_p1 = estimator1_.solve(info_.raw_p1);
-  info_.status_p2 = estimator2_.solve(info_.raw_p2);
+  stages.estimator1.push(regressor_joint1(elbow, m.velocity, m.acceleration), u(0));
+  stages.estimator2.push(regressor_joint2(elbow, m.velocity, m.acceleration), u(1));
+  info_.status_p1 = stages.estimator1.solve(info_.raw_p1);
+  info_.status_p2 = stages.estimator2.solve(info_.raw_p2);
+  double* const scratch = stages.filter_scratch.data();
   if (info_.status_p1 == EstimateStatus::ok) {
-    for (int i = 0; i < 4; ++i) filters1_[i].push(info_.raw_p1(i), filter_scratch_.data());
+    for (int i = 0; i < 4; ++i) stages.filters1[static_cast<std::size_t>(i)].push(info_.raw_p1(i), scratch);
   }
   if (info_.status_p2 == EstimateStatus::ok) {
-    for (int i = 0; i < 3; ++i) filters2_[i].push(info_.raw_p2(i), filter_scratch_.data());
+    for (int i = 0; i < 3; ++i) stages.filters2[static_cast<std::size_t>(i)].push(info_.raw_p2(i), scratch);
   }
 }
 
@@ -352,10 +336,11 @@ Vec2 Controller::finish(Vec2 torque) noexcept {
 void Controller::fill_info() noexcept {
   info_.mode = supervisor_.mode();
   info_.reason = supervisor_.reason();
-  info_.v = detector_.v();
+  const bool residual = config_.detector == Detector::residual;
+  info_.v = residual ? Vec2::Zero() : paper().detector.v();
   info_.statistic = statistic();
   info_.h_hat = h_hat();
-  info_.residual = residual_.residual();
+  info_.residual = residual ? momentum().residual.residual() : Vec2::Zero();
   for (int i = 0; i < 2; ++i) {
     info_.fault[static_cast<std::size_t>(i)] = fault(i);
     info_.fault_kind[static_cast<std::size_t>(i)] = fault_kind(i);

@@ -8,17 +8,13 @@
 
 #include <array>
 #include <cstdint>
+#include <type_traits>
+#include <variant>
 
 #include "anmpc/arm_model.hpp"
+#include "anmpc/chain_stages.hpp"
 #include "anmpc/controller_config.hpp"
-#include "anmpc/differentiator.hpp"
-#include "anmpc/fault_detector.hpp"
-#include "anmpc/kinematic_filter.hpp"
-#include "anmpc/mode_filter.hpp"
-#include "anmpc/momentum_estimator.hpp"
-#include "anmpc/residual_detector.hpp"
 #include "anmpc/supervisor.hpp"
-#include "anmpc/window_estimator.hpp"
 
 namespace anmpc {
 
@@ -97,33 +93,35 @@ class Controller {
                       const ElbowAngle& elbow) const noexcept;
   Vec2 finish(Vec2 torque) noexcept;
 
+  // The chain's own stages, one alternative per Estimator (the config fixes which).
+  using Stages = std::variant<PaperStages, MomentumStages>;
+  static Stages make_stages(const ControllerConfig& config, const ArmParams& initial_estimate);
+  PaperStages& paper() noexcept { return held<PaperStages>(stages_); }
+  const PaperStages& paper() const noexcept { return held<const PaperStages>(stages_); }
+  MomentumStages& momentum() noexcept { return held<MomentumStages>(stages_); }
+  const MomentumStages& momentum() const noexcept { return held<const MomentumStages>(stages_); }
+  // The alternative the config chose at construction, which never changes: the
+  // compiler is told so, and the many reads of a step need no index check.
+  template <class T, class V>
+  static T& held(V& stages) noexcept {
+    T* const p = std::get_if<std::remove_const_t<T>>(&stages);
+#if defined(_MSC_VER) && !defined(__clang__)
+    __assume(p != nullptr);
+#else
+    if (!p) __builtin_unreachable();
+#endif
+    return *p;
+  }
+
   ControllerConfig config_;
   ArmParams initial_estimate_;
-  BackwardDifferentiator differentiator_;
-  WindowEstimator<4> estimator1_;
-  WindowEstimator<3> estimator2_;
-  std::array<ModeFilter, 4> filters1_;  // c1, c2, c3, mu1 over h1
-  std::array<ModeFilter, 3> filters2_;  // c2, c3, mu2 over h2
-  SampleBuffer filter_scratch_;  // the window's length: the filters' rebuilds share it
-  FaultDetector detector_;
-  KinematicFilter velocity_filter_;
-  // The applied torque through the same filter as the angle, so that the
-  // momentum rows and the residual compare like with like.
-  KinematicFilter torque_filter_;
-  MomentumEstimator momentum_;
-  ResidualDetector residual_;
+  Stages stages_;
   Supervisor supervisor_;
 
   Measurement measurement_;
   // The step's outcome; its estimate, raw estimates and statuses are also the
   // state the next step works from.
   StepInfo info_;
-  Vec4 fitted_p1_;  // momentum chain: the last accepted solutions
-  Vec3 fitted_p2_;
-  // Momentum chain: periods left in which, after a restart of the fits, the
-  // residual test waits for both joints to be re-fitted.
-  std::int64_t refit_wait_ = 0;
-  bool refitted_[2] = {true, true};
   std::int64_t estimates_produced_ = 0;
   Vec2 torque_lag1_ = Vec2::Zero();  // tau(k-1)
   Vec2 torque_lag2_ = Vec2::Zero();  // tau(k-2)
