@@ -38,10 +38,14 @@ void MomentumStages::reset(const ArmParams& p) noexcept {
   torque_filter.reset();
   momentum.reset();
   residual.reset();
-  fitted_p1 << p.c1, p.c2, p.c3, p.mu1;
-  fitted_p2 << p.c2, p.c3, p.mu2;
+  restart_fits(p);
   refit_wait = 0;
   refitted[0] = refitted[1] = true;
+}
+
+void MomentumStages::restart_fits(const ArmParams& p) noexcept {
+  fitted_p1 << p.c1, p.c2, p.c3, p.mu1;
+  fitted_p2 << p.c2, p.c3, p.mu2;
 }
 
 }  // namespace anmpc

@@ -192,9 +192,7 @@ void Controller::estimate_momentum(const ElbowAngle& elbow) noexcept {
     // The arm changed (a payload taken or dropped). Until the fits hold new
     // rows, the law uses the initial estimate: overestimated inertia makes the
     // law's loop gain too high, so a stale heavier model must not linger.
-    const ArmParams& p = initial_estimate_;
-    m.fitted_p1 << p.c1, p.c2, p.c3, p.mu1;
-    m.fitted_p2 << p.c2, p.c3, p.mu2;
+    m.restart_fits(initial_estimate_);
     m.refit_wait = std::llround(config_.residual.refit_wait / config_.dt);
     m.refitted[0] = m.refitted[1] = false;
   }

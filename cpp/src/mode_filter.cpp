@@ -180,12 +180,12 @@ void ModeFilter::rebuild(double* scratch) noexcept {
   std::nth_element(scratch + cut, scratch + (n - 1 - cut), scratch + n);
   grid_hi_ = scratch[n - 1 - cut];
   cell_scale_ = grid_hi_ > grid_lo_ ? static_cast<double>(cells_) / (grid_hi_ - grid_lo_) : 0.0;
-  std::fill(counts_.data(), counts_.data() + counts_.size(), GridCount{0});
   outside_ = 0;
   path_valid_ = false;
   // The finest level sample by sample, then each coarser level as its children's sums.
   GridCount* const counts = counts_.data();
   GridCount* const finest = counts + level_offset_[static_cast<std::size_t>(config_.levels - 1)];
+  std::fill(finest, finest + cells_, GridCount{0});
   for (int i = 0; i < n; ++i) {
     const int cell = cell_of(ring_[static_cast<std::size_t>(i)]);
     if (cell < 0) {

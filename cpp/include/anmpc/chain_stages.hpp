@@ -40,6 +40,8 @@ struct PaperStages {
 struct MomentumStages {
   MomentumStages(const ControllerConfig& config, const ArmParams& initial_estimate, double link1_length);
   void reset(const ArmParams& initial_estimate) noexcept;
+  // The fits start again from the initial estimate (at reset, and when the arm changed).
+  void restart_fits(const ArmParams& initial_estimate) noexcept;
 
   KinematicFilter velocity_filter;
   // The applied torque through the same filter as the angle, so that the
