@@ -84,27 +84,6 @@ Vec3 Controller::filtered_p2() const noexcept {
   return Vec3(f[0].value(), f[1].value(), f[2].value());
 }
 
-Vec2 Controller::statistic() const noexcept {
-  if (config_.detector == Detector::residual) return momentum().residual.statistic();
-  return paper().detector.v().cwiseQuotient(config_.v_threshold);
-}
-
-bool Controller::fault(int joint_index) const noexcept {
-  if (config_.detector == Detector::residual) return momentum().residual.fault(joint_index);
-  return paper().detector.fault(joint_index);
-}
-
-FaultKind Controller::fault_kind(int joint_index) const noexcept {
-  if (config_.detector == Detector::residual) return momentum().residual.kind(joint_index);
-  return paper().detector.fault(joint_index) ? FaultKind::total : FaultKind::none;
-}
-
-Vec2 Controller::h_hat() const noexcept {
-  if (config_.detector == Detector::residual) return momentum().residual.h_hat();
-  const FaultDetector& d = paper().detector;
-  return Vec2(d.fault(0) ? 0.0 : 1.0, d.fault(1) ? 0.0 : 1.0);
-}
-
 bool Controller::accept_input(double t, const Vec2& theta, const Vec2& desired,
                               const Vec2& desired_ahead) noexcept {
   if (supervisor_.mode() == Mode::safe_stop) {
@@ -157,14 +136,14 @@ Vec2 Controller::run(double t, const Vec2& desired, const Vec2& desired_ahead) n
   // steps after a change, and a mixed set can have an indefinite mass matrix.
   const ArmParams candidate{p1(0), p2(0), p2(1), p1(3), p2(2)};
   if (candidate.is_physical()) info_.estimate = candidate;
-  detect();
+  detect(elbow);
 
   // A joint whose torque is off swings freely: its error says nothing of tracking.
   Vec2 error = desired - measurement_.theta;
   Vec2 velocity = measurement_.velocity;
   bool flagged = false;
   for (int i = 0; i < 2; ++i) {
-    flagged = flagged || fault(i);
+    flagged = flagged || info_.fault[static_cast<std::size_t>(i)];
     if (torque_off(i)) error(i) = velocity(i) = 0.0;
   }
   supervisor_.update(t, error, velocity, fault_stop(), flagged, estimates_produced_);
@@ -187,7 +166,7 @@ void Controller::estimate_momentum(const ElbowAngle& elbow) noexcept {
   const Vec2& torque = m.torque_filter.update(torque_lag1_).theta;
   // Changes are judged against the models in use, once joint 2 (and through
   // it joint 1) has a model fitted after the last change.
-  if (m.momentum.update(measurement_, elbow, h_hat().cwiseProduct(torque), m.fitted_p1, m.fitted_p2,
+  if (m.momentum.update(measurement_, elbow, info_.h_hat.cwiseProduct(torque), m.fitted_p1, m.fitted_p2,
                         m.refitted[1])) {
     // The arm changed (a payload taken or dropped). Until the fits hold new
     // rows, the law uses the initial estimate: overestimated inertia makes the
@@ -201,22 +180,28 @@ void Controller::estimate_momentum(const ElbowAngle& elbow) noexcept {
   if (info_.status_p1 == EstimateStatus::ok) info_.raw_p1 = m.momentum.p1();
   if (info_.status_p2 == EstimateStatus::ok) info_.raw_p2 = m.momentum.p2();
   // A flagged joint's row no longer describes the arm alone: keep its last fit.
-  if (info_.status_p1 == EstimateStatus::ok && !fault(0)) m.fitted_p1 = info_.raw_p1;
-  if (info_.status_p2 == EstimateStatus::ok && !fault(1)) m.fitted_p2 = info_.raw_p2;
+  if (info_.status_p1 == EstimateStatus::ok && !info_.fault[0]) m.fitted_p1 = info_.raw_p1;
+  if (info_.status_p2 == EstimateStatus::ok && !info_.fault[1]) m.fitted_p2 = info_.raw_p2;
   m.refitted[0] = m.refitted[0] || info_.status_p1 == EstimateStatus::ok;
   m.refitted[1] = m.refitted[1] || info_.status_p2 == EstimateStatus::ok;
-  if (m.refitted[1] && !m.refitted[0] && !fault(0)) m.fitted_p1 = joint1_from_point_mass(m.fitted_p2);
+  if (m.refitted[1] && !m.refitted[0] && !info_.fault[0]) m.fitted_p1 = joint1_from_point_mass(m.fitted_p2);
   if (m.refitted[0] && m.refitted[1]) m.refit_wait = 0;
   if (m.refit_wait > 0) --m.refit_wait;
 }
 
-void Controller::detect() noexcept {
-  if (config_.detector != Detector::residual) {
+void Controller::detect(const ElbowAngle& elbow) noexcept {
+  if (config_.detector == Detector::residual) {
+    detect_residual(elbow);
+  } else {
     paper().detector.update(filtered_p1(), filtered_p2());
-    return;
   }
+  record_verdict();
+}
+
+void Controller::detect_residual(const ElbowAngle& elbow) noexcept {
   MomentumStages& m = momentum();
-  m.residual.update(measurement_, m.fitted_p1, m.fitted_p2, m.torque_filter.estimate().theta, m.refit_wait == 0);
+  m.residual.update(measurement_, elbow, m.fitted_p1, m.fitted_p2, m.torque_filter.estimate().theta,
+                    m.refit_wait == 0);
   // Only fits of this arm, not P2 standing in for P1 after a restart.
   if (m.refit_wait == 0 && m.refitted[0] && m.refitted[1]) {
     // A fit that has absorbed its joint's fault holds c / h: scaled back by
@@ -247,7 +232,7 @@ bool Controller::fault_stop() const noexcept {
   // A joint must stop when its fault is total, or partial without compensation.
   bool must_stop[2];
   for (int i = 0; i < 2; ++i) {
-    const FaultKind kind = fault_kind(i);
+    const FaultKind kind = info_.fault_kind[static_cast<std::size_t>(i)];
     must_stop[i] = kind == FaultKind::total ||
                    (kind == FaultKind::partial && config_.on_partial == OnPartial::stop);
   }
@@ -302,17 +287,17 @@ Vec2 Controller::control_torque(double t, const Vec2& desired, const Vec2& desir
 }
 
 bool Controller::compensated(int i) const noexcept {
-  return fault_kind(i) == FaultKind::partial && config_.on_partial == OnPartial::compensate &&
-         h_hat()(i) > 0.0;
+  return info_.fault_kind[static_cast<std::size_t>(i)] == FaultKind::partial &&
+         config_.on_partial == OnPartial::compensate && info_.h_hat(i) > 0.0;
 }
 
 bool Controller::torque_off(int i) const noexcept {
-  return fault_kind(i) != FaultKind::none && !compensated(i) &&
+  return info_.fault_kind[static_cast<std::size_t>(i)] != FaultKind::none && !compensated(i) &&
          config_.on_fault == OnFault::stop_faulted;
 }
 
 Vec2 Controller::finish(Vec2 torque) noexcept {
-  const Vec2 h = h_hat();
+  const Vec2 h = info_.h_hat;
   for (int i = 0; i < 2; ++i) {
     if (compensated(i)) {
       torque(i) /= h(i);  // the joint delivers h times the command
@@ -327,21 +312,33 @@ Vec2 Controller::finish(Vec2 torque) noexcept {
   }
   torque_lag2_ = torque_lag1_;
   torque_lag1_ = torque;
-  fill_info();
+  info_.mode = supervisor_.mode();
+  info_.reason = supervisor_.reason();
   return torque;
 }
 
-void Controller::fill_info() noexcept {
-  info_.mode = supervisor_.mode();
-  info_.reason = supervisor_.reason();
-  const bool residual = config_.detector == Detector::residual;
-  info_.v = residual ? Vec2::Zero() : paper().detector.v();
-  info_.statistic = statistic();
-  info_.h_hat = h_hat();
-  info_.residual = residual ? momentum().residual.residual() : Vec2::Zero();
+void Controller::record_verdict() noexcept {
+  if (config_.detector == Detector::residual) {
+    const ResidualDetector& d = momentum().residual;
+    info_.v.setZero();
+    info_.statistic = d.statistic();
+    info_.h_hat = d.h_hat();
+    info_.residual = d.residual();
+    for (int i = 0; i < 2; ++i) {
+      info_.fault[static_cast<std::size_t>(i)] = d.fault(i);
+      info_.fault_kind[static_cast<std::size_t>(i)] = d.kind(i);
+    }
+    return;
+  }
+  const FaultDetector& d = paper().detector;
+  info_.v = d.v();
+  info_.statistic = d.v().cwiseQuotient(config_.v_threshold);
+  info_.residual.setZero();
   for (int i = 0; i < 2; ++i) {
-    info_.fault[static_cast<std::size_t>(i)] = fault(i);
-    info_.fault_kind[static_cast<std::size_t>(i)] = fault_kind(i);
+    const bool fault = d.fault(i);
+    info_.fault[static_cast<std::size_t>(i)] = fault;
+    info_.fault_kind[static_cast<std::size_t>(i)] = fault ? FaultKind::total : FaultKind::none;
+    info_.h_hat(i) = fault ? 0.0 : 1.0;
   }
 }
 

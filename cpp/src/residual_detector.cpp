@@ -5,27 +5,15 @@
 
 namespace anmpc {
 
-namespace {
-
-// Row i of M(theta) dtheta and the non-torque terms beta of dp/dt = h tau - beta.
-struct Momentum {
-  Vec2 p;
-  Vec2 beta;
-};
-
-Momentum momentum(const ArmParams& c, const ElbowAngle& elbow, const Vec2& v) noexcept {
+ResidualDetector::Momentum ResidualDetector::momentum(const ArmParams& c, const ElbowAngle& elbow,
+                                                      const Vec2& v) noexcept {
   return {mass_matrix(c, elbow) * v,
           Vec2(c.mu1 * v(0), c.c3 * elbow.sin * v(0) * (v(0) + v(1)) + c.mu2 * v(1))};
 }
 
-}  // namespace
-
 // dp/dt + beta by finite difference over one period (beta by the trapezoidal rule).
-Vec2 ResidualDetector::momentum_rate(const ArmParams& c, const Measurement& now,
-                                     const ElbowAngle& elbow) const noexcept {
-  const Momentum a = momentum(c, previous_elbow_, previous_.velocity);
-  const Momentum b = momentum(c, elbow, now.velocity);
-  return (b.p - a.p) / dt_ + 0.5 * (a.beta + b.beta);
+Vec2 ResidualDetector::momentum_rate(const Momentum& before, const Momentum& after) const noexcept {
+  return (after.p - before.p) / dt_ + 0.5 * (before.beta + after.beta);
 }
 
 ResidualDetector::ResidualDetector(double dt, double link1_length, const ResidualConfig& c) noexcept
@@ -36,7 +24,9 @@ ResidualDetector::ResidualDetector(double dt, double link1_length, const Residua
       noise_decay_(std::exp(-dt / c.noise_time)),
       confirm_steps_(std::max(1, static_cast<int>(std::lround(c.confirm_time / dt)))),
       config_(c),
-      link1_(link1_length) {
+      directions_{{{link1_length * link1_length, 0.0, 0.0, 0.0, 0.0},
+                   {1.0, 1.0, 0.0, 0.0, 0.0},
+                   {0.0, 0.0, link1_length, 0.0, 0.0}}} {
   // Positions s of a point mass on link 2, from near the joint to past its tip.
   for (int i = 0; i < positions; ++i) {
     const double s = 0.05 + 0.3 * i / (positions - 1);
@@ -66,13 +56,14 @@ Vec2 ResidualDetector::noise() const noexcept {
   return (noise_energy_ / noise_weight_).cwiseSqrt().cwiseMax(config_.noise);
 }
 
-void ResidualDetector::update(const Measurement& m, const Vec4& p1, const Vec3& p2,
-                              const Vec2& commanded, bool models_current) noexcept {
-  // The elbow's cos and sin, once per sample, for all five momentum rates.
-  const ElbowAngle elbow(m.theta(1));
+void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, const Vec4& p1,
+                              const Vec3& p2, const Vec2& commanded, bool models_current) noexcept {
+  std::array<Momentum, basis> directions;
+  for (std::size_t a = 0; a < directions.size(); ++a) directions[a] = momentum(directions_[a], elbow, m.velocity);
   if (!primed_) {
     previous_ = m;
     previous_elbow_ = elbow;
+    previous_directions_ = directions;
     primed_ = true;
     return;
   }
@@ -81,17 +72,20 @@ void ResidualDetector::update(const Measurement& m, const Vec4& p1, const Vec3& 
   // Row 1 of the dynamics needs c1, c2, c3, mu1; row 2 needs c2, c3, mu2.
   const ArmParams model1{p1(0), p1(1), p1(2), p1(3), 0.0};
   const ArmParams model2{0.0, p2(0), p2(1), 0.0, p2(2)};
-  const Vec2 rate(momentum_rate(model1, m, elbow)(0), momentum_rate(model2, m, elbow)(1));
+  const auto rate_of = [&](const ArmParams& c) {
+    return momentum_rate(momentum(c, previous_elbow_, previous_.velocity), momentum(c, elbow, m.velocity));
+  };
+  const Vec2 rate(rate_of(model1)(0), rate_of(model2)(1));
   residual_ = decay_ * residual_ + gain * (rate - commanded);
   filtered_torque_ = decay_ * filtered_torque_ + gain * commanded;
-  const ArmParams directions[basis] = {{link1_ * link1_, 0.0, 0.0, 0.0, 0.0},
-                                       {1.0, 1.0, 0.0, 0.0, 0.0},
-                                       {0.0, 0.0, link1_, 0.0, 0.0}};
-  for (int a = 0; a < basis; ++a) {
-    payload_.col(a) = decay_ * payload_.col(a) + gain * momentum_rate(directions[a], m, elbow);
+  // The directions are fixed, so their momenta at the previous sample are kept.
+  for (std::size_t a = 0; a < directions.size(); ++a) {
+    payload_.col(static_cast<Eigen::Index>(a)) = decay_ * payload_.col(static_cast<Eigen::Index>(a)) +
+                                                 gain * momentum_rate(previous_directions_[a], directions[a]);
   }
   previous_ = m;
   previous_elbow_ = elbow;
+  previous_directions_ = directions;
 
   // The residual's usual level, measured while no joint is flagged; the test
   // reads everything in its units, so a coarser encoder needs no retuning.
@@ -149,26 +143,30 @@ void ResidualDetector::test(int j) noexcept {
   if (std::fabs(filtered_torque_(j)) >= config_.min_torque && own.tt > 0.0) {
     const double g = own.rt / own.tt;
     const double explained = own.rt * g;  // energy the fault fit removes, noise units
-    const double total = own.rr + other.rr;
-    double payload_best = 0.0;
-    const Vec3 rw = own.rw + other.rw;
-    const Eigen::Matrix3d ww = own.ww + other.ww;
-    for (const Vec3& alpha : position_weights_) {
-      const double den = alpha.dot(ww * alpha);
-      if (den > 0.0) payload_best = std::max(payload_best, alpha.dot(rw) * alpha.dot(rw) / den);
-    }
     const bool significant = explained >= config_.significance * own.weight;  // mean square
     const bool explains = explained >= config_.explained * own.rr;
     const bool quiet = other.rr <= config_.quiet * other.weight;
-    const bool not_payload = total - payload_best >= config_.payload_margin * (total - explained);
     const double h = 1.0 + g;
-    if (significant && explains && quiet && not_payload) {
+    // The payload fits, the test's costliest part, only when the rest holds.
+    if (significant && explains && quiet && beats_every_payload(own, other, explained)) {
       statistic_(j) = (1.0 - h) / (1.0 - config_.partial_threshold);
       holds = h < config_.partial_threshold;
     }
   }
   streak_[i] = holds ? saturating_increment(streak_[i]) : 0;
   if (streak_[i] >= confirm_steps_) flag(j, 1.0 + own.rt / own.tt);
+}
+
+bool ResidualDetector::beats_every_payload(const Sums& own, const Sums& other, double explained) const noexcept {
+  const double total = own.rr + other.rr;
+  double payload_best = 0.0;
+  const Vec3 rw = own.rw + other.rw;
+  const Eigen::Matrix3d ww = own.ww + other.ww;
+  for (const Vec3& alpha : position_weights_) {
+    const double den = alpha.dot(ww * alpha);
+    if (den > 0.0) payload_best = std::max(payload_best, alpha.dot(rw) * alpha.dot(rw) / den);
+  }
+  return total - payload_best >= config_.payload_margin * (total - explained);
 }
 
 void ResidualDetector::flag(int j, double h) noexcept {

@@ -21,8 +21,9 @@ namespace anmpc {
 // Largest angle accepted as a measurement, rad.
 constexpr double max_measured_angle = 1e3;
 
-// What one step decided and saw; every step fills it whole, including the
-// steps that stop or are refused.
+// What one step decided and saw, whole after every step, including the steps
+// that stop or are refused (these leave the estimators and the detector as
+// they were, so their fields keep the last values).
 struct StepInfo {
   Mode mode = Mode::anmpc;
   StopReason reason = StopReason::none;
@@ -71,18 +72,17 @@ class Controller {
   const Measurement& measurement() const noexcept { return measurement_; }
 
  private:
-  Vec2 statistic() const noexcept;
-  bool fault(int joint_index) const noexcept;
-  FaultKind fault_kind(int joint_index) const noexcept;
-  Vec2 h_hat() const noexcept;
-  void fill_info() noexcept;
   Vec2 run(double t, const Vec2& desired, const Vec2& desired_ahead) noexcept;
   bool accept_input(double t, const Vec2& theta, const Vec2& desired,
                     const Vec2& desired_ahead) noexcept;
   void estimate_parameters(const ElbowAngle& elbow) noexcept;
   void estimate_paper(const ElbowAngle& elbow) noexcept;
   void estimate_momentum(const ElbowAngle& elbow) noexcept;
-  void detect() noexcept;
+  void detect(const ElbowAngle& elbow) noexcept;
+  void detect_residual(const ElbowAngle& elbow) noexcept;
+  // The detector's verdict into info_: the flags, kinds, h_hat and statistics
+  // that the supervisor, the torque's shaping and the next step read.
+  void record_verdict() noexcept;
   bool fault_stop() const noexcept;
   // A partial fault whose joint's torque is scaled by 1 / h_hat.
   bool compensated(int joint_index) const noexcept;
@@ -119,8 +119,8 @@ class Controller {
   Supervisor supervisor_;
 
   Measurement measurement_;
-  // The step's outcome; its estimate, raw estimates and statuses are also the
-  // state the next step works from.
+  // The step's outcome; its estimate, raw estimates, statuses and the
+  // detector's verdict are also the state the next step works from.
   StepInfo info_;
   std::int64_t estimates_produced_ = 0;
   Vec2 torque_lag1_ = Vec2::Zero();  // tau(k-1)

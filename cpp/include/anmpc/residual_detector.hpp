@@ -60,9 +60,9 @@ class ResidualDetector {
   // commanded torque applied since the previous sample. `models_current`
   // false (the estimator restarted after a change of the arm and has not
   // re-fitted both joints) suspends the test: a residual on a stale model
-  // reads the change itself as a fault.
-  void update(const Measurement& estimate, const Vec4& p1, const Vec3& p2, const Vec2& commanded,
-              bool models_current) noexcept;
+  // reads the change itself as a fault. `elbow` is the trig of estimate.theta(1).
+  void update(const Measurement& estimate, const ElbowAngle& elbow, const Vec4& p1, const Vec3& p2,
+              const Vec2& commanded, bool models_current) noexcept;
 
   // The slow, structural test: both joints' fits estimate c2 and c3, and a
   // fault on joint i scales joint i's fit by 1 / h_i, while a payload moves
@@ -95,9 +95,18 @@ class ResidualDetector {
   };
 
   void test(int joint) noexcept;
+  // Whether the fault fit on `own`'s joint leaves payload_margin times less
+  // residual energy than a point mass at the best of the grid's positions.
+  bool beats_every_payload(const Sums& own, const Sums& other, double explained) const noexcept;
   void flag(int joint, double h) noexcept;
-  // dp/dt + beta of the model `c` over the period from the previous sample to `now`.
-  Vec2 momentum_rate(const ArmParams& c, const Measurement& now, const ElbowAngle& elbow) const noexcept;
+  // Row i of M(theta) dtheta, and the non-torque terms beta of dp/dt = h tau - beta.
+  struct Momentum {
+    Vec2 p = Vec2::Zero();
+    Vec2 beta = Vec2::Zero();
+  };
+  static Momentum momentum(const ArmParams& c, const ElbowAngle& elbow, const Vec2& velocity) noexcept;
+  // dp/dt + beta over the period from `before` to `after`.
+  Vec2 momentum_rate(const Momentum& before, const Momentum& after) const noexcept;
 
   double dt_;
   double decay_;         // exp(-K dt): the observer's filter
@@ -106,13 +115,13 @@ class ResidualDetector {
   double noise_decay_;
   int confirm_steps_;
   ResidualConfig config_;
-  double link1_;
+  std::array<ArmParams, basis> directions_;       // the payload directions as parameter sets
   std::array<Vec3, positions> position_weights_;  // (1, s^2, s) per grid point
 
   bool primed_ = false;
   Measurement previous_;
   ElbowAngle previous_elbow_{0.0};
-  Vec2 previous_torque_ = Vec2::Zero();
+  std::array<Momentum, basis> previous_directions_{};  // the directions' momenta at previous_
   Vec2 residual_ = Vec2::Zero();
   Vec2 filtered_torque_ = Vec2::Zero();
   Eigen::Matrix<double, 2, basis> payload_ = Eigen::Matrix<double, 2, basis>::Zero();  // w_a per joint
