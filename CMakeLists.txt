@@ -19,6 +19,7 @@ option(ANMPC_BUILD_FUZZ "Build the libFuzzer harness (needs clang)" OFF)
 option(ANMPC_NATIVE "Compile for the build machine's CPU (-march=native); wheels must not" OFF)
 option(ANMPC_MCU "The real-time core alone and the bare-metal paper loop (preset cortex-m7)" OFF)
 option(ANMPC_BUILD_STATIC_TEST "With the tests: the real-time core built without exceptions, static storage" ON)
+option(ANMPC_BUILD_SINGLE_TEST "With the tests (GCC): the real-time core in single precision, against double" ON)
 
 # A subproject never changes its parent's build type.
 if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -148,6 +149,23 @@ if(ANMPC_BUILD_TESTS)
     target_compile_options(test_static_core PRIVATE -fno-exceptions -fno-rtti -ffp-contract=off)
     anmpc_set_warnings(test_static_core)
     add_test(NAME static_core COMMAND test_static_core)
+  endif()
+  if(ANMPC_BUILD_SINGLE_TEST AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # The real-time core in single precision (Real = float, every literal a
+    # float: GCC's -fsingle-precision-constant), closed loop against the double
+    # core in one program; the inline namespaces keep the two apart.
+    add_library(anmpc_rt_single STATIC ${ANMPC_REALTIME_SOURCES} cpp/src/validation_messages.cpp
+                cpp/tests/single_precision_controller.cpp)
+    target_include_directories(anmpc_rt_single PRIVATE cpp/include)
+    target_link_libraries(anmpc_rt_single PRIVATE Eigen3::Eigen)
+    target_compile_features(anmpc_rt_single PRIVATE cxx_std_17)
+    target_compile_definitions(anmpc_rt_single PRIVATE ANMPC_SINGLE_PRECISION)
+    target_compile_options(anmpc_rt_single PRIVATE -fsingle-precision-constant -Wdouble-promotion -ffp-contract=off)
+    anmpc_set_warnings(anmpc_rt_single)
+    add_executable(test_single_precision cpp/tests/test_single_precision.cpp)
+    target_link_libraries(test_single_precision PRIVATE anmpc_core anmpc_rt_single)
+    anmpc_set_warnings(test_single_precision)
+    add_test(NAME single_precision COMMAND test_single_precision)
   endif()
 endif()
 

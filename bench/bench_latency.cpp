@@ -70,15 +70,6 @@ ControllerConfig make_config(int window, int stride, const char* method) {
   return config;
 }
 
-// The momentum chain as ControllerConfig.momentum_chain() makes it.
-ControllerConfig momentum_config() {
-  ControllerConfig config;
-  config.estimator = Estimator::momentum;
-  config.detector = Detector::residual;
-  config.hold_horizon = 0.15;
-  return config;
-}
-
 // Calls per mode of the controller components, filled while they run.
 std::deque<std::pair<std::string, std::array<long, 3>>> mode_counts;  // stable references
 
@@ -190,8 +181,8 @@ std::vector<std::pair<std::string, Component>> components(const Recording& r, co
       {"clock overhead", [] { return [](long) {}; }},
       {"loop", loop_component(config, "loop")},
       {"controller", controller_component(r, config, "controller")},
-      {"loop_momentum", loop_component(momentum_config(), "loop_momentum")},
-      {"controller_momentum", controller_component(momentum, momentum_config(), "controller_momentum")},
+      {"loop_momentum", loop_component(momentum_chain_config(), "loop_momentum")},
+      {"controller_momentum", controller_component(momentum, momentum_chain_config(), "controller_momentum")},
       {"plant", [&r] {
          // Each call restarts from the recorded state: an open-loop replay would drift.
          auto p = std::make_shared<Plant>(ArmParams::nominal(), 1e-3, 4);
@@ -286,7 +277,7 @@ int main(int argc, char** argv) {
   const long total = only ? calls : calls + warmup;
   const ControllerConfig config = make_config(window, stride, method);
   const Recording recording = record(config);
-  const Recording momentum = record(momentum_config());
+  const Recording momentum = record(momentum_chain_config());
   const auto list = components(recording, config, momentum);
 
   if (only) {

@@ -1,7 +1,9 @@
 """ControllerConfig: defaults from docs/design.md and one rejected value per rule."""
 
+import dataclasses
 import math
 
+import numpy as np
 import pytest
 
 import anmpc
@@ -15,6 +17,15 @@ def test_defaults_are_spec_values():
         "average", "backward", "bipolar", "stop_all")
     assert (c.trip_error, c.trip_velocity, c.tau_max) == (0.5, None, None)
     assert (c.excitation_amplitude, c.excitation_frequency, c.excitation_duration) == ((10, 6), 5, 1)
+
+
+def test_momentum_chain_is_the_cores():
+    # Every field of the Python preset, converted, equals the C++ momentum_chain_config().
+    python_side = anmpc.ControllerConfig.momentum_chain()
+    assert (python_side.estimator, python_side.detector, python_side.hold_horizon) == ("momentum", "residual", 0.15)
+    core, converted = anmpc._core.momentum_chain_config(), python_side.to_core()
+    for field in dataclasses.fields(anmpc.ControllerConfig):
+        assert np.array_equal(np.asarray(getattr(converted, field.name)), np.asarray(getattr(core, field.name))), field.name
 
 
 @pytest.mark.parametrize("field, value", [

@@ -303,6 +303,8 @@ void expose_controller(py::module_& m) {
            [](const ControllerConfig& c) { return validation_error(c); },
            "Empty when valid, else 'field: rule (got value)'.")
       .def("__reduce__", refuse_pickle("pickle the anmpc.ControllerConfig it was built from"));
+  m.def("momentum_chain_config", &momentum_chain_config,
+        "The momentum chain's core config (anmpc.ControllerConfig.momentum_chain() makes the same).");
 
   guarded_class<StepInfo>(m, "StepInfo", "What one controller step decided and saw (a snapshot).")
       .def_readonly("mode", &StepInfo::mode)

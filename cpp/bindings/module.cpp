@@ -3,6 +3,9 @@
 
 #include "expose.hpp"
 
+// The bindings speak double: the Python module is built on the double core.
+static_assert(sizeof(anmpc::Real) == sizeof(double), "anmpc._core needs the double-precision core");
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "anmpc C++ core: arm model, plant, ANMPC controller and simulator";
   m.attr("__version__") = ANMPC_VERSION;  // pyproject.toml's, through CMake

@@ -13,16 +13,12 @@ using namespace anmpc;
 constexpr long steps = 30000, fault_at = 25000;
 
 ControllerConfig chain_config() {
+#if defined(ANMPC_MCU_CHAIN_PAPER)
   ControllerConfig config;
   config.mode_filter.method = ModeMethod::grid;  // the storage this build keeps
-#if defined(ANMPC_MCU_CHAIN_PAPER)
   return config;
 #else
-  // ControllerConfig.momentum_chain(); its mode filters are unused.
-  config.estimator = Estimator::momentum;
-  config.detector = Detector::residual;
-  config.hold_horizon = 0.15;
-  return config;
+  return momentum_chain_config();
 #endif
 }
 

@@ -2,11 +2,11 @@
 
 #include <cmath>
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
-ArmParams ArmParams::from_physical(double m1, double m2, double l1, double /*l2*/, double lc1,
-                                   double lc2, double I1, double I2, double mu1,
-                                   double mu2) noexcept {
+ArmParams ArmParams::from_physical(Real m1, Real m2, Real l1, Real /*l2*/, Real lc1,
+                                   Real lc2, Real I1, Real I2, Real mu1,
+                                   Real mu2) noexcept {
   // l2 does not enter the dynamics of a two-link arm: only the second link's
   // centre of mass lc2 does. It is accepted so that Table II maps one to one.
   ArmParams p;
@@ -31,7 +31,7 @@ bool ArmParams::operator==(const ArmParams& o) const noexcept {
 }
 
 Issue check(const ArmParams& p, const ParamNames& names) noexcept {
-  const double values[] = {p.c1, p.c2, p.c3, p.mu1, p.mu2};
+  const Real values[] = {p.c1, p.c2, p.c3, p.mu1, p.mu2};
   for (int i = 0; i < 5; ++i) {
     if (!std::isfinite(values[i])) return {names[i], "must be finite", values[i]};
   }
@@ -39,7 +39,7 @@ Issue check(const ArmParams& p, const ParamNames& names) noexcept {
   if (!(p.c2 > 0.0)) return {names[1], "must be > 0", p.c2};
   if (p.mu1 < 0.0) return {names[3], "friction must be >= 0", p.mu1};
   if (p.mu2 < 0.0) return {names[4], "friction must be >= 0", p.mu2};
-  const double det = p.c1 * p.c2 - p.c2 * p.c2 - p.c3 * p.c3;
+  const Real det = p.c1 * p.c2 - p.c2 * p.c2 - p.c3 * p.c3;
   if (!(det > 0.0)) {
     return {names[2], "mass matrix not positive definite for every theta2: c1*c2 - c2^2 - c3^2 must be > 0", det};
   }
@@ -47,7 +47,7 @@ Issue check(const ArmParams& p, const ParamNames& names) noexcept {
 }
 
 Mat2 mass_matrix(const ArmParams& p, const ElbowAngle& elbow) noexcept {
-  const double c = elbow.cos;
+  const Real c = elbow.cos;
   Mat2 m;
   m << p.c1 + 2.0 * p.c3 * c, p.c2 + p.c3 * c,
        p.c2 + p.c3 * c,       p.c2;
@@ -55,7 +55,7 @@ Mat2 mass_matrix(const ArmParams& p, const ElbowAngle& elbow) noexcept {
 }
 
 Vec2 coriolis(const ArmParams& p, const ElbowAngle& elbow, const Vec2& v) noexcept {
-  const double s = elbow.sin;
+  const Real s = elbow.sin;
   return Vec2(-p.c3 * (2.0 * v(0) * v(1) + v(1) * v(1)) * s, p.c3 * v(0) * v(0) * s);
 }
 
@@ -74,25 +74,25 @@ Vec2 forward_dynamics(const ArmParams& p, const ElbowAngle& elbow, const Vec2& v
   const Mat2 m = mass_matrix(p, elbow);
   const Vec2 rhs = effective_torque - coriolis(p, elbow, velocity) - friction(p, velocity);
   // Closed-form 2x2 solve; det > 0 for physical parameters.
-  const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+  const Real det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
   return Vec2(m(1, 1) * rhs(0) - m(0, 1) * rhs(1), m(0, 0) * rhs(1) - m(1, 0) * rhs(0)) / det;
 }
 
 Regressor1 regressor_joint1(const ElbowAngle& elbow, const Vec2& v, const Vec2& a) noexcept {
-  const double c = elbow.cos;
-  const double s = elbow.sin;
-  const double d1 = (2.0 * a(0) + a(1)) * c - (2.0 * v(0) * v(1) + v(1) * v(1)) * s;
+  const Real c = elbow.cos;
+  const Real s = elbow.sin;
+  const Real d1 = (2.0 * a(0) + a(1)) * c - (2.0 * v(0) * v(1) + v(1) * v(1)) * s;
   Regressor1 row;
   row << a(0), a(1), d1, v(0);
   return row;
 }
 
 Regressor2 regressor_joint2(const ElbowAngle& elbow, const Vec2& v, const Vec2& a) noexcept {
-  const double c = elbow.cos;
-  const double s = elbow.sin;
+  const Real c = elbow.cos;
+  const Real s = elbow.sin;
   Regressor2 row;
   row << a(0) + a(1), a(0) * c + v(0) * v(0) * s, v(1);
   return row;
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

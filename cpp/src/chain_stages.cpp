@@ -1,6 +1,6 @@
 #include "anmpc/chain_stages.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 PaperStages::PaperStages(const ControllerConfig& config, const ArmParams& p)
     : differentiator(config.dt),
@@ -18,14 +18,14 @@ void PaperStages::reset(const ArmParams& p) noexcept {
   differentiator.reset();
   estimator1.reset();
   estimator2.reset();
-  const double priors1[] = {p.c1, p.c2, p.c3, p.mu1};
-  const double priors2[] = {p.c2, p.c3, p.mu2};
+  const Real priors1[] = {p.c1, p.c2, p.c3, p.mu1};
+  const Real priors2[] = {p.c2, p.c3, p.mu2};
   for (int i = 0; i < 4; ++i) filters1[static_cast<std::size_t>(i)].reset(priors1[i]);
   for (int i = 0; i < 3; ++i) filters2[static_cast<std::size_t>(i)].reset(priors2[i]);
   detector.reset();
 }
 
-MomentumStages::MomentumStages(const ControllerConfig& config, const ArmParams& p, double link1_length)
+MomentumStages::MomentumStages(const ControllerConfig& config, const ArmParams& p, Real link1_length)
     : velocity_filter(config.momentum.velocity_bandwidth, config.dt),
       torque_filter(config.momentum.velocity_bandwidth, config.dt),
       momentum(config.dt, config.momentum),
@@ -48,4 +48,4 @@ void MomentumStages::restart_fits(const ArmParams& p) noexcept {
   fitted_p2 << p.c2, p.c3, p.mu2;
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

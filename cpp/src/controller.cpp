@@ -5,16 +5,16 @@
 #include "anmpc/control_law.hpp"
 #include "anmpc/reference.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 namespace {
 
 // m, l1 of Table II: it fixes the point-mass payload directions of the
 // residual test and of joint 1's model while P1 re-fits.
-constexpr double link1_length = 0.243;
+constexpr Real link1_length = 0.243;
 
 // rad: a desired path that moves less than this over the horizon is still.
-constexpr double hold_tolerance = 1e-12;
+constexpr Real hold_tolerance = 1e-12;
 
 // What the controller is built from: the arguments when valid. Else host
 // builds throw (refused), and builds without exceptions build from the
@@ -84,7 +84,7 @@ Vec3 Controller::filtered_p2() const noexcept {
   return Vec3(f[0].value(), f[1].value(), f[2].value());
 }
 
-bool Controller::accept_input(double t, const Vec2& theta, const Vec2& desired,
+bool Controller::accept_input(Real t, const Vec2& theta, const Vec2& desired,
                               const Vec2& desired_ahead) noexcept {
   if (supervisor_.mode() == Mode::safe_stop) {
     // Nothing below runs: no estimate is produced, so none is reported.
@@ -102,7 +102,7 @@ bool Controller::accept_input(double t, const Vec2& theta, const Vec2& desired,
   return false;
 }
 
-Vec2 Controller::step(double t, const Vec2& theta, const Vec2& desired,
+Vec2 Controller::step(Real t, const Vec2& theta, const Vec2& desired,
                       const Vec2& desired_ahead) noexcept {
   // Backward differences of theta would be paired with exact-mode torque lags.
   if (config_.differentiation != Differentiation::backward) supervisor_.stop(StopReason::wrong_step);
@@ -112,7 +112,7 @@ Vec2 Controller::step(double t, const Vec2& theta, const Vec2& desired,
   return run(t, desired, desired_ahead);
 }
 
-Vec2 Controller::step_exact(double t, const Measurement& m, const Vec2& desired,
+Vec2 Controller::step_exact(Real t, const Measurement& m, const Vec2& desired,
                             const Vec2& desired_ahead) noexcept {
   if (config_.differentiation != Differentiation::exact) supervisor_.stop(StopReason::wrong_step);
   if (!accept_input(t, m.theta, desired, desired_ahead)) return finish(Vec2::Zero());
@@ -124,7 +124,7 @@ Vec2 Controller::step_exact(double t, const Measurement& m, const Vec2& desired,
   return run(t, desired, desired_ahead);
 }
 
-Vec2 Controller::run(double t, const Vec2& desired, const Vec2& desired_ahead) noexcept {
+Vec2 Controller::run(Real t, const Vec2& desired, const Vec2& desired_ahead) noexcept {
   has_stepped_ = true;
   last_time_ = t;
   const ElbowAngle elbow(measurement_.theta(1));
@@ -220,11 +220,11 @@ Vec4 Controller::joint1_from_point_mass(const Vec3& p2) const noexcept {
   // an underestimated inertia only softens the law, an overestimated one can
   // destabilize it.
   const ArmParams& p = initial_estimate_;
-  const double dc2 = p2(0) - p.c2;
-  const double dc3 = p2(1) - p.c3;
-  const double position = dc2 > 0.0 && dc3 > 0.0 ? link1_length * dc2 / dc3 : 0.0;
+  const Real dc2 = p2(0) - p.c2;
+  const Real dc3 = p2(1) - p.c3;
+  const Real position = dc2 > 0.0 && dc3 > 0.0 ? link1_length * dc2 / dc3 : 0.0;
   const bool on_link = position >= 0.05 && position <= 0.35;
-  const double dc1 = on_link ? dc2 + dc3 * dc3 / dc2 : 0.0;
+  const Real dc1 = on_link ? dc2 + dc3 * dc3 / dc2 : 0.0;
   return Vec4(p.c1 + dc1, p2(0), p2(1), p.mu1);
 }
 
@@ -252,7 +252,7 @@ void Controller::estimate_paper(const ElbowAngle& elbow) noexcept {
   stages.estimator2.push(regressor_joint2(elbow, m.velocity, m.acceleration), u(1));
   info_.status_p1 = stages.estimator1.solve(info_.raw_p1);
   info_.status_p2 = stages.estimator2.solve(info_.raw_p2);
-  double* const scratch = stages.filter_scratch.data();
+  Real* const scratch = stages.filter_scratch.data();
   if (info_.status_p1 == EstimateStatus::ok) {
     for (int i = 0; i < 4; ++i) stages.filters1[static_cast<std::size_t>(i)].push(info_.raw_p1(i), scratch);
   }
@@ -261,7 +261,7 @@ void Controller::estimate_paper(const ElbowAngle& elbow) noexcept {
   }
 }
 
-Vec2 Controller::control_torque(double t, const Vec2& desired, const Vec2& desired_ahead,
+Vec2 Controller::control_torque(Real t, const Vec2& desired, const Vec2& desired_ahead,
                                 const ElbowAngle& elbow) const noexcept {
   switch (supervisor_.mode()) {
     case Mode::safe_stop:
@@ -275,11 +275,11 @@ Vec2 Controller::control_torque(double t, const Vec2& desired, const Vec2& desir
   // hunt between encoder counts (docs/design.md, "Holding still").
   const bool holding = config_.hold_horizon > 0.0 &&
                        (desired_ahead - desired).cwiseAbs().maxCoeff() <= hold_tolerance;
-  const double horizon_time = holding ? config_.hold_horizon : config_.horizon_time();
+  const Real horizon_time = holding ? config_.hold_horizon : config_.horizon_time();
   const Vec2 error = desired - measurement_.theta;
   Vec2 reference;
   for (int i = 0; i < 2; ++i) {
-    const double time_coeff = time_coefficient(config_.sigmoid, error(i), config_.t_min(i),
+    const Real time_coeff = time_coefficient(config_.sigmoid, error(i), config_.t_min(i),
                                                config_.t_max(i), config_.beta(i));
     reference(i) = reference_point(desired_ahead(i), error(i), time_coeff, horizon_time);
   }
@@ -342,4 +342,4 @@ void Controller::record_verdict() noexcept {
   }
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -3,14 +3,14 @@
 #include <cmath>
 #include <limits>
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 namespace {
 
 class Checker {
  public:
   // Records the first failed rule only.
-  void require(bool ok, const char* field, const char* rule, double got) noexcept {
+  void require(bool ok, const char* field, const char* rule, Real got) noexcept {
     if (!ok && !issue_) issue_ = Issue{field, rule, got};
   }
   void require_pair(bool ok0, bool ok1, const char* field, const char* rule, const Vec2& got) noexcept {
@@ -23,8 +23,8 @@ class Checker {
   Issue issue_;
 };
 
-bool finite_positive(double x) noexcept { return std::isfinite(x) && x > 0.0; }
-bool positive_or_unbounded(double x) noexcept { return x > 0.0 && !std::isnan(x); }
+bool finite_positive(Real x) noexcept { return std::isfinite(x) && x > 0.0; }
+bool positive_or_unbounded(Real x) noexcept { return x > 0.0 && !std::isnan(x); }
 
 }  // namespace
 
@@ -66,7 +66,7 @@ Issue check(const ControllerConfig& c) noexcept {
                                                                 m.levels <= static_cast<int>(grid_levels_capacity)
                                                           : m.window <= static_cast<int>(static_sorted)),
                 "mode_method", "this build keeps storage for the other method only (ANMPC_STATIC_GRID)",
-                static_cast<double>(m.method));
+                static_cast<Real>(m.method));
 #endif
   // The grid's counts are 16-bit, and its cells few enough to keep in RAM.
   const bool grid = m.method == ModeMethod::grid;
@@ -96,10 +96,10 @@ Issue check(const ControllerConfig& c) noexcept {
   const bool momentum_chain = c.estimator == Estimator::momentum;
   rules.require(momentum_chain == (c.detector == Detector::residual), "detector",
                 "'residual' goes with estimator='momentum', 'paper' with estimator='paper'",
-                static_cast<double>(c.detector));
+                static_cast<Real>(c.detector));
   rules.require(!momentum_chain || c.differentiation == Differentiation::backward,
                 "differentiation", "the momentum chain estimates velocity itself: needs 'backward'",
-                static_cast<double>(c.differentiation));
+                static_cast<Real>(c.differentiation));
 #if defined(ANMPC_STATIC_MOMENTUM_BLOCKS)
   // A build's block ring bounds only the chain that uses it.
   const bool ring_used = c.estimator == Estimator::momentum;
@@ -166,4 +166,12 @@ Issue check(const ControllerConfig& c) noexcept {
   return rules.issue();
 }
 
-}  // namespace anmpc
+ControllerConfig momentum_chain_config() noexcept {
+  ControllerConfig config;
+  config.estimator = Estimator::momentum;
+  config.detector = Detector::residual;
+  config.hold_horizon = 0.15;  // s
+  return config;
+}
+
+ANMPC_NAMESPACE_END

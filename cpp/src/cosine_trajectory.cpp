@@ -5,7 +5,7 @@
 #include "anmpc/trajectory.hpp"
 #include "anmpc/validation.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 CosineTrajectory::CosineTrajectory(const Vec2& amplitude, const Vec2& frequency,
                                    const Vec2& offset)
@@ -17,7 +17,7 @@ CosineTrajectory::CosineTrajectory(const Vec2& amplitude, const Vec2& frequency,
   if (bad) amplitude_ = frequency_ = offset_ = Vec2::Zero();
 }
 
-Vec2 CosineTrajectory::at(double t) const noexcept {
+Vec2 CosineTrajectory::at(Real t) const noexcept {
   Vec2 out;
   for (int i = 0; i < 2; ++i) {
     out(i) = offset_(i) + amplitude_(i) * (1.0 - std::cos(two_pi * frequency_(i) * t));
@@ -25,4 +25,4 @@ Vec2 CosineTrajectory::at(double t) const noexcept {
   return out;
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -4,11 +4,11 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 namespace {
 
-constexpr double two_pi = 6.283185307179586;
+constexpr Real two_pi = 6.283185307179586;
 
 std::uint64_t splitmix64(std::uint64_t x) noexcept {
   x += 0x9E3779B97F4A7C15ull;
@@ -18,8 +18,8 @@ std::uint64_t splitmix64(std::uint64_t x) noexcept {
 }
 
 // Uniform in (0, 1]: 53 random bits, never 0, so log() is finite.
-double unit_interval(std::uint64_t bits) noexcept {
-  return (static_cast<double>(bits >> 11) + 1.0) * 0x1.0p-53;
+Real unit_interval(std::uint64_t bits) noexcept {
+  return (static_cast<Real>(bits >> 11) + 1.0) * 0x1.0p-53;
 }
 
 }  // namespace
@@ -43,8 +43,8 @@ Vec2 standard_normal_pair(std::uint64_t seed, std::uint64_t counter) noexcept {
   const std::uint64_t key = splitmix64(seed) ^ (counter * 0xD1B54A32D192ED03ull);
   const std::uint64_t a = splitmix64(key);
   const std::uint64_t b = splitmix64(a ^ 0xA0761D6478BD642Full);
-  const double radius = std::sqrt(-2.0 * std::log(unit_interval(a)));
-  const double angle = two_pi * unit_interval(b);
+  const Real radius = std::sqrt(-2.0 * std::log(unit_interval(a)));
+  const Real angle = two_pi * unit_interval(b);
   return Vec2(radius * std::cos(angle), radius * std::sin(angle));
 }
 
@@ -78,4 +78,4 @@ Vec2 Encoder::read(std::int64_t k, const Vec2& theta) noexcept {
   return history_[static_cast<std::size_t>((k + 1) % size)];
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

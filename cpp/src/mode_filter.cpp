@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstddef>
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 namespace {
 
@@ -11,7 +11,7 @@ namespace {
 // first element greater than x (std::upper_bound), without data-dependent
 // branches: the loop runs ceil(log2 n) times whatever the data, and the
 // compiler turns the ternary into a conditional move.
-const double* first_not_less(const double* first, std::ptrdiff_t n, double x) noexcept {
+const Real* first_not_less(const Real* first, std::ptrdiff_t n, Real x) noexcept {
   if (n == 0) return first;
   while (n > 1) {
     const std::ptrdiff_t half = n / 2;
@@ -21,7 +21,7 @@ const double* first_not_less(const double* first, std::ptrdiff_t n, double x) no
   return first + (*first < x);
 }
 
-const double* first_greater(const double* first, std::ptrdiff_t n, double x) noexcept {
+const Real* first_greater(const Real* first, std::ptrdiff_t n, Real x) noexcept {
   if (n == 0) return first;
   while (n > 1) {
     const std::ptrdiff_t half = n / 2;
@@ -46,7 +46,7 @@ long ModeFilterConfig::grid_counts() const noexcept {
   return total;
 }
 
-ModeFilter::ModeFilter(const ModeFilterConfig& config, double prior, int phase)
+ModeFilter::ModeFilter(const ModeFilterConfig& config, Real prior, int phase)
     : config_(config), prior_(prior), mode_(prior),
       ring_(static_cast<std::size_t>(config.window)),
       sorted_(config.method == ModeMethod::exact ? static_cast<std::size_t>(config.window) : 0),
@@ -66,7 +66,7 @@ ModeFilter::ModeFilter(const ModeFilterConfig& config, double prior, int phase)
   }
 }
 
-void ModeFilter::reset(double prior) noexcept {
+void ModeFilter::reset(Real prior) noexcept {
   prior_ = prior;
   mode_ = prior;
   count_ = 0;
@@ -78,9 +78,9 @@ void ModeFilter::reset(double prior) noexcept {
   path_valid_ = false;
 }
 
-void ModeFilter::push(double sample, double* scratch) noexcept {
+void ModeFilter::push(Real sample, Real* scratch) noexcept {
   const bool full = count_ == config_.window;
-  const double leaving = full ? ring_[static_cast<std::size_t>(oldest_)] : 0.0;
+  const Real leaving = full ? ring_[static_cast<std::size_t>(oldest_)] : 0.0;
   if (full) {
     ring_[static_cast<std::size_t>(oldest_)] = sample;
     oldest_ = oldest_ + 1 == config_.window ? 0 : oldest_ + 1;
@@ -108,31 +108,31 @@ void ModeFilter::push(double sample, double* scratch) noexcept {
   mode_ = grid_mode();
 }
 
-void ModeFilter::insert_sorted(double sample, double leaving, bool full) noexcept {
-  double* const first = sorted_.data();
+void ModeFilter::insert_sorted(Real sample, Real leaving, bool full) noexcept {
+  Real* const first = sorted_.data();
   if (full) {
     // Replace the leaving sample: shift the block between its slot and the new
     // sample's slot by one, in whichever direction keeps the order.
-    double* const last = first + count_;
-    double* hole = const_cast<double*>(first_not_less(first, count_, leaving));
+    Real* const last = first + count_;
+    Real* hole = const_cast<Real*>(first_not_less(first, count_, leaving));
     if (sample > leaving) {
-      double* const slot = const_cast<double*>(first_not_less(hole + 1, last - hole - 1, sample));
+      Real* const slot = const_cast<Real*>(first_not_less(hole + 1, last - hole - 1, sample));
       std::copy(hole + 1, slot, hole);
       *(slot - 1) = sample;
     } else {
-      double* const slot = const_cast<double*>(first_greater(first, hole - first, sample));
+      Real* const slot = const_cast<Real*>(first_greater(first, hole - first, sample));
       std::copy_backward(slot, hole, hole + 1);
       *slot = sample;
     }
   } else {
-    double* const last = first + count_ - 1;  // count_ already includes the sample
-    double* const slot = const_cast<double*>(first_greater(first, count_ - 1, sample));
+    Real* const last = first + count_ - 1;  // count_ already includes the sample
+    Real* const slot = const_cast<Real*>(first_greater(first, count_ - 1, sample));
     std::copy_backward(slot, last, last + 1);
     *slot = sample;
   }
 }
 
-void ModeFilter::count(double x, int delta) noexcept {
+void ModeFilter::count(Real x, int delta) noexcept {
   int cell = cell_of(x);
   if (cell < 0) {
     outside_ += delta;
@@ -171,7 +171,7 @@ bool ModeFilter::path_survives(const int* index, int delta) noexcept {
   return true;
 }
 
-void ModeFilter::rebuild(double* scratch) noexcept {
+void ModeFilter::rebuild(Real* scratch) noexcept {
   const int n = count_;
   std::copy(ring_.data(), ring_.data() + n, scratch);
   const int cut = static_cast<int>(config_.trim * n);
@@ -179,7 +179,7 @@ void ModeFilter::rebuild(double* scratch) noexcept {
   grid_lo_ = scratch[cut];
   std::nth_element(scratch + cut, scratch + (n - 1 - cut), scratch + n);
   grid_hi_ = scratch[n - 1 - cut];
-  cell_scale_ = grid_hi_ > grid_lo_ ? static_cast<double>(cells_) / (grid_hi_ - grid_lo_) : 0.0;
+  cell_scale_ = grid_hi_ > grid_lo_ ? static_cast<Real>(cells_) / (grid_hi_ - grid_lo_) : 0.0;
   outside_ = 0;
   path_valid_ = false;
   // The finest level sample by sample, then each coarser level as its children's sums.
@@ -208,7 +208,7 @@ void ModeFilter::rebuild(double* scratch) noexcept {
   ++rebuilds_;
 }
 
-double ModeFilter::grid_mode() noexcept {
+Real ModeFilter::grid_mode() noexcept {
   if (!path_valid_) {
     int group = 0;  // the densest cell's index at the current level
     for (int l = 0; l < config_.levels; ++l) {
@@ -230,28 +230,28 @@ double ModeFilter::grid_mode() noexcept {
     path_valid_ = true;
   }
   if (!(cell_scale_ > 0.0)) return grid_lo_;
-  return grid_lo_ + (static_cast<double>(path_[static_cast<std::size_t>(config_.levels - 1)]) + 0.5) / cell_scale_;
+  return grid_lo_ + (static_cast<Real>(path_[static_cast<std::size_t>(config_.levels - 1)]) + 0.5) / cell_scale_;
 }
 
-double ModeFilter::exact_mode() const noexcept {
-  const double* const s = sorted_.data();
+Real ModeFilter::exact_mode() const noexcept {
+  const Real* const s = sorted_.data();
   const int n = count_;
   const int cut = static_cast<int>(config_.trim * n);
-  double lo = s[cut];
-  double hi = s[n - 1 - cut];
+  Real lo = s[cut];
+  Real hi = s[n - 1 - cut];
   // The trimmed range's ends, widened over samples equal to them.
-  const double* a = s + cut;
+  const Real* a = s + cut;
   while (a > s && *(a - 1) == lo) --a;
-  const double* b = s + (n - cut);
+  const Real* b = s + (n - cut);
   while (b < s + n && *b == hi) ++b;
   for (int level = 0; level < config_.levels && hi > lo; ++level) {
-    const double width = (hi - lo) / config_.bins;
-    const double* best_begin = a;
-    const double* best_end = a;
-    const double* bin_begin = a;
+    const Real width = (hi - lo) / config_.bins;
+    const Real* best_begin = a;
+    const Real* best_end = a;
+    const Real* bin_begin = a;
     for (int j = 0; j < config_.bins; ++j) {
       // Bin j is [lo + j w, lo + (j + 1) w); the last one closes at hi.
-      const double* bin_end =
+      const Real* bin_end =
           j + 1 == config_.bins ? b : first_not_less(bin_begin, b - bin_begin, lo + (j + 1) * width);
       if (bin_end - bin_begin > best_end - best_begin) {
         best_begin = bin_begin;
@@ -268,4 +268,4 @@ double ModeFilter::exact_mode() const noexcept {
   return 0.5 * (a[(m - 1) / 2] + a[m / 2]);
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

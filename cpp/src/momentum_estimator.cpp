@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 namespace {
 
-int at_least_one(double periods) { return std::max(1, static_cast<int>(std::lround(periods))); }
+int at_least_one(Real periods) { return std::max(1, static_cast<int>(std::lround(periods))); }
 
 }  // namespace
 
@@ -20,7 +20,7 @@ MomentumSample MomentumSample::of(const Measurement& m, const ElbowAngle& elbow)
   return s;
 }
 
-MomentumRows::MomentumRows(double dt, const MomentumConfig& c) noexcept
+MomentumRows::MomentumRows(Real dt, const MomentumConfig& c) noexcept
     : dt_(dt),
       block_length_(at_least_one(c.block / dt)),
       blocks_(std::min(MomentumConfig::max_blocks,
@@ -67,9 +67,9 @@ bool MomentumRows::update(const MomentumSample& sample, const Vec2& torque, Regr
   if (stored_ < blocks_) return false;
 
   const MomentumSample& a = ring_[static_cast<std::size_t>(oldest_)].start;
-  const Eigen::Matrix<double, 7, 1> d = sample.ends - a.ends;
+  const Eigen::Matrix<Real, 7, 1> d = sample.ends - a.ends;
   // Trapezoidal rule over the samples a..b.
-  const double coriolis_integral =
+  const Real coriolis_integral =
       dt_ * (stored_coriolis_ + current_.coriolis_sum + 0.5 * (sample.coriolis - a.coriolis));
   row1 << d(0), d(1), d(2), d(3);
   row2 << d(4), d(5) + coriolis_integral, d(6);
@@ -77,7 +77,7 @@ bool MomentumRows::update(const MomentumSample& sample, const Vec2& torque, Regr
   return true;
 }
 
-MomentumEstimator::MomentumEstimator(double dt, const MomentumConfig& c) noexcept
+MomentumEstimator::MomentumEstimator(Real dt, const MomentumConfig& c) noexcept
     : rows_(dt, c),
       fit1_(std::exp(-dt / c.memory), c.min_pivot, c.max_relative_error, c.span / dt),
       fit2_(std::exp(-dt / c.memory), c.min_pivot, c.max_relative_error, c.span / dt),
@@ -120,10 +120,10 @@ bool MomentumEstimator::changed(const Regressor1& row1, const Regressor2& row2,
   // its usual level: a noisy encoder raises the usual level, a change of the
   // arm raises the recent one far above it.
   const Vec2 recent = error_energy_.cwiseQuotient(target_energy_);
-  const double floor = change_threshold_ * change_threshold_;
+  const Real floor = change_threshold_ * change_threshold_;
   bool both = true;
   for (int i = 0; i < 2; ++i) {
-    const double usual = usual_weight_(i) > 0.0 ? usual_error_(i) / usual_weight_(i) : 0.0;
+    const Real usual = usual_weight_(i) > 0.0 ? usual_error_(i) / usual_weight_(i) : 0.0;
     both = both && recent(i) > floor && recent(i) > change_ratio_ * usual;
     usual_error_(i) = history_decay_ * usual_error_(i) + recent(i);
     usual_weight_(i) = history_decay_ * usual_weight_(i) + 1.0;
@@ -156,10 +156,10 @@ bool MomentumEstimator::update(const Measurement& estimate, const ElbowAngle& el
   return false;
 }
 
-EstimateStatus MomentumEstimator::gate(double weight, double speed) const noexcept {
+EstimateStatus MomentumEstimator::gate(Real weight, Real speed) const noexcept {
   if (weight < min_weight_) return EstimateStatus::filling;
   if (speed < min_speed_) return EstimateStatus::low_excitation;
   return EstimateStatus::ok;
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -2,15 +2,15 @@
 
 #include <cmath>
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 // Refused arguments (validation.hpp): host builds throw; builds without
 // exceptions keep the previous value, or build the nominal arm at 1 ms.
-Plant::Plant(const ArmParams& params, double dt, int substeps)
+Plant::Plant(const ArmParams& params, Real dt, int substeps)
     : params_(params), dt_(dt), substeps_(substeps) {
   const bool bad = refused(check(params)) ||
                    refused(std::isfinite(dt) && dt > 0.0 ? Issue{} : Issue{"dt", "must be finite and > 0", dt}) ||
-                   refused(substeps >= 1 ? Issue{} : Issue{"substeps", "must be >= 1", double(substeps)});
+                   refused(substeps >= 1 ? Issue{} : Issue{"substeps", "must be >= 1", Real(substeps)});
   if (bad) {
     params_ = ArmParams::nominal();
     dt_ = 1e-3;
@@ -18,7 +18,7 @@ Plant::Plant(const ArmParams& params, double dt, int substeps)
   }
 }
 
-void Plant::reset(const Vec4& state, double time) {
+void Plant::reset(const Vec4& state, Real time) {
   if (refused(state.allFinite() ? Issue{} : Issue{"state", "every entry must be finite", state.sum()}) ||
       refused(std::isfinite(time) ? Issue{} : Issue{"time", "must be finite", time})) {
     return;
@@ -53,7 +53,7 @@ Vec4 Plant::derivative(const Vec4& x, const Vec2& tau) const noexcept {
 }
 
 const Vec4& Plant::step(const Vec2& tau) noexcept {
-  const double h = dt_ / substeps_;
+  const Real h = dt_ / substeps_;
   Vec4 x = state_;
   for (int i = 0; i < substeps_; ++i) {
     const Vec4 k1 = derivative(x, tau);
@@ -67,4 +67,4 @@ const Vec4& Plant::step(const Vec2& tau) noexcept {
   return state_;
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 ResidualDetector::Momentum ResidualDetector::momentum(const ArmParams& c, const ElbowAngle& elbow,
                                                       const Vec2& v) noexcept {
@@ -16,7 +16,7 @@ Vec2 ResidualDetector::momentum_rate(const Momentum& before, const Momentum& aft
   return (after.p - before.p) / dt_ + 0.5 * (before.beta + after.beta);
 }
 
-ResidualDetector::ResidualDetector(double dt, double link1_length, const ResidualConfig& c) noexcept
+ResidualDetector::ResidualDetector(Real dt, Real link1_length, const ResidualConfig& c) noexcept
     : dt_(dt),
       decay_(std::exp(-c.bandwidth * dt)),
       window_decay_(std::exp(-dt / c.window)),
@@ -29,7 +29,7 @@ ResidualDetector::ResidualDetector(double dt, double link1_length, const Residua
                    {0.0, 0.0, link1_length, 0.0, 0.0}}} {
   // Positions s of a point mass on link 2, from near the joint to past its tip.
   for (int i = 0; i < positions; ++i) {
-    const double s = 0.05 + 0.3 * i / (positions - 1);
+    const Real s = 0.05 + 0.3 * i / (positions - 1);
     position_weights_[static_cast<std::size_t>(i)] = Vec3(1.0, s * s, s);
   }
 }
@@ -67,7 +67,7 @@ void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, con
     primed_ = true;
     return;
   }
-  const double gain = 1.0 - decay_;
+  const Real gain = 1.0 - decay_;
   // With h = 1: r follows (h - 1) tau.
   // Row 1 of the dynamics needs c1, c2, c3, mu1; row 2 needs c2, c3, mu2.
   const ArmParams model1{p1(0), p1(1), p1(2), p1(3), 0.0};
@@ -100,10 +100,10 @@ void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, con
   for (int j = 0; j < 2; ++j) {
     Sums& s = sums_[static_cast<std::size_t>(j)];
     // The expected spread: sensor noise, and a model error that grows with the torque.
-    const double spread = std::hypot(noise_level(j), config_.model_error * filtered_torque_(j));
-    const double inv_noise = 1.0 / spread;
-    const double r = residual_(j) * inv_noise;
-    const double t = filtered_torque_(j) * inv_noise;
+    const Real spread = std::hypot(noise_level(j), config_.model_error * filtered_torque_(j));
+    const Real inv_noise = 1.0 / spread;
+    const Real r = residual_(j) * inv_noise;
+    const Real t = filtered_torque_(j) * inv_noise;
     const Vec3 w = payload_.row(j).transpose() * inv_noise;
     s.rr = window_decay_ * s.rr + r * r;
     s.rt = window_decay_ * s.rt + r * t;
@@ -141,12 +141,12 @@ void ResidualDetector::test(int j) noexcept {
   statistic_(j) = 0.0;
   bool holds = false;
   if (std::fabs(filtered_torque_(j)) >= config_.min_torque && own.tt > 0.0) {
-    const double g = own.rt / own.tt;
-    const double explained = own.rt * g;  // energy the fault fit removes, noise units
+    const Real g = own.rt / own.tt;
+    const Real explained = own.rt * g;  // energy the fault fit removes, noise units
     const bool significant = explained >= config_.significance * own.weight;  // mean square
     const bool explains = explained >= config_.explained * own.rr;
     const bool quiet = other.rr <= config_.quiet * other.weight;
-    const double h = 1.0 + g;
+    const Real h = 1.0 + g;
     // The payload fits, the test's costliest part, only when the rest holds.
     if (significant && explains && quiet && beats_every_payload(own, other, explained)) {
       statistic_(j) = (1.0 - h) / (1.0 - config_.partial_threshold);
@@ -157,19 +157,19 @@ void ResidualDetector::test(int j) noexcept {
   if (streak_[i] >= confirm_steps_) flag(j, 1.0 + own.rt / own.tt);
 }
 
-bool ResidualDetector::beats_every_payload(const Sums& own, const Sums& other, double explained) const noexcept {
-  const double total = own.rr + other.rr;
-  double payload_best = 0.0;
+bool ResidualDetector::beats_every_payload(const Sums& own, const Sums& other, Real explained) const noexcept {
+  const Real total = own.rr + other.rr;
+  Real payload_best = 0.0;
   const Vec3 rw = own.rw + other.rw;
-  const Eigen::Matrix3d ww = own.ww + other.ww;
+  const Eigen::Matrix<Real, 3, 3> ww = own.ww + other.ww;
   for (const Vec3& alpha : position_weights_) {
-    const double den = alpha.dot(ww * alpha);
+    const Real den = alpha.dot(ww * alpha);
     if (den > 0.0) payload_best = std::max(payload_best, alpha.dot(rw) * alpha.dot(rw) / den);
   }
   return total - payload_best >= config_.payload_margin * (total - explained);
 }
 
-void ResidualDetector::flag(int j, double h) noexcept {
+void ResidualDetector::flag(int j, Real h) noexcept {
   const auto i = static_cast<std::size_t>(j);
   h_hat_(j) = std::clamp(h, 0.0, 1.0);
   kind_[i] = h_hat_(j) < config_.total_threshold ? FaultKind::total : FaultKind::partial;
@@ -181,11 +181,11 @@ int ResidualDetector::compare_fits(const Vec2& shared1, const Vec2& shared2) noe
   if (!(shared1.minCoeff() > 0.0 && shared2.minCoeff() > 0.0)) return -1;
   // ratio > 1: joint 2's fit is the larger, so joint 2 lost torque (and vice versa).
   const Vec2 ratio = shared2.cwiseQuotient(shared1);
-  const double mean = 0.5 * (ratio(0) + ratio(1));
+  const Real mean = 0.5 * (ratio(0) + ratio(1));
   const bool agree = std::fabs(ratio(0) - ratio(1)) <= config_.ratio_agreement * mean;
   for (int j = 0; j < 2; ++j) {
     const auto i = static_cast<std::size_t>(j);
-    const double h = j == 1 ? 1.0 / mean : mean;
+    const Real h = j == 1 ? 1.0 / mean : mean;
     const bool holds = agree && h < config_.partial_threshold && kind_[i] == FaultKind::none &&
                        kind_[1 - i] == FaultKind::none;
     structural_streak_[i] = holds ? saturating_increment(structural_streak_[i]) : 0;
@@ -197,4 +197,4 @@ int ResidualDetector::compare_fits(const Vec2& shared1, const Vec2& shared2) noe
   return -1;
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -8,36 +8,36 @@
 #include <stdexcept>
 #include <string>
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 namespace {
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr Real nan = std::numeric_limits<Real>::quiet_NaN();
 
 // The first control period k with k dt >= time, tolerating the rounding of a
 // time given as a multiple of dt.
-std::int64_t first_step_at(double time, double dt) {
+std::int64_t first_step_at(Real time, Real dt) {
   return static_cast<std::int64_t>(std::ceil(time / dt - 1e-9));
 }
 
 template <class Event>
-std::int64_t step_of(const Event& e, double dt) {
+std::int64_t step_of(const Event& e, Real dt) {
   return first_step_at(e.time, dt);
 }
 
-void store(std::vector<double>& column, std::int64_t k, const Vec2& x) {
+void store(std::vector<Real>& column, std::int64_t k, const Vec2& x) {
   column[static_cast<std::size_t>(2 * k)] = x(0);
   column[static_cast<std::size_t>(2 * k + 1)] = x(1);
 }
 
 template <int N>
-void store(std::vector<double>& column, std::int64_t k, const Eigen::Matrix<double, N, 1>& x,
+void store(std::vector<Real>& column, std::int64_t k, const Eigen::Matrix<Real, N, 1>& x,
            bool valid) {
   for (int i = 0; i < N; ++i) column[static_cast<std::size_t>(N * k + i)] = valid ? x(i) : nan;
 }
 
-Eigen::Matrix<double, 5, 1> as_vector(const ArmParams& p) {
-  Eigen::Matrix<double, 5, 1> x;
+Eigen::Matrix<Real, 5, 1> as_vector(const ArmParams& p) {
+  Eigen::Matrix<Real, 5, 1> x;
   x << p.c1, p.c2, p.c3, p.mu1, p.mu2;
   return x;
 }
@@ -105,11 +105,11 @@ std::string validation_error(const SimulationSetup& s) {
   }
   if (out.tellp() > 0) return out.str();
 
-  const double duration = static_cast<double>(s.steps) * s.dt;
-  const auto in_run = [&](double t) { return std::isfinite(t) && t >= 0.0 && t < duration; };
+  const Real duration = static_cast<Real>(s.steps) * s.dt;
+  const auto in_run = [&](Real t) { return std::isfinite(t) && t >= 0.0 && t < duration; };
   // Per kind: sorted by time, never two of a kind (and joint) at once; a joint's
   // sensor fault ends before its next begins.
-  double last_change = -1.0;
+  Real last_change = -1.0;
   for (const auto& e : s.param_changes) {
     if (!in_run(e.time)) out << "events: time must be in [0, duration=" << duration << ") (got " << e.time << ")";
     else if (e.time <= last_change) out << "events: must be sorted by time, without two of a kind at once (ParamChange at t=" << e.time << ")";
@@ -117,8 +117,8 @@ std::string validation_error(const SimulationSetup& s) {
     if (out.tellp() > 0) return out.str();
     last_change = e.time;
   }
-  double last_fault[2] = {-1.0, -1.0};
-  double last_any_fault = -1.0;
+  Real last_fault[2] = {-1.0, -1.0};
+  Real last_any_fault = -1.0;
   for (const auto& e : s.faults) {
     if (!in_run(e.time)) out << "events: time must be in [0, duration=" << duration << ") (got " << e.time << ")";
     else if (e.joint != 1 && e.joint != 2) out << "events: ActuatorFault.joint must be 1 or 2 (got " << e.joint << ")";
@@ -129,8 +129,8 @@ std::string validation_error(const SimulationSetup& s) {
     if (out.tellp() > 0) return out.str();
     last_fault[e.joint - 1] = last_any_fault = e.time;
   }
-  double sensor_start[2] = {-1.0, -1.0};
-  double sensor_end[2] = {-1.0, -1.0};
+  Real sensor_start[2] = {-1.0, -1.0};
+  Real sensor_end[2] = {-1.0, -1.0};
   for (const auto& e : s.sensor_faults) {
     if (!in_run(e.time)) out << "events: time must be in [0, duration=" << duration << ") (got " << e.time << ")";
     else if (e.joint != 1 && e.joint != 2) out << "events: SensorFault.joint must be 1 or 2 (got " << e.joint << ")";
@@ -152,7 +152,7 @@ SimulationLog simulate(const SimulationSetup& s) {
   Encoder encoder(s.sensor);
   Controller controller(s.controller, s.initial_estimate);
   const Trajectory& desired = *s.desired;
-  const double horizon_time = s.controller.horizon_time();
+  const Real horizon_time = s.controller.horizon_time();
   const bool exact = s.controller.differentiation == Differentiation::exact;
 
   Vec4 start;
@@ -166,7 +166,7 @@ SimulationLog simulate(const SimulationSetup& s) {
   // Per sensor fault: its first and one-past-last step, and the angle it froze at.
   struct ActiveSensorFault {
     std::int64_t begin, end;
-    double held = 0.0;
+    Real held = 0.0;
   };
   std::vector<ActiveSensorFault> sensor_windows;
   for (const auto& f : s.sensor_faults) {
@@ -186,7 +186,7 @@ SimulationLog simulate(const SimulationSetup& s) {
       gains(f.joint - 1) = f.gain;
       plant.set_fault_gains(gains);
     }
-    const double t = static_cast<double>(k) * s.dt;
+    const Real t = static_cast<Real>(k) * s.dt;
     const Vec4& x = plant.state();
     const Vec2 theta = x.head<2>();
     Vec2 measured = encoder.read(k, theta);
@@ -224,4 +224,4 @@ SimulationLog simulate(const SimulationSetup& s) {
   return log;
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 Supervisor::Supervisor(const ControllerConfig& c) noexcept
     : trip_error_(c.trip_error),
@@ -31,7 +31,7 @@ bool Supervisor::tracking_lost(const Vec2& error, const Vec2& velocity) const no
          velocity.cwiseAbs().maxCoeff() > trip_velocity_;
 }
 
-Mode Supervisor::update(double t, const Vec2& error, const Vec2& velocity, bool fault_stop,
+Mode Supervisor::update(Real t, const Vec2& error, const Vec2& velocity, bool fault_stop,
                         bool fault_flagged, std::int64_t estimates_produced) noexcept {
   if (mode_ == Mode::safe_stop) return mode_;
   if (fault_stop) {
@@ -64,8 +64,8 @@ Mode Supervisor::update(double t, const Vec2& error, const Vec2& velocity, bool 
   return mode_;
 }
 
-Vec2 Supervisor::excitation_torque(double t) const noexcept {
+Vec2 Supervisor::excitation_torque(Real t) const noexcept {
   return -amplitude_ * std::sin(frequency_ * t);
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

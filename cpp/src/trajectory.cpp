@@ -5,12 +5,12 @@
 #include <stdexcept>
 #include <string>
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 namespace {
 
 // 10 s^3 - 15 s^4 + 6 s^5: the minimum-jerk blend from 0 to 1 over s in [0, 1].
-double minimum_jerk(double s) noexcept { return s * s * s * (10.0 + s * (-15.0 + 6.0 * s)); }
+Real minimum_jerk(Real s) noexcept { return s * s * s * (10.0 + s * (-15.0 + 6.0 * s)); }
 
 bool all_finite(const std::vector<Vec2>& rows) {
   for (const Vec2& row : rows) {
@@ -21,7 +21,7 @@ bool all_finite(const std::vector<Vec2>& rows) {
 
 }  // namespace
 
-KnotTable::KnotTable(std::vector<double> times, std::vector<Vec2> theta)
+KnotTable::KnotTable(std::vector<Real> times, std::vector<Vec2> theta)
     : times_(std::move(times)), theta_(std::move(theta)) {
   if (times_.size() < 2) throw std::invalid_argument("t: needs at least 2 samples");
   if (theta_.size() != times_.size()) {
@@ -38,7 +38,7 @@ KnotTable::KnotTable(std::vector<double> times, std::vector<Vec2> theta)
   if (!all_finite(theta_)) throw std::invalid_argument("theta: must be finite");
 }
 
-void KnotTable::locate(double t, std::size_t& i, double& w) const noexcept {
+void KnotTable::locate(Real t, std::size_t& i, Real& w) const noexcept {
   if (!(t > times_.front())) {
     i = 0;
     w = 0.0;
@@ -54,17 +54,17 @@ void KnotTable::locate(double t, std::size_t& i, double& w) const noexcept {
   w = (t - times_[i]) / (times_[i + 1] - times_[i]);
 }
 
-Vec2 SampledTrajectory::at(double t) const noexcept {
+Vec2 SampledTrajectory::at(Real t) const noexcept {
   std::size_t i;
-  double w;
+  Real w;
   knots_.locate(t, i, w);
   const std::vector<Vec2>& theta = knots_.theta();
   return (1.0 - w) * theta[i] + w * theta[i + 1];
 }
 
-Vec2 WaypointTrajectory::at(double t) const noexcept {
+Vec2 WaypointTrajectory::at(Real t) const noexcept {
   std::size_t i;
-  double w;
+  Real w;
   knots_.locate(t, i, w);
   const std::vector<Vec2>& theta = knots_.theta();
   return theta[i] + minimum_jerk(w) * (theta[i + 1] - theta[i]);
@@ -72,7 +72,7 @@ Vec2 WaypointTrajectory::at(double t) const noexcept {
 
 SineSumTrajectory::SineSumTrajectory(const Vec2& offset, std::vector<Vec2> amplitude,
                                      std::vector<Vec2> frequency, std::vector<Vec2> phase,
-                                     double ramp_time)
+                                     Real ramp_time)
     : offset_(offset),
       amplitude_(std::move(amplitude)),
       frequency_(std::move(frequency)),
@@ -94,8 +94,8 @@ SineSumTrajectory::SineSumTrajectory(const Vec2& offset, std::vector<Vec2> ampli
   }
 }
 
-Vec2 SineSumTrajectory::at(double t) const noexcept {
-  const double ramp =
+Vec2 SineSumTrajectory::at(Real t) const noexcept {
+  const Real ramp =
       !(t < ramp_time_) ? 1.0 : (t > 0.0 ? minimum_jerk(t / ramp_time_) : 0.0);
   Vec2 sum = Vec2::Zero();
   for (std::size_t k = 0; k < amplitude_.size(); ++k) {
@@ -107,4 +107,4 @@ Vec2 SineSumTrajectory::at(double t) const noexcept {
   return offset_ + ramp * sum;
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -6,7 +6,7 @@
 #include "anmpc/validation_messages.hpp"
 #endif
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 bool refused(const Issue& issue) {
   if (!issue) return false;
@@ -17,4 +17,4 @@ bool refused(const Issue& issue) {
 #endif
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 std::string message(const Issue& issue) {
   if (!issue) return {};
@@ -16,4 +16,4 @@ std::string validation_error(const ArmParams& params) { return message(check(par
 
 std::string validation_error(const ControllerConfig& config) { return message(check(config)); }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -36,12 +36,8 @@ long allocations_in_loop(const anmpc::ControllerConfig& config) {
 }
 
 int main() {
-  anmpc::ControllerConfig momentum;
-  momentum.estimator = anmpc::Estimator::momentum;
-  momentum.detector = anmpc::Detector::residual;
-  momentum.hold_horizon = 0.15;
   const long paper_chain = allocations_in_loop(anmpc::ControllerConfig{});
-  const long momentum_chain = allocations_in_loop(momentum);
+  const long momentum_chain = allocations_in_loop(anmpc::momentum_chain_config());
   CHECK(paper_chain == 0);
   CHECK(momentum_chain == 0);
   std::printf("no_allocation: %ld (paper chain) and %ld (momentum chain) allocations in 1e5 closed-loop steps\n",

@@ -6,7 +6,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SineSumTrajectory', 'StepInfo', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'mass_matrix', 'max_substeps', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate', 'simulation_error']
+__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SineSumTrajectory', 'StepInfo', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate', 'simulation_error']
 class ArmParams:
     """
     Lumped parameters of the two-link arm (docs/design.md §1); immutable.
@@ -900,6 +900,10 @@ def kinematic_filter(theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float
     """
 def mass_matrix(params: ArmParams, theta2: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
     ...
+def momentum_chain_config() -> CoreConfig:
+    """
+    The momentum chain's core config (anmpc.ControllerConfig.momentum_chain() makes the same).
+    """
 def momentum_rows(theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], torque: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], dt: typing.SupportsFloat | typing.SupportsIndex, span: typing.SupportsFloat | typing.SupportsIndex = 0.2, block: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> tuple:
     """
     The momentum regressor's rows over sampled motion (for tests and studies of the method).

@@ -185,6 +185,21 @@ class ControllerConfig:
         return cls(**{**MOMENTUM_CHAIN, **changes})
 
 
-# The settings that make the momentum chain: its estimator and detector, and
-# the law's horizon while holding still.
-MOMENTUM_CHAIN = dict(estimator="momentum", detector="residual", hold_horizon=0.15)
+def _settings_apart(core: _core.CoreConfig) -> dict:
+    """The fields where `core` differs from the core's defaults, as ControllerConfig takes them."""
+    settings = {}
+    for field in dataclasses.fields(ControllerConfig):
+        value = getattr(core, field.name)
+        if np.array_equal(np.asarray(value), np.asarray(getattr(_CORE, field.name))):
+            continue
+        if field.name in _CORE_ENUMS:
+            value = value.name
+        elif field.name in _PAIRS:
+            value = tuple(float(v) for v in value)
+        settings[field.name] = value
+    return settings
+
+
+# The settings that make the momentum chain (its estimator and detector, and the
+# law's horizon while holding still), as the core's momentum_chain_config() sets them.
+MOMENTUM_CHAIN = _settings_apart(_core.momentum_chain_config())

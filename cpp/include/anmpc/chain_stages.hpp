@@ -15,10 +15,11 @@
 #include "anmpc/kinematic_filter.hpp"
 #include "anmpc/mode_filter.hpp"
 #include "anmpc/momentum_estimator.hpp"
+#include "anmpc/precision.hpp"
 #include "anmpc/residual_detector.hpp"
 #include "anmpc/window_estimator.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 // The paper's chain: backward differences, the window estimators, the mode
 // filters and the paper's detector.
@@ -38,7 +39,7 @@ struct PaperStages {
 // The momentum chain: the kinematic filters, the momentum least squares and
 // the residual detector, with the fits the law and the residual use.
 struct MomentumStages {
-  MomentumStages(const ControllerConfig& config, const ArmParams& initial_estimate, double link1_length);
+  MomentumStages(const ControllerConfig& config, const ArmParams& initial_estimate, Real link1_length);
   void reset(const ArmParams& initial_estimate) noexcept;
   // The fits start again from the initial estimate (at reset, and when the arm changed).
   void restart_fits(const ArmParams& initial_estimate) noexcept;
@@ -57,4 +58,4 @@ struct MomentumStages {
   bool refitted[2] = {true, true};
 };
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

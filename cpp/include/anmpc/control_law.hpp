@@ -4,19 +4,20 @@
 
 #include "anmpc/arm_model.hpp"
 #include "anmpc/differentiator.hpp"
+#include "anmpc/precision.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 // theta(k+H) predicted by (8) for a constant acceleration over the horizon.
 inline Vec2 predicted_angle(const Measurement& m, const Vec2& acceleration,
-                            double horizon_time) noexcept {
+                            Real horizon_time) noexcept {
   return m.theta + m.velocity * horizon_time +
          0.5 * acceleration * horizon_time * horizon_time;
 }
 
 // theta_ddot* of (9): the constant acceleration for which (8) lands on `reference`.
 inline Vec2 predictive_acceleration(const Measurement& m, const Vec2& reference,
-                                    double horizon_time) noexcept {
+                                    Real horizon_time) noexcept {
   return (2.0 / (horizon_time * horizon_time)) *
          (reference - m.velocity * horizon_time - m.theta);
 }
@@ -25,9 +26,9 @@ inline Vec2 predictive_acceleration(const Measurement& m, const Vec2& reference,
 // `elbow` is the trig of m.theta(1).
 inline Vec2 predictive_torque(const ArmParams& estimate, const Measurement& m,
                               const ElbowAngle& elbow, const Vec2& reference,
-                              double horizon_time) noexcept {
+                              Real horizon_time) noexcept {
   return inverse_dynamics(estimate, elbow, m.velocity,
                           predictive_acceleration(m, reference, horizon_time));
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

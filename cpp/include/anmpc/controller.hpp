@@ -14,12 +14,13 @@
 #include "anmpc/arm_model.hpp"
 #include "anmpc/chain_stages.hpp"
 #include "anmpc/controller_config.hpp"
+#include "anmpc/precision.hpp"
 #include "anmpc/supervisor.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 // Largest angle accepted as a measurement, rad.
-constexpr double max_measured_angle = 1e3;
+constexpr Real max_measured_angle = 1e3;
 
 // What one step decided and saw, whole after every step, including the steps
 // that stop or are refused (these leave the estimators and the detector as
@@ -55,9 +56,9 @@ class Controller {
   // One control period in backward-difference mode: theta is the measured
   // angle at t, desired = theta_s(t), desired_ahead = theta_s(t + H dt).
   // Never allocates, never throws, never returns a non-finite torque.
-  Vec2 step(double t, const Vec2& theta, const Vec2& desired, const Vec2& desired_ahead) noexcept;
+  Vec2 step(Real t, const Vec2& theta, const Vec2& desired, const Vec2& desired_ahead) noexcept;
   // The same with measured velocity and acceleration (Differentiation::exact).
-  Vec2 step_exact(double t, const Measurement& measurement, const Vec2& desired,
+  Vec2 step_exact(Real t, const Measurement& measurement, const Vec2& desired,
                   const Vec2& desired_ahead) noexcept;
 
   const ControllerConfig& config() const noexcept { return config_; }
@@ -72,8 +73,8 @@ class Controller {
   const Measurement& measurement() const noexcept { return measurement_; }
 
  private:
-  Vec2 run(double t, const Vec2& desired, const Vec2& desired_ahead) noexcept;
-  bool accept_input(double t, const Vec2& theta, const Vec2& desired,
+  Vec2 run(Real t, const Vec2& desired, const Vec2& desired_ahead) noexcept;
+  bool accept_input(Real t, const Vec2& theta, const Vec2& desired,
                     const Vec2& desired_ahead) noexcept;
   void estimate_parameters(const ElbowAngle& elbow) noexcept;
   void estimate_paper(const ElbowAngle& elbow) noexcept;
@@ -89,7 +90,7 @@ class Controller {
   // A flagged joint whose torque is switched off while the other goes on.
   bool torque_off(int joint_index) const noexcept;
   Vec4 joint1_from_point_mass(const Vec3& p2) const noexcept;
-  Vec2 control_torque(double t, const Vec2& desired, const Vec2& desired_ahead,
+  Vec2 control_torque(Real t, const Vec2& desired, const Vec2& desired_ahead,
                       const ElbowAngle& elbow) const noexcept;
   Vec2 finish(Vec2 torque) noexcept;
 
@@ -125,9 +126,9 @@ class Controller {
   std::int64_t estimates_produced_ = 0;
   Vec2 torque_lag1_ = Vec2::Zero();  // tau(k-1)
   Vec2 torque_lag2_ = Vec2::Zero();  // tau(k-2)
-  double last_time_ = 0.0;
+  Real last_time_ = 0.0;
   bool has_stepped_ = false;
   bool built_invalid_ = false;  // no-exceptions builds: made from an invalid config
 };
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

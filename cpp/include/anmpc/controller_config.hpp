@@ -5,12 +5,13 @@
 
 #include "anmpc/mode_filter.hpp"
 #include "anmpc/momentum_estimator.hpp"
+#include "anmpc/precision.hpp"
 #include "anmpc/reference.hpp"
 #include "anmpc/residual_detector.hpp"
 #include "anmpc/types.hpp"
 #include "anmpc/validation.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 // Each enum is followed by its names, in its order, as Python and the scenario files spell them.
 enum class Differentiation { backward, exact };
@@ -32,9 +33,9 @@ enum class OnPartial { compensate, stop };
 constexpr const char* on_partial_names[] = {"compensate", "stop"};
 
 struct ControllerConfig {
-  static constexpr double unbounded = std::numeric_limits<double>::infinity();
+  static constexpr Real unbounded = std::numeric_limits<Real>::infinity();
 
-  double dt = 1e-3;
+  Real dt = 1e-3;
   int horizon = 10;  // H, in control periods; 1 is the paper's (unstable) law
   Vec2 t_max{10.0, 10.0};
   Vec2 t_min{0.0, 0.0};
@@ -43,25 +44,25 @@ struct ControllerConfig {
   Differentiation differentiation = Differentiation::backward;
 
   Pairing pairing = Pairing::average;
-  double tau_min = 1e-9;   // skip a window whose torques are all below this
-  double cond_max = 1e18;  // skip a window whose Hadamard proxy of cond() exceeds this
+  Real tau_min = 1e-9;   // skip a window whose torques are all below this
+  Real cond_max = 1e18;  // skip a window whose Hadamard proxy of cond() exceeds this
   ModeFilterConfig mode_filter{};
 
   Vec2 v_threshold{1.0, 0.5};
   int confirm_steps = 1;
   OnFault on_fault = OnFault::stop_all;
 
-  double trip_error = 0.5;           // rad; any |eps_i| above it starts excitation
-  double trip_velocity = unbounded;  // rad/s; off by default
+  Real trip_error = 0.5;           // rad; any |eps_i| above it starts excitation
+  Real trip_velocity = unbounded;  // rad/s; off by default
   Vec2 excitation_amplitude{10.0, 6.0};
-  double excitation_frequency = 5.0;  // rad/s: tau_i = -A_i sin(w t)
-  double excitation_duration = 1.0;   // s
+  Real excitation_frequency = 5.0;  // rad/s: tau_i = -A_i sin(w t)
+  Real excitation_duration = 1.0;   // s
 
   Vec2 tau_max{unbounded, unbounded};  // per-joint saturation; unbounded = none
 
   // s; > 0: while the desired path is still, the law's horizon is this long
   // instead of horizon * dt. 0 (the paper's law) keeps one horizon.
-  double hold_horizon = 0.0;
+  Real hold_horizon = 0.0;
 
   Estimator estimator = Estimator::paper;
   Detector detector = Detector::paper;
@@ -69,10 +70,15 @@ struct ControllerConfig {
   MomentumConfig momentum{};
   ResidualConfig residual{};
 
-  double horizon_time() const noexcept { return horizon * dt; }
+  Real horizon_time() const noexcept { return horizon * dt; }
 };
+
+// The momentum chain: the momentum estimator with the residual detector, for
+// real encoders, and a softer hold at standstill; every other setting at its
+// default. Python's ControllerConfig.momentum_chain() makes the same.
+ControllerConfig momentum_chain_config() noexcept;
 
 // The first rule the config breaks, if any.
 Issue check(const ControllerConfig& config) noexcept;
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -2,9 +2,10 @@
 // acceleration are backward differences.
 #pragma once
 
+#include "anmpc/precision.hpp"
 #include "anmpc/types.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 // Angle, velocity and acceleration as the controller sees them at one sample.
 struct Measurement {
@@ -15,7 +16,7 @@ struct Measurement {
 
 class BackwardDifferentiator {
  public:
-  explicit BackwardDifferentiator(double dt) noexcept : inv_dt_(1.0 / dt) {}
+  explicit BackwardDifferentiator(Real dt) noexcept : inv_dt_(1.0 / dt) {}
 
   void reset() noexcept { primed_ = false; }
 
@@ -34,9 +35,9 @@ class BackwardDifferentiator {
   }
 
  private:
-  double inv_dt_;
+  Real inv_dt_;
   bool primed_ = false;
   Measurement last_;
 };
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

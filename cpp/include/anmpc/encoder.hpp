@@ -7,15 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "anmpc/precision.hpp"
 #include "anmpc/types.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 struct EncoderConfig {
   static constexpr int max_delay_periods = 100000;
 
-  double counts_per_rev = 0.0;  // 0: no quantization
-  double noise_std = 0.0;       // rad, per joint, independent
+  Real counts_per_rev = 0.0;  // 0: no quantization
+  Real noise_std = 0.0;       // rad, per joint, independent
   int delay_periods = 0;
   std::uint64_t seed = 0;
 };
@@ -41,8 +42,8 @@ class Encoder {
   Vec2 sample(std::int64_t k, const Vec2& theta) const noexcept;
 
   EncoderConfig config_;
-  double step_;                // rad per count; 0 without quantization
+  Real step_;                // rad per count; 0 without quantization
   std::vector<Vec2> history_;  // ring of the last delay_periods + 1 readings
 };
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

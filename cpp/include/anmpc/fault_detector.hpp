@@ -4,9 +4,10 @@
 
 #include <array>
 
+#include "anmpc/precision.hpp"
 #include "anmpc/types.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 class FaultDetector {
  public:
@@ -41,4 +42,4 @@ class FaultDetector {
   std::array<bool, 2> fault_{false, false};
 };
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -13,16 +13,17 @@
 #include <cmath>
 
 #include "anmpc/differentiator.hpp"
+#include "anmpc/precision.hpp"
 #include "anmpc/types.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 class KinematicFilter {
  public:
   // bandwidth in rad/s; the gains hold for this dt only.
-  KinematicFilter(double bandwidth, double dt) noexcept : dt_(dt) {
-    const double p = std::exp(-bandwidth * dt);
-    const double q = 1.0 - p;
+  KinematicFilter(Real bandwidth, Real dt) noexcept : dt_(dt) {
+    const Real p = std::exp(-bandwidth * dt);
+    const Real q = 1.0 - p;
     gain_angle_ = 1.0 - p * p * p;
     gain_velocity_ = 1.5 * q * q * (1.0 + p);
     gain_acceleration_ = 0.5 * q * q * q;
@@ -56,8 +57,8 @@ class KinematicFilter {
   const Measurement& estimate() const noexcept { return estimate_; }
 
  private:
-  double dt_;
-  double gain_angle_, gain_velocity_, gain_acceleration_;
+  Real dt_;
+  Real gain_angle_, gain_velocity_, gain_acceleration_;
   bool primed_ = false;
   Vec2 angle_ = Vec2::Zero();
   Vec2 step_velocity_ = Vec2::Zero();
@@ -65,4 +66,4 @@ class KinematicFilter {
   Measurement estimate_;
 };
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -23,9 +23,10 @@
 #include <array>
 #include <cstdint>
 
+#include "anmpc/precision.hpp"
 #include "anmpc/storage.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 enum class ModeMethod : std::uint8_t { exact, grid };
 constexpr const char* mode_method_names[] = {"exact", "grid"};
@@ -33,7 +34,7 @@ constexpr const char* mode_method_names[] = {"exact", "grid"};
 struct ModeFilterConfig {
   int window = 200;     // N: the last N produced estimates
   int min_fill = 50;    // until then the filter reports its prior
-  double trim = 0.1;    // quantile cut at each end of the window
+  Real trim = 0.1;    // quantile cut at each end of the window
   int bins = 8;
   int levels = 3;
   int stride = 1;       // recompute the mode every `stride` samples; 1 = every sample
@@ -50,40 +51,40 @@ class ModeFilter {
   // Allocates its buffers here, never afterwards. The config must be valid
   // (ControllerConfig validation checks it).
   // `phase` in [0, stride) picks which of every `stride` samples refreshes the mode.
-  ModeFilter(const ModeFilterConfig& config, double prior, int phase = 0);
+  ModeFilter(const ModeFilterConfig& config, Real prior, int phase = 0);
 
-  void reset(double prior) noexcept;
+  void reset(Real prior) noexcept;
   // sample must be finite. `scratch` holds at least `window` doubles: the grid
   // method sorts a copy of the window into it when it rebuilds (filters that
   // run one after another may share it).
-  void push(double sample, double* scratch) noexcept;
+  void push(Real sample, Real* scratch) noexcept;
 
-  double value() const noexcept { return count_ >= config_.min_fill ? mode_ : prior_; }
+  Real value() const noexcept { return count_ >= config_.min_fill ? mode_ : prior_; }
   int size() const noexcept { return count_; }
   // Grid method: rebuilds since reset (for tests and benchmarks).
   long rebuilds() const noexcept { return rebuilds_; }
 
  private:
-  void insert_sorted(double sample, double leaving, bool full) noexcept;
-  double exact_mode() const noexcept;
+  void insert_sorted(Real sample, Real leaving, bool full) noexcept;
+  Real exact_mode() const noexcept;
   // Grid method.
-  int cell_of(double x) const noexcept {  // -1 outside the grid
+  int cell_of(Real x) const noexcept {  // -1 outside the grid
     if (!(x >= grid_lo_ && x <= grid_hi_)) return -1;
     const int cell = static_cast<int>((x - grid_lo_) * cell_scale_);
     return cell < cells_ ? cell : cells_ - 1;  // the top end closes the last cell
   }
   int parent(int cell) const noexcept { return parent_shift_ >= 0 ? cell >> parent_shift_ : cell / config_.bins; }
-  void count(double x, int delta) noexcept;
+  void count(Real x, int delta) noexcept;
   // Whether the densest path survives a change of `delta` at the cells `index`
   // (one per level, coarse to fine), the counts already changed; keeps
   // runner_up_ an upper bound of the path's rivals.
   bool path_survives(const int* index, int delta) noexcept;
-  void rebuild(double* scratch) noexcept;
-  double grid_mode() noexcept;
+  void rebuild(Real* scratch) noexcept;
+  Real grid_mode() noexcept;
 
   ModeFilterConfig config_;
-  double prior_;
-  double mode_;
+  Real prior_;
+  Real mode_;
   SampleBuffer ring_;    // arrival order, to know which sample leaves
   SortedBuffer sorted_;  // exact: the same samples, ascending
   // grid: counts per level, level l (1..levels) at offset bins + ... + bins^(l-1)
@@ -97,9 +98,9 @@ class ModeFilter {
   std::array<GridCount, grid_levels_capacity> runner_up_{};
   std::array<GridIndex, grid_levels_capacity> level_offset_{};  // where each level's counts start
   bool path_valid_ = false;
-  double grid_lo_ = 0.0;  // the grid spans [grid_lo_, grid_hi_]
-  double grid_hi_ = 0.0;
-  double cell_scale_ = 0.0;  // cells per unit of the estimate
+  Real grid_lo_ = 0.0;  // the grid spans [grid_lo_, grid_hi_]
+  Real grid_hi_ = 0.0;
+  Real cell_scale_ = 0.0;  // cells per unit of the estimate
   int cells_ = 1;            // bins^levels
   int parent_shift_ = -1;    // log2(bins) when bins is a power of two
   int outside_ = 0;          // window samples outside the grid
@@ -111,4 +112,4 @@ class ModeFilter {
   int tick_ = 0;  // samples since reset, modulo stride
 };
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

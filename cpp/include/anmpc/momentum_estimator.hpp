@@ -35,9 +35,10 @@
 
 #include "anmpc/arm_model.hpp"
 #include "anmpc/differentiator.hpp"
+#include "anmpc/precision.hpp"
 #include "anmpc/window_estimator.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 struct MomentumConfig {
 #if defined(ANMPC_STATIC_MOMENTUM_BLOCKS)
@@ -46,33 +47,33 @@ struct MomentumConfig {
   static constexpr int max_blocks = 64;
 #endif
 
-  double velocity_bandwidth = 250.0;  // rad/s, the kinematic filter's poles
-  double span = 0.2;                  // s, the length of a row's interval
-  double block = 0.01;                // s, the interval's granularity
-  double memory = 1.0;                // s, time constant of the least-squares forgetting
-  double min_pivot = 1e-4;            // smallest Jacobi-scaled Cholesky pivot accepted
-  double max_relative_error = 0.1;    // largest standard error of an accepted parameter, relative
-  double min_speed = 0.05;            // rad/s: RMS row norm below which a fit is not trusted (rows of a still arm)
-  double min_rows = 0.1;              // s of rows a fit needs after a (re)start
-  double change_window = 0.05;        // s, time constant of the rows' prediction-error test
-  double change_threshold = 0.2;      // relative RMS prediction error, on both joints, that restarts the fits
-  double change_ratio = 10.0;         // and how many times its usual (slow) mean square it must be
-  double change_history = 2.0;        // s, time constant of that usual level
-  double change_floor = 0.05;         // N m: a row's torque integral counts as at least this times its span
+  Real velocity_bandwidth = 250.0;  // rad/s, the kinematic filter's poles
+  Real span = 0.2;                  // s, the length of a row's interval
+  Real block = 0.01;                // s, the interval's granularity
+  Real memory = 1.0;                // s, time constant of the least-squares forgetting
+  Real min_pivot = 1e-4;            // smallest Jacobi-scaled Cholesky pivot accepted
+  Real max_relative_error = 0.1;    // largest standard error of an accepted parameter, relative
+  Real min_speed = 0.05;            // rad/s: RMS row norm below which a fit is not trusted (rows of a still arm)
+  Real min_rows = 0.1;              // s of rows a fit needs after a (re)start
+  Real change_window = 0.05;        // s, time constant of the rows' prediction-error test
+  Real change_threshold = 0.2;      // relative RMS prediction error, on both joints, that restarts the fits
+  Real change_ratio = 10.0;         // and how many times its usual (slow) mean square it must be
+  Real change_history = 2.0;        // s, time constant of that usual level
+  Real change_floor = 0.05;         // N m: a row's torque integral counts as at least this times its span
 };
 
 // An exponentially weighted least-squares fit of N parameters.
 template <int N>
 class ForgettingLeastSquares {
  public:
-  using Row = Eigen::Matrix<double, 1, N>;
-  using Vector = Eigen::Matrix<double, N, 1>;
-  using Matrix = Eigen::Matrix<double, N, N>;
+  using Row = Eigen::Matrix<Real, 1, N>;
+  using Vector = Eigen::Matrix<Real, N, 1>;
+  using Matrix = Eigen::Matrix<Real, N, N>;
 
   // `correlated_rows`: how many consecutive rows share their information (rows
   // overlap along an interval), which inflates the naive standard errors.
-  ForgettingLeastSquares(double forgetting, double min_pivot, double max_relative_error,
-                         double correlated_rows) noexcept
+  ForgettingLeastSquares(Real forgetting, Real min_pivot, Real max_relative_error,
+                         Real correlated_rows) noexcept
       : forgetting_(forgetting),
         min_pivot_(min_pivot),
         max_relative_error_(max_relative_error),
@@ -86,13 +87,13 @@ class ForgettingLeastSquares {
     weight_ = 0.0;
   }
 
-  double weight() const noexcept { return weight_; }
+  Real weight() const noexcept { return weight_; }
 
   // Each row enters scaled to unit norm (rows shorter than `floor` are not
   // scaled up): a burst of large rows, as after a fault, then weighs as many
   // rows as it holds, not as its size.
-  void add(const Row& row, double target, double floor) noexcept {
-    const double scale = 1.0 / std::max(row.norm(), floor);
+  void add(const Row& row, Real target, Real floor) noexcept {
+    const Real scale = 1.0 / std::max(row.norm(), floor);
     const Row unit = scale * row;
     information_ = forgetting_ * information_ + unit.transpose() * unit;
     row_energy_ = forgetting_ * row_energy_ + row.squaredNorm();
@@ -102,7 +103,7 @@ class ForgettingLeastSquares {
   }
 
   // RMS norm of the rows as they came, before scaling.
-  double row_rms() const noexcept { return weight_ > 0.0 ? std::sqrt(row_energy_ / weight_) : 0.0; }
+  Real row_rms() const noexcept { return weight_ > 0.0 ? std::sqrt(row_energy_ / weight_) : 0.0; }
 
   // Solves the normal equations into `estimate` when well conditioned and
   // every parameter's standard error (from the fit's own residual) is within
@@ -119,45 +120,45 @@ class ForgettingLeastSquares {
     // and the smallest measures how nearly dependent the columns are.
     Matrix l = Matrix::Zero();
     for (int j = 0; j < N; ++j) {
-      double pivot = information_(j, j) * scale(j) * scale(j);
+      Real pivot = information_(j, j) * scale(j) * scale(j);
       for (int k = 0; k < j; ++k) pivot -= l(j, k) * l(j, k);
       if (!(pivot > min_pivot_)) return EstimateStatus::ill_conditioned;
       l(j, j) = std::sqrt(pivot);
       for (int i = j + 1; i < N; ++i) {
-        double v = information_(i, j) * scale(i) * scale(j);
+        Real v = information_(i, j) * scale(i) * scale(j);
         for (int k = 0; k < j; ++k) v -= l(i, k) * l(j, k);
         l(i, j) = v / l(j, j);
       }
     }
     Vector y;
     for (int i = 0; i < N; ++i) {
-      double v = moment_(i) * scale(i);
+      Real v = moment_(i) * scale(i);
       for (int k = 0; k < i; ++k) v -= l(i, k) * y(k);
       y(i) = v / l(i, i);
     }
     Vector x;
     for (int i = N - 1; i >= 0; --i) {
-      double v = y(i);
+      Real v = y(i);
       for (int k = i + 1; k < N; ++k) v -= l(k, i) * x(k);
       x(i) = v / l(i, i);
     }
     const Vector solution = x.cwiseProduct(scale);
     if (!solution.allFinite()) return EstimateStatus::non_finite;
     // Residual mean square of the weighted rows, then diag((L L^T)^-1) via L^-1.
-    const double residual = target_energy_ - 2.0 * solution.dot(moment_) +
+    const Real residual = target_energy_ - 2.0 * solution.dot(moment_) +
                             solution.dot(information_ * solution);
-    const double variance = std::max(residual, 0.0) / weight_ * correlated_rows_;
+    const Real variance = std::max(residual, 0.0) / weight_ * correlated_rows_;
     Matrix inverse_l = Matrix::Zero();
     for (int i = 0; i < N; ++i) {
       inverse_l(i, i) = 1.0 / l(i, i);
       for (int j = 0; j < i; ++j) {
-        double v = 0.0;
+        Real v = 0.0;
         for (int k = j; k < i; ++k) v -= l(i, k) * inverse_l(k, j);
         inverse_l(i, j) = v / l(i, i);
       }
     }
     for (int i = 0; i < N; ++i) {
-      const double spread = std::sqrt(variance * inverse_l.col(i).squaredNorm()) * scale(i);
+      const Real spread = std::sqrt(variance * inverse_l.col(i).squaredNorm()) * scale(i);
       if (!(spread <= max_relative_error_ * std::fabs(solution(i)))) return EstimateStatus::uncertain;
     }
     estimate = solution;
@@ -165,21 +166,21 @@ class ForgettingLeastSquares {
   }
 
  private:
-  double forgetting_;
-  double min_pivot_;
-  double max_relative_error_;
-  double correlated_rows_;
+  Real forgetting_;
+  Real min_pivot_;
+  Real max_relative_error_;
+  Real correlated_rows_;
   Matrix information_ = Matrix::Zero();
   Vector moment_ = Vector::Zero();
-  double target_energy_ = 0.0;
-  double row_energy_ = 0.0;
-  double weight_ = 0.0;
+  Real target_energy_ = 0.0;
+  Real row_energy_ = 0.0;
+  Real weight_ = 0.0;
 };
 
 // The quantities of one sample whose differences make the momentum rows.
 struct MomentumSample {
-  Eigen::Matrix<double, 7, 1> ends;  // dth1, dth2, cos th2 (2 dth1 + dth2), th1, dth1 + dth2, cos th2 dth1, th2
-  double coriolis = 0.0;             // sin th2 dth1 (dth1 + dth2), integrated along the interval
+  Eigen::Matrix<Real, 7, 1> ends;  // dth1, dth2, cos th2 (2 dth1 + dth2), th1, dth1 + dth2, cos th2 dth1, th2
+  Real coriolis = 0.0;             // sin th2 dth1 (dth1 + dth2), integrated along the interval
 
   // `elbow` is the trig of m.theta(1).
   static MomentumSample of(const Measurement& m, const ElbowAngle& elbow) noexcept;
@@ -187,7 +188,7 @@ struct MomentumSample {
 
 class MomentumRows {
  public:
-  MomentumRows(double dt, const MomentumConfig& config) noexcept;
+  MomentumRows(Real dt, const MomentumConfig& config) noexcept;
 
   void reset() noexcept;
 
@@ -201,10 +202,10 @@ class MomentumRows {
   struct Block {
     MomentumSample start;
     Vec2 torque_sum = Vec2::Zero();  // torques applied from its start sample on
-    double coriolis_sum = 0.0;       // coriolis at its samples
+    Real coriolis_sum = 0.0;       // coriolis at its samples
   };
 
-  double dt_;
+  Real dt_;
   int block_length_;  // samples per block
   int blocks_;        // blocks per interval
   std::array<Block, MomentumConfig::max_blocks> ring_{};
@@ -216,13 +217,13 @@ class MomentumRows {
   MomentumSample previous_;
   // Sums over the stored blocks, rebuilt whenever the ring changes.
   Vec2 stored_torque_ = Vec2::Zero();
-  double stored_coriolis_ = 0.0;
+  Real stored_coriolis_ = 0.0;
 };
 
 // Both joints' rows, the two fits and their latest solutions.
 class MomentumEstimator {
  public:
-  MomentumEstimator(double dt, const MomentumConfig& config) noexcept;
+  MomentumEstimator(Real dt, const MomentumConfig& config) noexcept;
 
   void reset() noexcept;
 
@@ -243,7 +244,7 @@ class MomentumEstimator {
   EstimateStatus status_p2() const noexcept { return status2_; }
 
  private:
-  EstimateStatus gate(double weight, double speed) const noexcept;
+  EstimateStatus gate(Real weight, Real speed) const noexcept;
   bool changed(const Regressor1& row1, const Regressor2& row2, const Vec2& integral,
                const Vec4& model1, const Vec3& model2) noexcept;
   void restart() noexcept;
@@ -251,13 +252,13 @@ class MomentumEstimator {
   MomentumRows rows_;
   ForgettingLeastSquares<4> fit1_;
   ForgettingLeastSquares<3> fit2_;
-  double min_speed_;
-  double min_weight_;
-  double change_decay_;
-  double change_threshold_;
-  double change_floor_;  // N m s
-  double history_decay_;
-  double change_ratio_;
+  Real min_speed_;
+  Real min_weight_;
+  Real change_decay_;
+  Real change_threshold_;
+  Real change_floor_;  // N m s
+  Real history_decay_;
+  Real change_ratio_;
   int skip_rows_;  // rows to drop after a restart: those that span the change
   int skipping_ = 0;
   Vec2 error_energy_ = Vec2::Zero();   // EW sums of squared prediction errors
@@ -270,4 +271,4 @@ class MomentumEstimator {
   EstimateStatus status2_ = EstimateStatus::filling;
 };
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -5,16 +5,17 @@
 #include <cstdint>
 
 #include "anmpc/arm_model.hpp"
+#include "anmpc/precision.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 class Plant {
  public:
   // Throws std::invalid_argument naming the field on bad parameters, dt or substeps.
-  Plant(const ArmParams& params, double dt, int substeps = 4);
+  Plant(const ArmParams& params, Real dt, int substeps = 4);
 
   // State (theta1, theta2, dtheta1, dtheta2); throws on a non-finite entry.
-  void reset(const Vec4& state, double time = 0.0);
+  void reset(const Vec4& state, Real time = 0.0);
   // Advance one control period under the constant torque `tau`.
   const Vec4& step(const Vec2& tau) noexcept;
 
@@ -27,20 +28,20 @@ class Plant {
   Vec2 acceleration(const Vec4& state, const Vec2& tau) const noexcept;
 
   const Vec4& state() const noexcept { return state_; }
-  double time() const noexcept { return start_time_ + static_cast<double>(steps_) * dt_; }
+  Real time() const noexcept { return start_time_ + static_cast<Real>(steps_) * dt_; }
   const ArmParams& params() const noexcept { return params_; }
   const Vec2& fault_gains() const noexcept { return gains_; }
-  double dt() const noexcept { return dt_; }
+  Real dt() const noexcept { return dt_; }
   int substeps() const noexcept { return substeps_; }
 
  private:
   ArmParams params_;
   Vec2 gains_ = Vec2::Ones();
-  double dt_;
+  Real dt_;
   int substeps_;
   Vec4 state_ = Vec4::Zero();
-  double start_time_ = 0.0;
+  Real start_time_ = 0.0;
   std::int64_t steps_ = 0;  // time from a step count, so it does not drift
 };
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -23,34 +23,35 @@
 
 #include "anmpc/arm_model.hpp"
 #include "anmpc/differentiator.hpp"
+#include "anmpc/precision.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 enum class FaultKind : std::uint8_t { none, partial, total };
 constexpr const char* fault_kind_names[] = {"none", "partial", "total"};
 
 struct ResidualConfig {
-  double bandwidth = 100.0;        // 1/s, the observer gain K
-  double window = 0.03;            // s, time constant of the hypothesis test's weighting
-  double confirm_time = 0.005;     // s the test must hold before a flag
-  double partial_threshold = 0.8;  // a fitted gain below it is a fault
-  double total_threshold = 0.3;    // and below this one a total fault (compensating it would need over 3x the torque)
-  double min_torque = 0.1;         // N m, filtered torque below which a joint is not tested
+  Real bandwidth = 100.0;        // 1/s, the observer gain K
+  Real window = 0.03;            // s, time constant of the hypothesis test's weighting
+  Real confirm_time = 0.005;     // s the test must hold before a flag
+  Real partial_threshold = 0.8;  // a fitted gain below it is a fault
+  Real total_threshold = 0.3;    // and below this one a total fault (compensating it would need over 3x the torque)
+  Real min_torque = 0.1;         // N m, filtered torque below which a joint is not tested
   Vec2 noise{0.01, 0.004};         // N m, the residual's noise floor per joint (see docs/design.md)
-  double noise_time = 2.0;         // s, time constant of the residual's measured noise level
-  double model_error = 0.03;       // relative model error: the residual's expected spread grows by this times |tau|
-  double significance = 6.0;       // fault fit's mean square, in units of the noise
-  double explained = 0.6;          // share of the joint's residual energy the fault must explain
-  double quiet = 16.0;             // the other joint's residual mean square allowed, in units of its noise
-  double payload_margin = 3.0;     // the fault fit must leave this many times less energy than a payload
-  double refine_time = 0.5;        // s, time constant of the fault-size fit after a flag
-  double refit_wait = 1.0;         // s the test waits at most, after a restart of the fits, for both re-fits
-  double ratio_agreement = 0.05;   // structural test: c2 and c3 ratios must agree within this, relative
+  Real noise_time = 2.0;         // s, time constant of the residual's measured noise level
+  Real model_error = 0.03;       // relative model error: the residual's expected spread grows by this times |tau|
+  Real significance = 6.0;       // fault fit's mean square, in units of the noise
+  Real explained = 0.6;          // share of the joint's residual energy the fault must explain
+  Real quiet = 16.0;             // the other joint's residual mean square allowed, in units of its noise
+  Real payload_margin = 3.0;     // the fault fit must leave this many times less energy than a payload
+  Real refine_time = 0.5;        // s, time constant of the fault-size fit after a flag
+  Real refit_wait = 1.0;         // s the test waits at most, after a restart of the fits, for both re-fits
+  Real ratio_agreement = 0.05;   // structural test: c2 and c3 ratios must agree within this, relative
 };
 
 class ResidualDetector {
  public:
-  ResidualDetector(double dt, double link1_length, const ResidualConfig& config) noexcept;
+  ResidualDetector(Real dt, Real link1_length, const ResidualConfig& config) noexcept;
 
   void reset() noexcept;
 
@@ -88,17 +89,17 @@ class ResidualDetector {
 
   // Exponentially weighted sums of one joint's test.
   struct Sums {
-    double rr = 0.0, rt = 0.0, tt = 0.0;
-    Eigen::Matrix<double, basis, 1> rw = Eigen::Matrix<double, basis, 1>::Zero();
-    Eigen::Matrix<double, basis, basis> ww = Eigen::Matrix<double, basis, basis>::Zero();
-    double weight = 0.0;
+    Real rr = 0.0, rt = 0.0, tt = 0.0;
+    Eigen::Matrix<Real, basis, 1> rw = Eigen::Matrix<Real, basis, 1>::Zero();
+    Eigen::Matrix<Real, basis, basis> ww = Eigen::Matrix<Real, basis, basis>::Zero();
+    Real weight = 0.0;
   };
 
   void test(int joint) noexcept;
   // Whether the fault fit on `own`'s joint leaves payload_margin times less
   // residual energy than a point mass at the best of the grid's positions.
-  bool beats_every_payload(const Sums& own, const Sums& other, double explained) const noexcept;
-  void flag(int joint, double h) noexcept;
+  bool beats_every_payload(const Sums& own, const Sums& other, Real explained) const noexcept;
+  void flag(int joint, Real h) noexcept;
   // Row i of M(theta) dtheta, and the non-torque terms beta of dp/dt = h tau - beta.
   struct Momentum {
     Vec2 p = Vec2::Zero();
@@ -108,11 +109,11 @@ class ResidualDetector {
   // dp/dt + beta over the period from `before` to `after`.
   Vec2 momentum_rate(const Momentum& before, const Momentum& after) const noexcept;
 
-  double dt_;
-  double decay_;         // exp(-K dt): the observer's filter
-  double window_decay_;  // exp(-dt / window)
-  double refine_decay_;
-  double noise_decay_;
+  Real dt_;
+  Real decay_;         // exp(-K dt): the observer's filter
+  Real window_decay_;  // exp(-dt / window)
+  Real refine_decay_;
+  Real noise_decay_;
   int confirm_steps_;
   ResidualConfig config_;
   std::array<ArmParams, basis> directions_;       // the payload directions as parameter sets
@@ -124,16 +125,16 @@ class ResidualDetector {
   std::array<Momentum, basis> previous_directions_{};  // the directions' momenta at previous_
   Vec2 residual_ = Vec2::Zero();
   Vec2 filtered_torque_ = Vec2::Zero();
-  Eigen::Matrix<double, 2, basis> payload_ = Eigen::Matrix<double, 2, basis>::Zero();  // w_a per joint
+  Eigen::Matrix<Real, 2, basis> payload_ = Eigen::Matrix<Real, 2, basis>::Zero();  // w_a per joint
   std::array<Sums, 2> sums_{};
   Vec2 h_hat_ = Vec2::Ones();
   Vec2 statistic_ = Vec2::Zero();
   std::array<int, 2> streak_{0, 0};
   std::array<int, 2> structural_streak_{0, 0};
   std::array<FaultKind, 2> kind_{FaultKind::none, FaultKind::none};
-  std::array<double, 2> refine_rt_{0.0, 0.0}, refine_tt_{0.0, 0.0};
+  std::array<Real, 2> refine_rt_{0.0, 0.0}, refine_tt_{0.0, 0.0};
   Vec2 noise_energy_ = Vec2::Zero();  // slow EW of r^2 while healthy
-  double noise_weight_ = 0.0;
+  Real noise_weight_ = 0.0;
 };
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -12,19 +12,20 @@
 #include "anmpc/controller.hpp"
 #include "anmpc/encoder.hpp"
 #include "anmpc/plant.hpp"
+#include "anmpc/precision.hpp"
 #include "anmpc/trajectory.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 // An event takes effect at the first control step k with k dt >= time.
 struct ParamChangeEvent {
-  double time;
+  Real time;
   ArmParams params;
 };
 struct ActuatorFaultEvent {
-  double time;
+  Real time;
   int joint;  // 1 or 2
-  double gain;
+  Real gain;
 };
 
 // What a faulty encoder reports at the periods k with time <= k dt < time + duration.
@@ -34,8 +35,8 @@ enum class SensorFault : std::uint8_t {
 };
 constexpr const char* sensor_fault_names[] = {"stuck", "dropout"};
 struct SensorFaultEvent {
-  double time;
-  double duration;
+  Real time;
+  Real duration;
   int joint;  // 1 or 2
   SensorFault kind;
 };
@@ -50,7 +51,7 @@ constexpr std::int64_t default_max_log_bytes = std::int64_t{4} << 30;
 
 struct SimulationSetup {
   std::int64_t steps = 0;  // control periods to run
-  double dt = 1e-3;
+  Real dt = 1e-3;
   std::int64_t substeps = 4;
   ArmParams plant_params = ArmParams::nominal();
   ArmParams initial_estimate = ArmParams::nominal();
@@ -70,7 +71,7 @@ struct SimulationSetup {
 struct SimulationLog {
   // theta is the arm's true angle; theta_measured what the controller was given
   // (the encoder's reading, then any sensor fault).
-  std::vector<double> t, theta, theta_measured, theta_des, velocity, tau, estimate /*k*5*/, true_params /*k*5*/,
+  std::vector<Real> t, theta, theta_measured, theta_des, velocity, tau, estimate /*k*5*/, true_params /*k*5*/,
       gains, v, raw_p1 /*k*4, NaN when skipped*/, raw_p2 /*k*3*/, statistic, h_hat, residual;
   std::vector<std::uint8_t> fault, fault_kind, mode, reason;
   std::int64_t steps_run = 0;
@@ -85,4 +86,4 @@ std::string validation_error(const SimulationSetup& setup);
 // Runs the whole scenario; throws std::invalid_argument(validation_error) first.
 SimulationLog simulate(const SimulationSetup& setup);
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -13,15 +13,17 @@
 
 #include <Eigen/Core>
 
-namespace anmpc {
+#include "anmpc/precision.hpp"
+
+ANMPC_NAMESPACE_BEGIN
 
 namespace detail {
 
 // Eigen's reduction order for a fixed-size sum or product of n <= 4 terms: the
 // two halves reduced apart (n / 2 terms in the first), then combined.
 template <bool Product>
-inline double reduce(const double* t, int n) noexcept {
-  const auto op = [](double a, double b) { return Product ? a * b : a + b; };
+inline Real reduce(const Real* t, int n) noexcept {
+  const auto op = [](Real a, Real b) { return Product ? a * b : a + b; };
   switch (n) {
     case 1: return t[0];
     case 2: return op(t[0], t[1]);
@@ -37,16 +39,16 @@ class SmallLU {
   static_assert(N >= 2 && N <= 4, "the reduction order is written out for up to 4 terms");
 
  public:
-  using Matrix = Eigen::Matrix<double, N, N>;
-  using Vector = Eigen::Matrix<double, N, 1>;
+  using Matrix = Eigen::Matrix<Real, N, N>;
+  using Vector = Eigen::Matrix<Real, N, 1>;
 
   explicit SmallLU(const Matrix& a) noexcept : lu_(a) {
     for (int k = 0; k + 1 < N; ++k) {
       // The first row of the largest |entry| at or below the diagonal.
       int pivot = k;
-      double biggest = std::fabs(lu_(k, k));
+      Real biggest = std::fabs(lu_(k, k));
       for (int i = k + 1; i < N; ++i) {
-        const double score = std::fabs(lu_(i, k));
+        const Real score = std::fabs(lu_(i, k));
         if (score > biggest) {
           biggest = score;
           pivot = i;
@@ -65,8 +67,8 @@ class SmallLU {
   }
 
   // |det A|: the product of U's diagonal (the row swaps change only the sign).
-  double abs_determinant() const noexcept {
-    double diagonal[N];
+  Real abs_determinant() const noexcept {
+    Real diagonal[N];
     for (int i = 0; i < N; ++i) diagonal[i] = lu_(i, i);
     return std::fabs(detail::reduce<true>(diagonal, N));
   }
@@ -76,7 +78,7 @@ class SmallLU {
   Vector solve(const Vector& b) const noexcept {
     Vector x = b;
     for (int k = 0; k + 1 < N; ++k) std::swap(x(k), x(pivot_[k]));
-    double terms[N];
+    Real terms[N];
     for (int i = 1; i < N; ++i) {
       for (int j = 0; j < i; ++j) terms[j] = lu_(i, j) * x(j);
       x(i) -= detail::reduce<false>(terms, i);
@@ -96,4 +98,4 @@ class SmallLU {
   int pivot_[N > 1 ? N - 1 : 1] = {};
 };
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

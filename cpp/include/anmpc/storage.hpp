@@ -11,7 +11,9 @@
 #include <type_traits>
 #include <vector>
 
-namespace anmpc {
+#include "anmpc/precision.hpp"
+
+ANMPC_NAMESPACE_BEGIN
 
 #if defined(ANMPC_STATIC_WINDOW)
 
@@ -48,8 +50,8 @@ using GridCount = std::conditional_t<(static_window < 256), std::uint8_t, std::u
 // levels = 3, 584 counts.
 constexpr std::size_t grid_levels_capacity = 3;
 using GridIndex = std::uint16_t;
-using SampleBuffer = FixedBuffer<double, static_window>;
-using SortedBuffer = FixedBuffer<double, static_sorted>;
+using SampleBuffer = FixedBuffer<Real, static_window>;
+using SortedBuffer = FixedBuffer<Real, static_sorted>;
 using CountBuffer = FixedBuffer<GridCount, static_grid_counts>;
 
 #else
@@ -57,10 +59,10 @@ using CountBuffer = FixedBuffer<GridCount, static_grid_counts>;
 using GridCount = std::uint16_t;
 constexpr std::size_t grid_levels_capacity = 16;  // mode_levels' bound
 using GridIndex = std::int32_t;
-using SampleBuffer = std::vector<double>;
-using SortedBuffer = std::vector<double>;
+using SampleBuffer = std::vector<Real>;
+using SortedBuffer = std::vector<Real>;
 using CountBuffer = std::vector<GridCount>;
 
 #endif
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

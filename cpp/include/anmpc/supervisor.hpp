@@ -5,8 +5,9 @@
 #include <cstdint>
 
 #include "anmpc/controller_config.hpp"
+#include "anmpc/precision.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 enum class Mode : std::uint8_t { anmpc, excitation, safe_stop };
 // Each enum's names, in its order, as Python, the logs and the tables show them.
@@ -43,31 +44,31 @@ class Supervisor {
   // exciting it: excitation needs both joints' estimators, and would drive
   // the healthy joint for ever. The caller leaves out of `error` and
   // `velocity` the joints whose torque it has switched off.
-  Mode update(double t, const Vec2& error, const Vec2& velocity, bool fault_stop,
+  Mode update(Real t, const Vec2& error, const Vec2& velocity, bool fault_stop,
               bool fault_flagged, std::int64_t estimates_produced) noexcept;
 
   // Latches SAFE_STOP (bad input); only reset() leaves it.
   void stop(StopReason reason) noexcept;
 
-  Vec2 excitation_torque(double t) const noexcept;
+  Vec2 excitation_torque(Real t) const noexcept;
   Mode mode() const noexcept { return mode_; }
   StopReason reason() const noexcept { return reason_; }
 
  private:
   bool tracking_lost(const Vec2& error, const Vec2& velocity) const noexcept;
 
-  double trip_error_;
-  double trip_velocity_;
-  double duration_;
+  Real trip_error_;
+  Real trip_velocity_;
+  Real duration_;
   int estimates_needed_;
   Vec2 amplitude_;
-  double frequency_;
+  Real frequency_;
 
   Mode mode_ = Mode::anmpc;
   StopReason reason_ = StopReason::none;
   bool trip_armed_ = true;
-  double excitation_start_ = 0.0;
+  Real excitation_start_ = 0.0;
   std::int64_t estimates_at_start_ = 0;
 };
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

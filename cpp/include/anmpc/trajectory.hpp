@@ -4,16 +4,17 @@
 #include <cstddef>
 #include <vector>
 
+#include "anmpc/precision.hpp"
 #include "anmpc/types.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
-constexpr double two_pi = 6.283185307179586;
+constexpr Real two_pi = 6.283185307179586;
 
 class Trajectory {
  public:
   virtual ~Trajectory() = default;
-  virtual Vec2 at(double t) const noexcept = 0;
+  virtual Vec2 at(Real t) const noexcept = 0;
 };
 
 // theta_s_i(t) = offset_i + A_i (1 - cos(2 pi f_i t)): the paper scenario's path.
@@ -21,7 +22,7 @@ class CosineTrajectory final : public Trajectory {
  public:
   // Throws std::invalid_argument on a non-finite entry.
   CosineTrajectory(const Vec2& amplitude, const Vec2& frequency, const Vec2& offset);
-  Vec2 at(double t) const noexcept override;
+  Vec2 at(Real t) const noexcept override;
 
   const Vec2& amplitude() const noexcept { return amplitude_; }
   const Vec2& frequency() const noexcept { return frequency_; }
@@ -36,26 +37,26 @@ class CosineTrajectory final : public Trajectory {
 class KnotTable {
  public:
   // Throws std::invalid_argument naming `t` or `theta`.
-  KnotTable(std::vector<double> times, std::vector<Vec2> theta);
+  KnotTable(std::vector<Real> times, std::vector<Vec2> theta);
 
   // The knot interval holding t, as its first index i and the fraction w in
   // [0, 1] of the way to knot i + 1; held at the ends outside the span.
-  void locate(double t, std::size_t& i, double& w) const noexcept;
+  void locate(Real t, std::size_t& i, Real& w) const noexcept;
 
-  const std::vector<double>& times() const noexcept { return times_; }
+  const std::vector<Real>& times() const noexcept { return times_; }
   const std::vector<Vec2>& theta() const noexcept { return theta_; }
 
  private:
-  std::vector<double> times_;
+  std::vector<Real> times_;
   std::vector<Vec2> theta_;
 };
 
 // Linear interpolation in a table of samples; held constant outside its span.
 class SampledTrajectory final : public Trajectory {
  public:
-  SampledTrajectory(std::vector<double> times, std::vector<Vec2> theta)
+  SampledTrajectory(std::vector<Real> times, std::vector<Vec2> theta)
       : knots_(std::move(times), std::move(theta)) {}
-  Vec2 at(double t) const noexcept override;
+  Vec2 at(Real t) const noexcept override;
   const KnotTable& knots() const noexcept { return knots_; }
 
  private:
@@ -67,9 +68,9 @@ class SampledTrajectory final : public Trajectory {
 // arm is at rest at every knot; two equal knots make a rest.
 class WaypointTrajectory final : public Trajectory {
  public:
-  WaypointTrajectory(std::vector<double> times, std::vector<Vec2> theta)
+  WaypointTrajectory(std::vector<Real> times, std::vector<Vec2> theta)
       : knots_(std::move(times), std::move(theta)) {}
-  Vec2 at(double t) const noexcept override;
+  Vec2 at(Real t) const noexcept override;
   const KnotTable& knots() const noexcept { return knots_; }
 
  private:
@@ -84,19 +85,19 @@ class SineSumTrajectory final : public Trajectory {
   // Throws std::invalid_argument naming the field: tables of equal, nonzero
   // length, finite; frequencies >= 0; ramp_time finite and >= 0.
   SineSumTrajectory(const Vec2& offset, std::vector<Vec2> amplitude, std::vector<Vec2> frequency,
-                    std::vector<Vec2> phase, double ramp_time);
-  Vec2 at(double t) const noexcept override;
+                    std::vector<Vec2> phase, Real ramp_time);
+  Vec2 at(Real t) const noexcept override;
 
   const Vec2& offset() const noexcept { return offset_; }
   const std::vector<Vec2>& amplitude() const noexcept { return amplitude_; }
   const std::vector<Vec2>& frequency() const noexcept { return frequency_; }
   const std::vector<Vec2>& phase() const noexcept { return phase_; }
-  double ramp_time() const noexcept { return ramp_time_; }
+  Real ramp_time() const noexcept { return ramp_time_; }
 
  private:
   Vec2 offset_;
   std::vector<Vec2> amplitude_, frequency_, phase_;
-  double ramp_time_;
+  Real ramp_time_;
 };
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -5,12 +5,14 @@
 
 #include <Eigen/Core>
 
-namespace anmpc {
+#include "anmpc/precision.hpp"
 
-using Vec2 = Eigen::Vector2d;
-using Vec3 = Eigen::Vector3d;
-using Vec4 = Eigen::Vector4d;
-using Mat2 = Eigen::Matrix2d;
+ANMPC_NAMESPACE_BEGIN
+
+using Vec2 = Eigen::Matrix<Real, 2, 1>;
+using Vec3 = Eigen::Matrix<Real, 3, 1>;
+using Vec4 = Eigen::Matrix<Real, 4, 1>;
+using Mat2 = Eigen::Matrix<Real, 2, 2>;
 
 // A count of consecutive periods that stops at the largest int instead of
 // overflowing (2^31 periods is 25 days at 1 kHz).
@@ -18,4 +20,4 @@ constexpr int saturating_increment(int count) noexcept {
   return count < std::numeric_limits<int>::max() ? count + 1 : count;
 }
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -3,12 +3,14 @@
 // (validation_messages.hpp); microcontroller builds read the fields.
 #pragma once
 
-namespace anmpc {
+#include "anmpc/precision.hpp"
+
+ANMPC_NAMESPACE_BEGIN
 
 struct Issue {
   const char* field = nullptr;  // as Python names it, e.g. "mode_bins"; nullptr: no issue
   const char* rule = nullptr;   // e.g. "must be in [1, 1024]"
-  double got = 0.0;
+  Real got = 0.0;
 
   explicit operator bool() const noexcept { return field != nullptr; }
 };
@@ -18,4 +20,4 @@ struct Issue {
 // return true, and the caller keeps a safe state instead (documented where used).
 bool refused(const Issue& issue);
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

@@ -6,12 +6,13 @@
 
 #include "anmpc/arm_model.hpp"
 #include "anmpc/controller_config.hpp"
+#include "anmpc/precision.hpp"
 #include "anmpc/validation.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 std::string message(const Issue& issue);
 std::string validation_error(const ArmParams& params);
 std::string validation_error(const ControllerConfig& config);
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END

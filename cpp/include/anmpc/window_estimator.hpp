@@ -7,9 +7,10 @@
 
 #include <Eigen/Core>
 
+#include "anmpc/precision.hpp"
 #include "anmpc/small_lu.hpp"
 
-namespace anmpc {
+ANMPC_NAMESPACE_BEGIN
 
 enum class EstimateStatus {
   ok,
@@ -27,17 +28,17 @@ constexpr const char* estimate_status_names[] = {"ok", "filling", "low_torque", 
 template <int N>
 class WindowEstimator {
  public:
-  using Row = Eigen::Matrix<double, 1, N>;
-  using Vector = Eigen::Matrix<double, N, 1>;
-  using Matrix = Eigen::Matrix<double, N, N>;
+  using Row = Eigen::Matrix<Real, 1, N>;
+  using Vector = Eigen::Matrix<Real, N, 1>;
+  using Matrix = Eigen::Matrix<Real, N, N>;
 
-  WindowEstimator(double tau_min, double cond_max) noexcept
+  WindowEstimator(Real tau_min, Real cond_max) noexcept
       : tau_min_(tau_min), cond_max_(cond_max) {}
 
   void reset() noexcept { rows_seen_ = 0; }
 
   // Rows live in a circular buffer: row order does not change the solution.
-  void push(const Row& row, double torque) noexcept {
+  void push(const Row& row, Real torque) noexcept {
     rows_.row(next_) = row;
     torques_(next_) = torque;
     next_ = (next_ + 1) % N;
@@ -52,9 +53,9 @@ class WindowEstimator {
     if (torques_.cwiseAbs().maxCoeff() < tau_min_) return EstimateStatus::low_torque;
     // Hadamard's inequality: |det A| <= prod ||row_i||, with equality for
     // orthogonal rows. The ratio is a scale-free proxy for 1 / cond(A).
-    const double row_norms = rows_.rowwise().norm().prod();
+    const Real row_norms = rows_.rowwise().norm().prod();
     const SmallLU<N> lu(rows_);
-    const double det = lu.abs_determinant();
+    const Real det = lu.abs_determinant();
     if (!(det > 0.0) || row_norms > cond_max_ * det) return EstimateStatus::ill_conditioned;
     const Vector solution = lu.solve(torques_);
     if (!solution.allFinite()) return EstimateStatus::non_finite;
@@ -63,12 +64,12 @@ class WindowEstimator {
   }
 
  private:
-  double tau_min_;
-  double cond_max_;
+  Real tau_min_;
+  Real cond_max_;
   Matrix rows_ = Matrix::Zero();
   Vector torques_ = Vector::Zero();
   int next_ = 0;
   int rows_seen_ = 0;
 };
 
-}  // namespace anmpc
+ANMPC_NAMESPACE_END
