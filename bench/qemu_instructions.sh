@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
-# Guest instructions of the microcontroller images' 30 s paper run under QEMU
-# (mps2-an500, Cortex-M7), counted by bench/qemu_insn_plugin.c; per period =
-# total / 30000 (controller and plant, SAFE_STOP periods after the flag included).
-#   bench/qemu_instructions.sh     (after cmake --preset cortex-m7 && cmake --build build/cortex-m7)
+# Guest instructions of the microcontroller images' 30 s paper run under QEMU,
+# counted by bench/qemu_insn_plugin.c; per period = total / 30000 (controller
+# and plant, SAFE_STOP periods after the flag included). The Cortex-M7 images
+# run on mps2-an500, the single-precision Cortex-M4F image on mps2-an386.
+#   bench/qemu_instructions.sh     (after .ci/mcu, or cmake --preset cortex-m7 / cortex-m4f and their builds)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 plugin=build/qemu_insn_plugin.so
 gcc -shared -fPIC -O2 -o "$plugin" bench/qemu_insn_plugin.c
-for chain in paper momentum; do
-  total=$(qemu-system-arm -M mps2-an500 -cpu cortex-m7 -nographic -monitor none -serial none \
+count() {  # label machine cpu image
+  local total
+  total=$(qemu-system-arm -M "$2" -cpu "$3" -nographic -monitor none -serial none \
             -chardev stdio,id=out -semihosting-config enable=on,target=native,chardev=out \
-            -plugin "$PWD/$plugin" -d plugin -kernel "build/cortex-m7/paper_loop_$chain" 2>&1 |
+            -plugin "$PWD/$plugin" -d plugin -kernel "build/$4" 2>&1 |
           sed -n 's/^guest instructions: //p')
-  echo "$chain chain: $total guest instructions, $((total / 30000)) per closed-loop period"
-done
+  echo "$1: $total guest instructions, $((total / 30000)) per closed-loop period"
+}
+count "paper chain (Cortex-M7)" mps2-an500 cortex-m7 cortex-m7/paper_loop_paper
+count "momentum chain (Cortex-M7)" mps2-an500 cortex-m7 cortex-m7/paper_loop_momentum
+count "momentum chain, single precision (Cortex-M4F)" mps2-an386 cortex-m4 cortex-m4f/paper_loop_momentum

@@ -53,6 +53,9 @@ extern "C" int application() {
 #else
   mcu::write("chain momentum");
 #endif
+#if defined(ANMPC_SINGLE_PRECISION)
+  mcu::write(" (single precision)");
+#endif
   report(": steps ", steps);
   report(", ANMPC ", calls[0]);
   report(", EXCITATION ", calls[1]);

@@ -111,8 +111,10 @@ Issue check(const ControllerConfig& c) noexcept {
                 "velocity_bandwidth", "must be finite, > 0 and below 20 / dt", mo.velocity_bandwidth);
   rules.require(finite_positive(mo.block) && mo.block >= c.dt, "momentum_block",
                 "must be finite and >= dt", mo.block);
+  // The first bound keeps the block count's rounding far from overflow.
   rules.require(finite_positive(mo.span) && mo.span >= mo.block &&
-                    (!ring_used || mo.span <= MomentumConfig::max_blocks * mo.block),
+                    (!ring_used || (mo.span <= (MomentumConfig::max_blocks + 1) * mo.block &&
+                                    momentum_interval_blocks(mo, c.dt) <= MomentumConfig::max_blocks)),
                 "momentum_span", "must be finite, >= momentum_block and <= 64 blocks (a build's ANMPC_STATIC_MOMENTUM_BLOCKS)", mo.span);
   rules.require(finite_positive(mo.memory), "momentum_memory", "must be finite and > 0", mo.memory);
   rules.require(mo.min_pivot > 0.0 && mo.min_pivot < 1.0, "momentum_min_pivot", "must be in (0, 1)",

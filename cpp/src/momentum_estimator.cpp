@@ -7,7 +7,9 @@ ANMPC_NAMESPACE_BEGIN
 
 namespace {
 
-int at_least_one(Real periods) { return std::max(1, static_cast<int>(std::lround(periods))); }
+// Bounded first, so that the rounding stays defined for any config the
+// validation is still to refuse (a zero dt, a huge span).
+int at_least_one(Real periods) { return std::max(1, static_cast<int>(std::lround(std::fmin(periods, 1e9)))); }
 
 }  // namespace
 
@@ -20,11 +22,16 @@ MomentumSample MomentumSample::of(const Measurement& m, const ElbowAngle& elbow)
   return s;
 }
 
+int momentum_block_samples(const MomentumConfig& c, Real dt) noexcept { return at_least_one(c.block / dt); }
+
+int momentum_interval_blocks(const MomentumConfig& c, Real dt) noexcept {
+  return at_least_one(c.span / (momentum_block_samples(c, dt) * dt));
+}
+
 MomentumRows::MomentumRows(Real dt, const MomentumConfig& c) noexcept
     : dt_(dt),
-      block_length_(at_least_one(c.block / dt)),
-      blocks_(std::min(MomentumConfig::max_blocks,
-                       at_least_one(c.span / (at_least_one(c.block / dt) * dt)))) {}
+      block_length_(momentum_block_samples(c, dt)),
+      blocks_(std::min(MomentumConfig::max_blocks, momentum_interval_blocks(c, dt))) {}
 
 void MomentumRows::reset() noexcept {
   oldest_ = stored_ = current_length_ = 0;

@@ -24,9 +24,7 @@ ResidualDetector::ResidualDetector(Real dt, Real link1_length, const ResidualCon
       noise_decay_(std::exp(-dt / c.noise_time)),
       confirm_steps_(std::max(1, static_cast<int>(std::lround(c.confirm_time / dt)))),
       config_(c),
-      directions_{{{link1_length * link1_length, 0.0, 0.0, 0.0, 0.0},
-                   {1.0, 1.0, 0.0, 0.0, 0.0},
-                   {0.0, 0.0, link1_length, 0.0, 0.0}}} {
+      link1_(link1_length) {
   // Positions s of a point mass on link 2, from near the joint to past its tip.
   for (int i = 0; i < positions; ++i) {
     const Real s = 0.05 + 0.3 * i / (positions - 1);
@@ -58,8 +56,11 @@ Vec2 ResidualDetector::noise() const noexcept {
 
 void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, const Vec4& p1,
                               const Vec3& p2, const Vec2& commanded, bool models_current) noexcept {
+  const ArmParams basis_params[basis] = {{link1_ * link1_, 0.0, 0.0, 0.0, 0.0},
+                                         {1.0, 1.0, 0.0, 0.0, 0.0},
+                                         {0.0, 0.0, link1_, 0.0, 0.0}};
   std::array<Momentum, basis> directions;
-  for (std::size_t a = 0; a < directions.size(); ++a) directions[a] = momentum(directions_[a], elbow, m.velocity);
+  for (std::size_t a = 0; a < directions.size(); ++a) directions[a] = momentum(basis_params[a], elbow, m.velocity);
   if (!primed_) {
     previous_ = m;
     previous_elbow_ = elbow;

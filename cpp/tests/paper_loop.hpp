@@ -28,7 +28,7 @@ struct PaperLoop {
   // What the controller is given in the current period: time, measured angle,
   // theta_s(t) and theta_s(t + H dt).
   struct Inputs {
-    double t;
+    anmpc::Real t;
     anmpc::Vec2 theta, desired, ahead;
   };
 
@@ -37,7 +37,7 @@ struct PaperLoop {
     if (k % 30000 == 10000) plant.set_params(anmpc::ArmParams::payload());
     if (k % 30000 == 20000) plant.set_params(anmpc::ArmParams::nominal());
     if (k == fault_step) plant.set_fault_gains(anmpc::Vec2(1.0, 0.0));
-    const double t = static_cast<double>(k) * 1e-3;
+    const anmpc::Real t = static_cast<anmpc::Real>(k) * 1e-3;
     return {t, plant.state().head<2>(), desired.at(t), desired.at(t + controller.config().horizon_time())};
   }
 

@@ -62,6 +62,13 @@ struct MomentumConfig {
   Real change_floor = 0.05;         // N m: a row's torque integral counts as at least this times its span
 };
 
+// Samples per block, and blocks per interval, as the rows count them: each
+// rounded to a whole number, at least one (the validation bounds the second
+// by max_blocks with the same count, so that no precision's round-off of
+// span / block can tell the two apart).
+int momentum_block_samples(const MomentumConfig& config, Real dt) noexcept;
+int momentum_interval_blocks(const MomentumConfig& config, Real dt) noexcept;
+
 // An exponentially weighted least-squares fit of N parameters.
 template <int N>
 class ForgettingLeastSquares {

@@ -116,7 +116,7 @@ class ResidualDetector {
   Real noise_decay_;
   int confirm_steps_;
   ResidualConfig config_;
-  std::array<ArmParams, basis> directions_;       // the payload directions as parameter sets
+  Real link1_;
   std::array<Vec3, positions> position_weights_;  // (1, s^2, s) per grid point
 
   bool primed_ = false;

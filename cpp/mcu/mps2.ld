@@ -1,4 +1,4 @@
-/* QEMU's mps2-an500 (Cortex-M7): code in SSRAM1 at 0, data in SSRAM2 at 0x20000000.
+/* QEMU's mps2-an500 (Cortex-M7) and mps2-an386 (Cortex-M4), which share this map: code in SSRAM1 at 0, data in SSRAM2 at 0x20000000.
    The stack is a fixed block at the end of .bss, so that the RAM the image
    needs is all in arm-none-eabi-size's data + bss. */
 MEMORY
