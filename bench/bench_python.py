@@ -1,4 +1,5 @@
-"""Python-side timings: anmpc.simulate of the 30 s paper scenario, Controller.step
+"""Python-side timings: anmpc.simulate of the 30 s paper scenario (the paper
+chain with the chosen mode filter, and the momentum chain), Controller.step
 called from Python on a replayed healthy closed loop (its calls counted by
 mode), and the numpy baseline loop of the same scenario.
 
@@ -68,12 +69,16 @@ def main():
     parser.add_argument("--skip-numpy", action="store_true")
     parser.add_argument("--mode-method", choices=anmpc.config._CHOICES["mode_method"],
                         default=anmpc.ControllerConfig().mode_method,
-                        help="the mode filter of the replayed Controller.step calls")
+                        help="the paper chain's mode filter, in simulate and in the replayed Controller.step calls")
     args = parser.parse_args()
+    method = args.mode_method
     report = {}
     for stride in (1, 7):
-        scenario = anmpc.scenarios.paper(controller=anmpc.ControllerConfig(mode_stride=stride))
-        report[f"simulate_paper_s_stride{stride}"] = median_time(lambda: anmpc.simulate(scenario), args.repeats)
+        scenario = anmpc.scenarios.paper(controller=anmpc.ControllerConfig(mode_method=method, mode_stride=stride))
+        report[f"simulate_paper_s_{method}_stride{stride}"] = median_time(lambda: anmpc.simulate(scenario),
+                                                                         args.repeats)
+    scenario = anmpc.scenarios.paper(controller=anmpc.ControllerConfig.momentum_chain())
+    report["simulate_paper_s_momentum_chain"] = median_time(lambda: anmpc.simulate(scenario), args.repeats)
 
     report.update(controller_step_replay(args.mode_method))
 
@@ -84,8 +89,9 @@ def main():
         ours = anmpc.simulate(anmpc.scenarios.paper())
         report["numpy_baseline_max_theta_difference_before_25s"] = float(
             np.abs(theta[ours.t < 25] - ours.theta[ours.t < 25]).max())
-        for stride in (1, 7):
-            report[f"speedup_stride{stride}"] = report["numpy_baseline_s"] / report[f"simulate_paper_s_stride{stride}"]
+        # The baseline computes the default chain: its speedup is against that filter.
+        for stride in (1, 7) if method == anmpc.ControllerConfig().mode_method else ():
+            report[f"speedup_stride{stride}"] = report["numpy_baseline_s"] / report[f"simulate_paper_s_{method}_stride{stride}"]
     for key, value in report.items():
         print(f"{key:50s} {value:.6g}")
     print(json.dumps(report))

@@ -46,38 +46,6 @@ Issue check(const ArmParams& p, const ParamNames& names) noexcept {
   return {};
 }
 
-Mat2 mass_matrix(const ArmParams& p, const ElbowAngle& elbow) noexcept {
-  const Real c = elbow.cos;
-  Mat2 m;
-  m << p.c1 + 2.0 * p.c3 * c, p.c2 + p.c3 * c,
-       p.c2 + p.c3 * c,       p.c2;
-  return m;
-}
-
-Vec2 coriolis(const ArmParams& p, const ElbowAngle& elbow, const Vec2& v) noexcept {
-  const Real s = elbow.sin;
-  return Vec2(-p.c3 * (2.0 * v(0) * v(1) + v(1) * v(1)) * s, p.c3 * v(0) * v(0) * s);
-}
-
-Vec2 friction(const ArmParams& p, const Vec2& v) noexcept {
-  return Vec2(p.mu1 * v(0), p.mu2 * v(1));
-}
-
-Vec2 inverse_dynamics(const ArmParams& p, const ElbowAngle& elbow, const Vec2& velocity,
-                      const Vec2& acceleration) noexcept {
-  return mass_matrix(p, elbow) * acceleration + coriolis(p, elbow, velocity) +
-         friction(p, velocity);
-}
-
-Vec2 forward_dynamics(const ArmParams& p, const ElbowAngle& elbow, const Vec2& velocity,
-                      const Vec2& effective_torque) noexcept {
-  const Mat2 m = mass_matrix(p, elbow);
-  const Vec2 rhs = effective_torque - coriolis(p, elbow, velocity) - friction(p, velocity);
-  // Closed-form 2x2 solve; det > 0 for physical parameters.
-  const Real det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
-  return Vec2(m(1, 1) * rhs(0) - m(0, 1) * rhs(1), m(0, 0) * rhs(1) - m(1, 0) * rhs(0)) / det;
-}
-
 Regressor1 regressor_joint1(const ElbowAngle& elbow, const Vec2& v, const Vec2& a) noexcept {
   const Real c = elbow.cos;
   const Real s = elbow.sin;

@@ -46,20 +46,29 @@ Vec2 Plant::acceleration(const Vec4& x, const Vec2& tau) const noexcept {
   return forward_dynamics(params_, ElbowAngle(x(1)), x.tail<2>(), gains_.cwiseProduct(tau));
 }
 
-Vec4 Plant::derivative(const Vec4& x, const Vec2& tau) const noexcept {
+Vec4 Plant::derivative(const Vec4& x, const Vec2& tau, const ElbowAngle& elbow) const noexcept {
   Vec4 dx;
-  dx << x.tail<2>(), acceleration(x, tau);
+  dx << x.tail<2>(), forward_dynamics(params_, elbow, x.tail<2>(), gains_.cwiseProduct(tau));
   return dx;
 }
 
 const Vec4& Plant::step(const Vec2& tau) noexcept {
   const Real h = dt_ / substeps_;
   Vec4 x = state_;
+  // One sincos a period: the stages' elbow angles lie within a few mrad of
+  // the period's first, and angle addition gives their trig from its.
+  const Real theta2 = x(1);
+  const ElbowAngle start(theta2);
+  const auto derivative_at = [&](const Vec4& stage) {
+    const Real shift = stage(1) - theta2;
+    return derivative(stage, tau,
+                      std::fabs(shift) <= ElbowAngle::max_shift ? start.shifted(shift) : ElbowAngle(stage(1)));
+  };
   for (int i = 0; i < substeps_; ++i) {
-    const Vec4 k1 = derivative(x, tau);
-    const Vec4 k2 = derivative(x + 0.5 * h * k1, tau);
-    const Vec4 k3 = derivative(x + 0.5 * h * k2, tau);
-    const Vec4 k4 = derivative(x + h * k3, tau);
+    const Vec4 k1 = derivative_at(x);
+    const Vec4 k2 = derivative_at(x + 0.5 * h * k1);
+    const Vec4 k3 = derivative_at(x + 0.5 * h * k2);
+    const Vec4 k4 = derivative_at(x + h * k3);
     x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   }
   state_ = x;

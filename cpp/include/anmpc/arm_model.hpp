@@ -45,22 +45,64 @@ Issue check(const ArmParams& params, const ParamNames& names = param_names) noex
 // cos and sin of theta2, computed once: every configuration-dependent term of
 // the dynamics and of the regressors needs only these two numbers.
 struct ElbowAngle {
+  // The largest |delta| shifted() takes.
+  static constexpr Real max_shift = 0.05;
+
   Real cos;
   Real sin;
   explicit ElbowAngle(Real theta2) noexcept : cos(std::cos(theta2)), sin(std::sin(theta2)) {}
+
+  // The trig of theta2 + delta from this one's, for |delta| <= max_shift, by
+  // angle addition: sin(delta) and 1 - cos(delta) from their Taylor series
+  // (truncated below 1e-17 there), so that no cancellation loses accuracy.
+  // Within a few 1e-16 of std::cos, std::sin (cpp/tests/test_elbow_shift.cpp)
+  // at a fraction of their cost: the plant's 16 evaluations per period share
+  // one sincos.
+  ElbowAngle shifted(Real delta) const noexcept {
+    const Real d2 = delta * delta;
+    const Real sin_d = delta * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0))));
+    const Real versin_d = d2 * (0.5 + d2 * (-1.0 / 24.0 + d2 * (1.0 / 720.0 + d2 * (-1.0 / 40320.0))));
+    return ElbowAngle(cos - (cos * versin_d + sin * sin_d), sin - (sin * versin_d - cos * sin_d));
+  }
+
+ private:
+  ElbowAngle(Real cos_theta2, Real sin_theta2) noexcept : cos(cos_theta2), sin(sin_theta2) {}
 };
 
-Mat2 mass_matrix(const ArmParams& p, const ElbowAngle& elbow) noexcept;
+// Inline: the plant evaluates them 16 times a period, the controller and the
+// residual detector several times a step.
+inline Mat2 mass_matrix(const ArmParams& p, const ElbowAngle& elbow) noexcept {
+  const Real c = elbow.cos;
+  Mat2 m;
+  m << p.c1 + 2.0 * p.c3 * c, p.c2 + p.c3 * c,
+       p.c2 + p.c3 * c,       p.c2;
+  return m;
+}
+
 // Coriolis and centrifugal terms phi of (1), (2).
-Vec2 coriolis(const ArmParams& p, const ElbowAngle& elbow, const Vec2& velocity) noexcept;
+inline Vec2 coriolis(const ArmParams& p, const ElbowAngle& elbow, const Vec2& v) noexcept {
+  const Real s = elbow.sin;
+  return Vec2(-p.c3 * (2.0 * v(0) * v(1) + v(1) * v(1)) * s, p.c3 * v(0) * v(0) * s);
+}
+
 // Viscous friction psi.
-Vec2 friction(const ArmParams& p, const Vec2& velocity) noexcept;
+inline Vec2 friction(const ArmParams& p, const Vec2& v) noexcept { return Vec2(p.mu1 * v(0), p.mu2 * v(1)); }
+
 // M(theta) acc + phi + psi: the torque that produces `acceleration`.
-Vec2 inverse_dynamics(const ArmParams& p, const ElbowAngle& elbow, const Vec2& velocity,
-                      const Vec2& acceleration) noexcept;
+inline Vec2 inverse_dynamics(const ArmParams& p, const ElbowAngle& elbow, const Vec2& velocity,
+                             const Vec2& acceleration) noexcept {
+  return mass_matrix(p, elbow) * acceleration + coriolis(p, elbow, velocity) + friction(p, velocity);
+}
+
 // Acceleration under the effective joint torque diag(h) tau.
-Vec2 forward_dynamics(const ArmParams& p, const ElbowAngle& elbow, const Vec2& velocity,
-                      const Vec2& effective_torque) noexcept;
+inline Vec2 forward_dynamics(const ArmParams& p, const ElbowAngle& elbow, const Vec2& velocity,
+                             const Vec2& effective_torque) noexcept {
+  const Mat2 m = mass_matrix(p, elbow);
+  const Vec2 rhs = effective_torque - coriolis(p, elbow, velocity) - friction(p, velocity);
+  // Closed-form 2x2 solve; det > 0 for physical parameters.
+  const Real det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+  return Vec2(m(1, 1) * rhs(0) - m(0, 1) * rhs(1), m(0, 0) * rhs(1) - m(1, 0) * rhs(0)) / det;
+}
 
 using Regressor1 = Eigen::Matrix<Real, 1, 4>;
 using Regressor2 = Eigen::Matrix<Real, 1, 3>;

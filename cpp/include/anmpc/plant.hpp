@@ -23,8 +23,7 @@ class Plant {
   void set_params(const ArmParams& params);
   void set_fault_gains(const Vec2& gains);
 
-  // d/dt of the state under `tau` with the current parameters and fault gains.
-  Vec4 derivative(const Vec4& state, const Vec2& tau) const noexcept;
+  // The joints' acceleration under `tau` with the current parameters and fault gains.
   Vec2 acceleration(const Vec4& state, const Vec2& tau) const noexcept;
 
   const Vec4& state() const noexcept { return state_; }
@@ -35,6 +34,9 @@ class Plant {
   int substeps() const noexcept { return substeps_; }
 
  private:
+  // d/dt of the state under `tau`; `elbow` is the trig of state(1).
+  Vec4 derivative(const Vec4& state, const Vec2& tau, const ElbowAngle& elbow) const noexcept;
+
   ArmParams params_;
   Vec2 gains_ = Vec2::Ones();
   Real dt_;
