@@ -2,12 +2,15 @@
 // chain's controller compiled with Real = float against the same controller in
 // double, on the paper scenario and its variants (a partial fault, a fault on
 // joint 1, encoders), with the arm, its sensor and the desired path in double.
-// Prints a table (docs/design.md §10 quotes it) and checks the momentum chain:
-// in single precision it must flag the faulted joint, and only it, after the
-// fault, stop or compensate as in double, and track and estimate about as well.
+// Prints a table (the README quotes it) and checks the momentum chain: in
+// single precision it must flag the faulted joint, and only it, after the
+// fault, stop or compensate as in double, and track and estimate about as
+// well; and on 40 seeded variants flag as the double controller does.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <random>
 #include <vector>
 
 #include "anmpc/encoder.hpp"
@@ -23,14 +26,16 @@ using anmpc_test::Chain;
 using anmpc_test::ChainController;
 using anmpc_test::StepReport;
 
-constexpr long steps = 30000, payload_on = 10000, payload_off = 20000, fault_at = 25000;
+constexpr long steps = 30000, payload_on = 10000, payload_off = 20000;
 
 struct Case {
   const char* name;
-  int fault_joint;     // 0 or 1
-  double fault_gain;   // what the joint delivers after the fault
+  int fault_joint;        // 0 or 1
+  double fault_gain;      // what the joint delivers after the fault
   double counts_per_rev;  // 0: an ideal sensor
   double noise_std;
+  long fault_at = 25000;  // the fault's period
+  bool payload = true;    // the 1 kg payload over 10-20 s
 };
 
 struct Outcome {
@@ -60,9 +65,9 @@ Outcome run(ChainController& controller, const Case& c) {
   long tracked = 0;
   std::vector<double> law_errors, raw_errors[7];
   for (long k = 0; k < steps; ++k) {
-    if (k == payload_on) plant.set_params(ArmParams::payload());
-    if (k == payload_off) plant.set_params(ArmParams::nominal());
-    if (k == fault_at) {
+    if (c.payload && k == payload_on) plant.set_params(ArmParams::payload());
+    if (c.payload && k == payload_off) plant.set_params(ArmParams::nominal());
+    if (k == c.fault_at) {
       Vec2 gains = Vec2::Ones();
       gains(c.fault_joint) = c.fault_gain;
       plant.set_fault_gains(gains);
@@ -75,11 +80,12 @@ Outcome run(ChainController& controller, const Case& c) {
     out.flagged[0] = r.fault[0];
     out.flagged[1] = r.fault[1];
     out.final_mode = r.mode;
-    if (k >= 1000 && k < fault_at) {
+    if (k >= 1000 && k < c.fault_at) {
       squared_error += (d - plant.state().head<2>()).squaredNorm();
       ++tracked;
     }
-    const ArmParams truth = k >= payload_on && k < payload_off ? ArmParams::payload() : ArmParams::nominal();
+    const ArmParams truth =
+        c.payload && k >= payload_on && k < payload_off ? ArmParams::payload() : ArmParams::nominal();
     const double true_p[5] = {truth.c1, truth.c2, truth.c3, truth.mu1, truth.mu2};
     if ((k >= 5000 && k < payload_on) || (k >= 15000 && k < payload_off)) {
       double worst = 0.0;
@@ -122,6 +128,44 @@ void print(const char* chain, const Case& c, const char* precision, const Outcom
               o.flagged[1] ? "2" : "", mode_names[o.final_mode], o.tracking_rms, o.law_error, o.raw_error);
 }
 
+// Seeded variants of the paper scenario for the momentum chain: the fault's
+// joint, size (total, or a gain up to 0.5) and time, the encoder, the payload
+// on or off. Single against double: the same joints flagged and the same final
+// mode in every variant, the flag times within 10 ms in all but two (a partial
+// fault's flag waits for its residual to grow, and round-off moves that).
+void compare_variants() {
+  constexpr int variants = 40;
+  std::mt19937 random(2026);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double encoders[] = {0.0, 65536.0, 262144.0};
+  int agree = 0, close = 0;
+  long worst_shift = 0;
+  for (int i = 0; i < variants; ++i) {
+    const Case c{"variant", static_cast<int>(random() % 2), unit(random) < 0.5 ? 0.0 : 0.5 * unit(random),
+                 encoders[random() % 3], 0.0, 24000 + static_cast<long>(2000 * unit(random)),
+                 random() % 2 == 0};
+    const Outcome d = run(*make(Chain::momentum, false), c);
+    const Outcome f = run(*make(Chain::momentum, true), c);
+    const bool same = d.flagged[0] == f.flagged[0] && d.flagged[1] == f.flagged[1] && d.final_mode == f.final_mode &&
+                      (d.flag_step < c.fault_at) == (f.flag_step < c.fault_at);
+    agree += same;
+    const long shift = d.flag_step >= 0 && f.flag_step >= 0 ? std::labs(f.flag_step - d.flag_step) : 0;
+    close += shift <= 10;
+    worst_shift = std::max(worst_shift, shift);
+    if (!same || shift > 10) {
+      std::printf("variant %d (joint %d, h %.2f, counts %.0f, fault at step %ld, payload %d): double flagged %d%d "
+                  "at step %ld, single %d%d at %ld\n", i, c.fault_joint + 1, c.fault_gain, c.counts_per_rev,
+                  c.fault_at, c.payload, d.flagged[0], d.flagged[1], d.flag_step, f.flagged[0], f.flagged[1],
+                  f.flag_step);
+    }
+  }
+  std::printf("momentum chain, %d seeded variants: single and double flag the same joints and end in the same mode "
+              "in %d; their flag times are within 10 ms in %d (at most %ld ms apart)\n", variants, agree, close,
+              worst_shift);
+  CHECK(agree == variants);
+  CHECK(close >= variants - 2);
+}
+
 }  // namespace
 
 int main() {
@@ -143,13 +187,14 @@ int main() {
       print(chain_name(chain), c, "single", single);
       if (chain != Chain::momentum) continue;
       // The momentum chain in single precision behaves as in double.
-      CHECK(single.flag_step >= fault_at);
+      CHECK(single.flag_step >= c.fault_at);
       CHECK(single.flagged[c.fault_joint] && !single.flagged[1 - c.fault_joint]);
       CHECK(single.final_mode == reference.final_mode);
-      CHECK(single.flag_step - fault_at <= std::max(2 * (reference.flag_step - fault_at), 50L));
+      CHECK(single.flag_step - c.fault_at <= std::max(2 * (reference.flag_step - c.fault_at), 50L));
       CHECK(single.tracking_rms <= 1.5 * reference.tracking_rms);
       CHECK(single.law_error <= 1.5 * reference.law_error + 0.01);
     }
   }
+  compare_variants();
   return anmpc_test::failures == 0 ? 0 : 1;
 }
