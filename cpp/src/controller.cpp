@@ -136,7 +136,7 @@ Vec2 Controller::run(Real t, const Vec2& desired, const Vec2& desired_ahead) noe
   // steps after a change, and a mixed set can have an indefinite mass matrix.
   const ArmParams candidate{p1(0), p2(0), p2(1), p1(3), p2(2)};
   if (candidate.is_physical()) info_.estimate = candidate;
-  detect(elbow);
+  detect(elbow, p1, p2);
 
   // A joint whose torque is off swings freely: its error says nothing of tracking.
   Vec2 error = desired - measurement_.theta;
@@ -189,11 +189,11 @@ void Controller::estimate_momentum(const ElbowAngle& elbow) noexcept {
   if (m.refit_wait > 0) --m.refit_wait;
 }
 
-void Controller::detect(const ElbowAngle& elbow) noexcept {
+void Controller::detect(const ElbowAngle& elbow, const Vec4& filtered1, const Vec3& filtered2) noexcept {
   if (config_.detector == Detector::residual) {
     detect_residual(elbow);
   } else {
-    paper().detector.update(filtered_p1(), filtered_p2());
+    paper().detector.update(filtered1, filtered2);
   }
   record_verdict();
 }

@@ -79,7 +79,8 @@ class Controller {
   void estimate_parameters(const ElbowAngle& elbow) noexcept;
   void estimate_paper(const ElbowAngle& elbow) noexcept;
   void estimate_momentum(const ElbowAngle& elbow) noexcept;
-  void detect(const ElbowAngle& elbow) noexcept;
+  // filtered1, filtered2: this step's filtered_p1(), filtered_p2(), which the paper's detector judges.
+  void detect(const ElbowAngle& elbow, const Vec4& filtered1, const Vec3& filtered2) noexcept;
   void detect_residual(const ElbowAngle& elbow) noexcept;
   // The detector's verdict into info_: the flags, kinds, h_hat and statistics
   // that the supervisor, the torque's shaping and the next step read.
