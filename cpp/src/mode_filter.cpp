@@ -1,6 +1,7 @@
 #include "anmpc/mode_filter.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 ANMPC_NAMESPACE_BEGIN
@@ -180,6 +181,9 @@ void ModeFilter::rebuild(Real* scratch) noexcept {
   std::nth_element(scratch + cut, scratch + (n - 1 - cut), scratch + n);
   grid_hi_ = scratch[n - 1 - cut];
   cell_scale_ = grid_hi_ > grid_lo_ ? static_cast<Real>(cells_) / (grid_hi_ - grid_lo_) : 0.0;
+  // A range so narrow (subnormal) that its cells' scale overflows is treated
+  // as a range of a single value: its mode is grid_lo_.
+  if (!std::isfinite(cell_scale_)) cell_scale_ = 0.0;
   outside_ = 0;
   path_valid_ = false;
   // The finest level sample by sample, then each coarser level as its children's sums.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include "anmpc/controller.hpp"
 #include "test_support.hpp"
@@ -60,6 +61,26 @@ void expect_wide_exact_filter_builds() {
   CHECK(c.mode() == Mode::anmpc);
 }
 
+// The grid mode filter on windows spanning nearly all the doubles (x - lo
+// overflows to inf) or only a subnormal range (the cells' scale overflows):
+// every cell index stays defined (UBSan, in the debug-sanitize preset; found
+// by the fuzzer) and the mode stays within the samples.
+void expect_grid_filter_on_extreme_ranges() {
+  anmpc::ModeFilterConfig config;
+  config.method = anmpc::ModeMethod::grid;
+  std::vector<double> scratch(static_cast<std::size_t>(config.window));
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const double extremes[][2] = {{-1.7e308, 1.7e308}, {0.0, 3 * tiny}};
+  for (const auto& range : extremes) {
+    anmpc::ModeFilter filter(config, 0.0);
+    for (int i = 0; i < 3 * config.window; ++i) {
+      const double sample = i % 3 == 0 ? range[0] : i % 3 == 1 ? range[1] : 0.5 * range[0] + 0.5 * range[1];
+      filter.push(sample, scratch.data());
+      CHECK(filter.value() >= range[0] && filter.value() <= range[1]);
+    }
+  }
+}
+
 // Streak counters stop at the largest int (2^31 periods above threshold).
 void expect_saturating_count() {
   constexpr int top = std::numeric_limits<int>::max();
@@ -74,6 +95,7 @@ int main() {
   expect_wrong_step_stops();
   expect_saturating_count();
   expect_wide_exact_filter_builds();
+  expect_grid_filter_on_extreme_ranges();
   const Vec2 ok(0.1, 0.2);
   expect_stop(0.001, Vec2(kNaN, 0.0), ok, StopReason::non_finite_measurement);
   expect_stop(0.001, Vec2(0.0, kInf), ok, StopReason::non_finite_measurement);

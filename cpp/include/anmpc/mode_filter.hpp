@@ -70,8 +70,10 @@ class ModeFilter {
   // Grid method.
   int cell_of(Real x) const noexcept {  // -1 outside the grid
     if (!(x >= grid_lo_ && x <= grid_hi_)) return -1;
-    const int cell = static_cast<int>((x - grid_lo_) * cell_scale_);
-    return cell < cells_ ? cell : cells_ - 1;  // the top end closes the last cell
+    // Compared before the conversion: x - grid_lo_ can overflow to inf on a
+    // grid spanning most of the doubles (the fuzzer's), and inf has no int.
+    const Real position = (x - grid_lo_) * cell_scale_;
+    return position < cells_ ? static_cast<int>(position) : cells_ - 1;  // the top end closes the last cell
   }
   int parent(int cell) const noexcept { return parent_shift_ >= 0 ? cell >> parent_shift_ : cell / config_.bins; }
   void count(Real x, int delta) noexcept;
