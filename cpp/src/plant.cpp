@@ -43,12 +43,12 @@ void Plant::set_fault_gains(const Vec2& gains) {
 }
 
 Vec2 Plant::acceleration(const Vec4& x, const Vec2& tau) const noexcept {
-  return forward_dynamics(params_, ElbowAngle(x(1)), x.tail<2>(), gains_.cwiseProduct(tau));
+  return acceleration(x, tau, ElbowAngle(x(1)));
 }
 
 Vec4 Plant::derivative(const Vec4& x, const Vec2& tau, const ElbowAngle& elbow) const noexcept {
   Vec4 dx;
-  dx << x.tail<2>(), forward_dynamics(params_, elbow, x.tail<2>(), gains_.cwiseProduct(tau));
+  dx << x.tail<2>(), acceleration(x, tau, elbow);
   return dx;
 }
 
