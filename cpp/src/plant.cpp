@@ -43,35 +43,39 @@ void Plant::set_fault_gains(const Vec2& gains) {
 }
 
 Vec2 Plant::acceleration(const Vec4& x, const Vec2& tau) const noexcept {
-  return acceleration(x, tau, ElbowAngle(x(1)));
-}
-
-Vec4 Plant::derivative(const Vec4& x, const Vec2& tau, const ElbowAngle& elbow) const noexcept {
-  Vec4 dx;
-  dx << x.tail<2>(), acceleration(x, tau, elbow);
-  return dx;
+  return forward_dynamics(params_, ElbowAngle(x(1)), x.tail<2>(), gains_.cwiseProduct(tau));
 }
 
 const Vec4& Plant::step(const Vec2& tau) noexcept {
   const Real h = dt_ / substeps_;
-  Vec4 x = state_;
+  const Vec2 effective_torque = gains_.cwiseProduct(tau);  // held over the period
+  Vec2 position = state_.head<2>();
+  Vec2 velocity = state_.tail<2>();
   // One sincos a period: the stages' elbow angles lie within a few mrad of
   // the period's first, and angle addition gives their trig from its.
-  const Real theta2 = x(1);
+  const Real theta2 = position(1);
   const ElbowAngle start(theta2);
-  const auto derivative_at = [&](const Vec4& stage) {
-    const Real shift = stage(1) - theta2;
-    return derivative(stage, tau,
-                      std::fabs(shift) <= ElbowAngle::max_shift ? start.shifted(shift) : ElbowAngle(stage(1)));
+  const auto acceleration_at = [&](Real stage_theta2, const Vec2& stage_velocity) {
+    const Real shift = stage_theta2 - theta2;
+    const ElbowAngle elbow = std::fabs(shift) <= ElbowAngle::max_shift ? start.shifted(shift) : ElbowAngle(stage_theta2);
+    return forward_dynamics(params_, elbow, stage_velocity, effective_torque);
   };
+  // Classical RK4 on (position, velocity): a stage's position derivative is
+  // its velocity, so only the accelerations need the dynamics.
   for (int i = 0; i < substeps_; ++i) {
-    const Vec4 k1 = derivative_at(x);
-    const Vec4 k2 = derivative_at(x + 0.5 * h * k1);
-    const Vec4 k3 = derivative_at(x + 0.5 * h * k2);
-    const Vec4 k4 = derivative_at(x + h * k3);
-    x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    const Vec2 v1 = velocity;
+    const Vec2 a1 = acceleration_at(position(1), v1);
+    const Vec2 v2 = velocity + 0.5 * h * a1;
+    const Vec2 a2 = acceleration_at(position(1) + 0.5 * h * v1(1), v2);
+    const Vec2 v3 = velocity + 0.5 * h * a2;
+    const Vec2 a3 = acceleration_at(position(1) + 0.5 * h * v2(1), v3);
+    const Vec2 v4 = velocity + h * a3;
+    const Vec2 a4 = acceleration_at(position(1) + h * v3(1), v4);
+    position += (h / 6.0) * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
+    velocity += (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
   }
-  state_ = x;
+  state_.head<2>() = position;
+  state_.tail<2>() = velocity;
   ++steps_;
   return state_;
 }

@@ -34,12 +34,6 @@ class Plant {
   int substeps() const noexcept { return substeps_; }
 
  private:
-  // The acceleration, and d/dt of the state, with `elbow` (the trig of state(1)) given.
-  Vec2 acceleration(const Vec4& state, const Vec2& tau, const ElbowAngle& elbow) const noexcept {
-    return forward_dynamics(params_, elbow, state.tail<2>(), gains_.cwiseProduct(tau));
-  }
-  Vec4 derivative(const Vec4& state, const Vec2& tau, const ElbowAngle& elbow) const noexcept;
-
   ArmParams params_;
   Vec2 gains_ = Vec2::Ones();
   Real dt_;
