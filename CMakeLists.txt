@@ -71,12 +71,14 @@ add_library(anmpc_core STATIC
   cpp/src/validation_messages.cpp
   cpp/src/trajectory.cpp
   cpp/src/encoder.cpp
+  cpp/src/log_storage.cpp
   cpp/src/simulator.cpp)
 add_library(anmpc::core ALIAS anmpc_core)
 set_target_properties(anmpc_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 target_include_directories(anmpc_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
                                              $<INSTALL_INTERFACE:include>)
-target_link_libraries(anmpc_core PUBLIC Eigen3::Eigen)
+find_package(Threads REQUIRED)  # the log storage's lock (simulate runs on several threads in a sweep)
+target_link_libraries(anmpc_core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
 target_compile_features(anmpc_core PUBLIC cxx_std_17)
 # No fused multiply-add contraction: results must not depend on the CPU
 # flags. PRIVATE: it governs the core's own arithmetic; the inline Eigen code

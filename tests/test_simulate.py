@@ -135,3 +135,23 @@ def test_short_paper_run_drops_the_events_past_its_end():
     assert anmpc.scenarios.paper(duration=5.0).events == ()
     kinds = [type(e).__name__ for e in anmpc.scenarios.paper(duration=22.0).events]
     assert kinds == ["ParamChange", "ParamChange"]
+
+
+def test_a_run_logs_nothing_of_the_run_before():
+    # The log's columns are not zero-filled, and a run reuses the freed columns
+    # of an earlier run of as many periods (cpp/include/anmpc/log_storage.hpp):
+    # any entry the simulator failed to write would hold the earlier run's value.
+    # The two earlier runs differ in every column, t included (another dt).
+    earlier = (
+        anmpc.scenarios.paper(duration=1.0, fault_joint=1, fault_time=0.5),
+        anmpc.scenarios.paper(duration=2.0, dt=0.002, controller=anmpc.ControllerConfig.momentum_chain(dt=0.002)),
+    )
+    target = anmpc.scenarios.paper(duration=1.0, fault_time=0.6)
+    logs = []
+    for scenario in earlier:
+        anmpc.simulate(scenario)  # its log is freed at once
+        logs.append(anmpc.simulate(target))
+    for field in dataclasses.fields(logs[0]):
+        value = getattr(logs[0], field.name)
+        if isinstance(value, np.ndarray):
+            np.testing.assert_array_equal(value, getattr(logs[1], field.name), err_msg=field.name)

@@ -20,9 +20,9 @@ namespace {
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 template <class T>
-py::array_t<T> to_array(std::vector<T>&& column, py::ssize_t rows, py::ssize_t cols) {
-  auto* owned = new std::vector<T>(std::move(column));
-  py::capsule release(owned, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+py::array_t<T> to_array(LogColumn<T>&& column, py::ssize_t rows, py::ssize_t cols) {
+  auto* owned = new LogColumn<T>(std::move(column));
+  py::capsule release(owned, [](void* p) { delete static_cast<LogColumn<T>*>(p); });
   if (cols == 1) return py::array_t<T>({rows}, owned->data(), release);
   return py::array_t<T>({rows, cols}, owned->data(), release);
 }

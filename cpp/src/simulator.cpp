@@ -25,13 +25,13 @@ std::int64_t step_of(const Event& e, Real dt) {
   return first_step_at(e.time, dt);
 }
 
-void store(std::vector<Real>& column, std::int64_t k, const Vec2& x) {
+void store(LogColumn<Real>& column, std::int64_t k, const Vec2& x) {
   column[static_cast<std::size_t>(2 * k)] = x(0);
   column[static_cast<std::size_t>(2 * k + 1)] = x(1);
 }
 
 template <int N>
-void store(std::vector<Real>& column, std::int64_t k, const Eigen::Matrix<Real, N, 1>& x,
+void store(LogColumn<Real>& column, std::int64_t k, const Eigen::Matrix<Real, N, 1>& x,
            bool valid) {
   for (int i = 0; i < N; ++i) column[static_cast<std::size_t>(N * k + i)] = valid ? x(i) : nan;
 }
@@ -65,17 +65,17 @@ void SimulationLog::resize(std::int64_t steps) {
   const auto n = static_cast<std::size_t>(steps);
   for (auto* column : {&theta, &theta_measured, &theta_des, &velocity, &tau, &gains, &v, &statistic,
                        &h_hat, &residual}) {
-    column->assign(2 * n, 0.0);
+    column->resize(2 * n);
   }
-  t.assign(n, 0.0);
-  estimate.assign(5 * n, 0.0);
-  true_params.assign(5 * n, 0.0);
-  raw_p1.assign(4 * n, 0.0);
-  raw_p2.assign(3 * n, 0.0);
-  fault.assign(2 * n, 0);
-  fault_kind.assign(2 * n, 0);
-  mode.assign(n, 0);
-  reason.assign(n, 0);
+  t.resize(n);
+  estimate.resize(5 * n);
+  true_params.resize(5 * n);
+  raw_p1.resize(4 * n);
+  raw_p2.resize(3 * n);
+  fault.resize(2 * n);
+  fault_kind.resize(2 * n);
+  mode.resize(n);
+  reason.resize(n);
 }
 
 std::string validation_error(const SimulationSetup& s) {
@@ -175,7 +175,10 @@ SimulationLog simulate(const SimulationSetup& s) {
   Vec2 last_tau = Vec2::Zero();
   const std::int64_t poll_every = std::max<std::int64_t>(1, 16384 / s.substeps);
   for (std::int64_t k = 0; k < s.steps; ++k) {
-    if (s.interrupted && k % poll_every == poll_every - 1 && s.interrupted()) return log;
+    if (s.interrupted && k % poll_every == poll_every - 1 && s.interrupted()) {
+      log.resize(k);
+      return log;
+    }
     while (next_change < s.param_changes.size() &&
            step_of(s.param_changes[next_change], s.dt) <= k) {
       plant.set_params(s.param_changes[next_change++].params);

@@ -11,6 +11,7 @@
 
 #include "anmpc/controller.hpp"
 #include "anmpc/encoder.hpp"
+#include "anmpc/log_storage.hpp"
 #include "anmpc/plant.hpp"
 #include "anmpc/precision.hpp"
 #include "anmpc/trajectory.hpp"
@@ -63,7 +64,7 @@ struct SimulationSetup {
   std::vector<SensorFaultEvent> sensor_faults;  // per joint sorted by time, not overlapping
   std::int64_t max_log_bytes = default_max_log_bytes;
   // Polled every few thousand RK4 substeps (a few ms); true ends the run
-  // early, with SimulationLog::steps_run < steps.
+  // early, with SimulationLog::steps_run < steps rows in the log.
   std::function<bool()> interrupted;
 };
 
@@ -71,11 +72,12 @@ struct SimulationSetup {
 struct SimulationLog {
   // theta is the arm's true angle; theta_measured what the controller was given
   // (the encoder's reading, then any sensor fault).
-  std::vector<Real> t, theta, theta_measured, theta_des, velocity, tau, estimate /*k*5*/, true_params /*k*5*/,
+  LogColumn<Real> t, theta, theta_measured, theta_des, velocity, tau, estimate /*k*5*/, true_params /*k*5*/,
       gains, v, raw_p1 /*k*4, NaN when skipped*/, raw_p2 /*k*3*/, statistic, h_hat, residual;
-  std::vector<std::uint8_t> fault, fault_kind, mode, reason;
+  LogColumn<std::uint8_t> fault, fault_kind, mode, reason;
   std::int64_t steps_run = 0;
 
+  // Rows for `steps` periods; the entries of new rows hold no value until written.
   void resize(std::int64_t steps);
 };
 
