@@ -5,6 +5,8 @@ import pytest
 
 from anmpc import _core
 
+EXACT = _core.ModeMethod.exact  # the method brute_force_mode evaluates
+
 
 def brute_force_mode(samples, trim=0.1, bins=8, levels=3):
     """The definition, evaluated from scratch with explicit bin membership."""
@@ -33,7 +35,7 @@ def brute_force_mode(samples, trim=0.1, bins=8, levels=3):
 
 @pytest.mark.parametrize("window", [7, 50, 200])
 def test_matches_brute_force_on_random_windows(window, rng):
-    f = _core.ModeFilter(window=window, min_fill=1, prior=0.0)
+    f = _core.ModeFilter(window=window, min_fill=1, prior=0.0, method=EXACT)
     stream = np.concatenate([rng.normal(1.0, 0.01, 3 * window),
                              rng.standard_cauchy(2 * window),
                              np.round(rng.normal(size=window), 2)])  # with ties
@@ -46,7 +48,7 @@ def test_matches_brute_force_on_random_windows(window, rng):
 
 @pytest.mark.parametrize("trim, bins, levels", [(0.0, 1, 1), (0.25, 16, 2), (0.05, 5, 6)])
 def test_matches_brute_force_for_other_settings(trim, bins, levels, rng):
-    f = _core.ModeFilter(window=100, min_fill=1, trim=trim, bins=bins, levels=levels)
+    f = _core.ModeFilter(window=100, min_fill=1, trim=trim, bins=bins, levels=levels, method=EXACT)
     stream = rng.lognormal(size=500)
     for i, x in enumerate(stream):
         f.push(x)
@@ -58,7 +60,7 @@ def test_robust_to_thirty_percent_wild_outliers(rng):
     inliers = rng.normal(centre, 0.002 * centre, 140)
     outliers = rng.standard_cauchy(60) * 1e3  # 30 %, scale 1e3
     stream = rng.permutation(np.concatenate([inliers, outliers]))
-    f = _core.ModeFilter(window=200, min_fill=50)
+    f = _core.ModeFilter(window=200, min_fill=50, method=EXACT)
     for x in stream:
         f.push(x)
     assert abs(f.value / centre - 1) <= 0.01
@@ -100,7 +102,7 @@ def test_rejects_bad_settings():
 def test_stride_refreshes_the_mode_at_its_phase(stride, phase, rng):
     """With mode_stride > 1 the value is the mode of the window as it stood at
     the last sample of this filter's turn."""
-    f = _core.ModeFilter(window=60, min_fill=10, stride=stride, phase=phase, prior=-1.0)
+    f = _core.ModeFilter(window=60, min_fill=10, stride=stride, phase=phase, prior=-1.0, method=EXACT)
     stream = rng.normal(size=400)
     expected = -1.0
     for i, x in enumerate(stream):
@@ -171,7 +173,7 @@ def test_grid_and_exact_agree_on_the_paper_stream(paper_result):
     for raw in (paper_result.raw_p1[before], paper_result.raw_p2[before]):
         for column in raw.T:
             samples = column[np.isfinite(column)]
-            exact, grid = _core.ModeFilter(), _core.ModeFilter(method=_core.ModeMethod.grid)
+            exact, grid = _core.ModeFilter(method=EXACT), _core.ModeFilter(method=_core.ModeMethod.grid)
             differences = []
             for x in samples:
                 exact.push(x)

@@ -54,6 +54,7 @@ void expect_wrong_step_stops() {
 // the debug-sanitize preset; found by the fuzzer).
 void expect_wide_exact_filter_builds() {
   anmpc::ControllerConfig wide;
+  wide.mode_filter.method = anmpc::ModeMethod::exact;
   wide.mode_filter.bins = 27;
   wide.mode_filter.levels = 7;
   CHECK(!anmpc::check(wide));

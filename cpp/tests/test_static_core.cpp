@@ -35,6 +35,7 @@ void expect_refusals_are_safe() {
   too_wide.mode_filter.window = 201;  // above this build's capacity
   expect_latched(too_wide, ArmParams::nominal());
   ControllerConfig exact;  // this build keeps storage for the grid method only
+  exact.mode_filter.method = ModeMethod::exact;
   expect_latched(exact, ArmParams::nominal());
   ControllerConfig negative_dt = grid_config();
   negative_dt.dt = -1.0;
