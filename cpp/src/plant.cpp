@@ -7,7 +7,7 @@ ANMPC_NAMESPACE_BEGIN
 namespace {
 
 // The trig of a stage whose elbow moved beyond ElbowAngle::max_shift within
-// the period (above 50 rad/s), out of line and marked cold: the compiler
+// the period (faster than 50 rad/s at 1 ms), out of line and marked cold: the compiler
 // then lays out and allocates the RK4 loop as if it never ran (1,638 -> 1,561
 // instructions a step with GCC 12).
 #if defined(__GNUC__)
