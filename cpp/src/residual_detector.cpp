@@ -5,17 +5,6 @@
 
 ANMPC_NAMESPACE_BEGIN
 
-ResidualDetector::Momentum ResidualDetector::momentum(const ArmParams& c, const ElbowAngle& elbow,
-                                                      const Vec2& v) noexcept {
-  return {mass_matrix(c, elbow) * v,
-          Vec2(c.mu1 * v(0), c.c3 * elbow.sin * v(0) * (v(0) + v(1)) + c.mu2 * v(1))};
-}
-
-// dp/dt + beta by finite difference over one period (beta by the trapezoidal rule).
-Vec2 ResidualDetector::momentum_rate(const Momentum& before, const Momentum& after) const noexcept {
-  return (after.p - before.p) / dt_ + 0.5 * (before.beta + after.beta);
-}
-
 ResidualDetector::ResidualDetector(Real dt, Real link1_length, const ResidualConfig& c) noexcept
     : dt_(dt),
       decay_(std::exp(-c.bandwidth * dt)),

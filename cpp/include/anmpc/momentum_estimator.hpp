@@ -125,7 +125,7 @@ class ForgettingLeastSquares {
     }
     // Cholesky of the scaled (unit-diagonal) matrix; its pivots lie in (0, 1]
     // and the smallest measures how nearly dependent the columns are.
-    Matrix l = Matrix::Zero();
+    Matrix l;  // only its lower triangle is written and read
     for (int j = 0; j < N; ++j) {
       Real pivot = information_(j, j) * scale(j) * scale(j);
       for (int k = 0; k < j; ++k) pivot -= l(j, k) * l(j, k);

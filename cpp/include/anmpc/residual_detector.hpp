@@ -105,9 +105,16 @@ class ResidualDetector {
     Vec2 p = Vec2::Zero();
     Vec2 beta = Vec2::Zero();
   };
-  static Momentum momentum(const ArmParams& c, const ElbowAngle& elbow, const Vec2& velocity) noexcept;
-  // dp/dt + beta over the period from `before` to `after`.
-  Vec2 momentum_rate(const Momentum& before, const Momentum& after) const noexcept;
+  // Inline: seven a step, and the rows' models use one component each.
+  static Momentum momentum(const ArmParams& c, const ElbowAngle& elbow, const Vec2& velocity) noexcept {
+    return {mass_matrix(c, elbow) * velocity,
+            Vec2(c.mu1 * velocity(0), c.c3 * elbow.sin * velocity(0) * (velocity(0) + velocity(1)) + c.mu2 * velocity(1))};
+  }
+  // dp/dt + beta over the period from `before` to `after`: a finite difference,
+  // beta by the trapezoidal rule.
+  Vec2 momentum_rate(const Momentum& before, const Momentum& after) const noexcept {
+    return (after.p - before.p) / dt_ + 0.5 * (before.beta + after.beta);
+  }
 
   Real dt_;
   Real decay_;         // exp(-K dt): the observer's filter
