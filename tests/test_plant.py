@@ -144,3 +144,24 @@ def test_torque_rules(tau, match):
     with pytest.raises(ValueError, match=match):
         plant.step(tau)
     assert np.all(plant.state == 0)
+
+
+def test_fast_elbow_takes_exact_trig():
+    """Above 50 rad/s the elbow moves beyond the angle addition's range within a
+    period, and those RK4 stages take the exact sincos: the plant still follows
+    scipy. The friction-free arm spins down through 50 rad/s under a braking
+    torque, so both paths run."""
+    params = anmpc.ArmParams(0.0711, 0.0173, 0.0152, 0.0, 0.0)
+    brake = np.array([0.0, -0.05])
+    plant = anmpc.Plant(params, DT, 4)
+    x = np.array([0.1, 0.2, 0.0, 70.0])
+    plant.reset(x)
+    speeds = []
+    for _ in range(400):
+        plant.step(brake)
+        sol = solve_ivp(lambda t, y: rhs(y, brake, params.to_array(), (1.0, 1.0)), (0, DT), x,
+                        method="DOP853", rtol=1e-12, atol=1e-14)
+        x = sol.y[:, -1]
+        speeds.append(abs(plant.state[3]))
+    assert max(speeds) > 55 and min(speeds) < 45  # both sides of max_shift / dt
+    assert np.abs(plant.state - x).max() <= 1e-7  # 1.8e-8 measured: RK4 at 70 rad/s
