@@ -106,7 +106,9 @@ void ModeFilter::push(Real sample, Real* scratch) noexcept {
   }
   const int cut = static_cast<int>(config_.trim * count_);
   if (rebuilds_ == 0 || since_rebuild_ >= config_.window || outside_ > 4 * cut + 1) rebuild(scratch);
-  mode_ = grid_mode();
+  // A kept path still ends in the cell mode_ is the centre of: only a
+  // rebuild or a changed path moves the value.
+  if (!path_valid_) mode_ = grid_mode();
 }
 
 void ModeFilter::insert_sorted(Real sample, Real leaving, bool full) noexcept {
@@ -213,26 +215,24 @@ void ModeFilter::rebuild(Real* scratch) noexcept {
 }
 
 Real ModeFilter::grid_mode() noexcept {
-  if (!path_valid_) {
-    int group = 0;  // the densest cell's index at the current level
-    for (int l = 0; l < config_.levels; ++l) {
-      const GridCount* const level = counts_.data() + level_offset_[static_cast<std::size_t>(l)];
-      int best = group * config_.bins;
-      GridCount second = 0;  // the largest count of the group's other cells
-      for (int j = best + 1; j < (group + 1) * config_.bins; ++j) {
-        if (level[j] > level[best]) {  // the first on ties
-          second = level[best];
-          best = j;
-        } else if (level[j] > second) {
-          second = level[j];
-        }
+  int group = 0;  // the densest cell's index at the current level
+  for (int l = 0; l < config_.levels; ++l) {
+    const GridCount* const level = counts_.data() + level_offset_[static_cast<std::size_t>(l)];
+    int best = group * config_.bins;
+    GridCount second = 0;  // the largest count of the group's other cells
+    for (int j = best + 1; j < (group + 1) * config_.bins; ++j) {
+      if (level[j] > level[best]) {  // the first on ties
+        second = level[best];
+        best = j;
+      } else if (level[j] > second) {
+        second = level[j];
       }
-      group = best;
-      path_[static_cast<std::size_t>(l)] = static_cast<GridIndex>(group);
-      runner_up_[static_cast<std::size_t>(l)] = second;
     }
-    path_valid_ = true;
+    group = best;
+    path_[static_cast<std::size_t>(l)] = static_cast<GridIndex>(group);
+    runner_up_[static_cast<std::size_t>(l)] = second;
   }
+  path_valid_ = true;
   if (!(cell_scale_ > 0.0)) return grid_lo_;
   return grid_lo_ + (static_cast<Real>(path_[static_cast<std::size_t>(config_.levels - 1)]) + 0.5) / cell_scale_;
 }

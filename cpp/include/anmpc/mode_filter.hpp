@@ -82,6 +82,7 @@ class ModeFilter {
   // runner_up_ an upper bound of the path's rivals.
   bool path_survives(const int* index, int delta) noexcept;
   void rebuild(Real* scratch) noexcept;
+  // Descends the levels to the densest cell, keeps that path, and returns the cell's centre.
   Real grid_mode() noexcept;
 
   ModeFilterConfig config_;
