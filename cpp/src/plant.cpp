@@ -6,7 +6,7 @@ ANMPC_NAMESPACE_BEGIN
 
 namespace {
 
-// The trig of a stage whose elbow moved beyond ElbowAngle::max_shift within
+// The trig of a stage whose elbow moved beyond ElbowShift::max_shift within
 // the period (faster than 50 rad/s at 1 ms), out of line and marked cold: the compiler
 // then lays out and allocates the RK4 loop as if it never ran (1,638 -> 1,561
 // instructions a step with GCC 12).
@@ -70,16 +70,18 @@ const Vec4& Plant::step(const Vec2& tau) noexcept {
   // the period's first, and angle addition gives their trig from its.
   const Real theta2 = position(1);
   const ElbowAngle start(theta2);
+  const ElbowShift shift_from_start(start);
   const auto acceleration_at = [&](Real stage_theta2, const Vec2& stage_velocity) {
     const Real shift = stage_theta2 - theta2;
-    const ElbowAngle elbow = std::fabs(shift) <= ElbowAngle::max_shift ? start.shifted(shift) : far_elbow(stage_theta2);
+    const ElbowAngle elbow = std::fabs(shift) <= ElbowShift::max_shift ? shift_from_start.at(shift) : far_elbow(stage_theta2);
     return forward_dynamics(params_, elbow, stage_velocity, effective_torque);
   };
   // Classical RK4 on (position, velocity): a stage's position derivative is
   // its velocity, so only the accelerations need the dynamics.
   for (int i = 0; i < substeps_; ++i) {
     const Vec2 v1 = velocity;
-    const Vec2 a1 = acceleration_at(position(1), v1);
+    // The first stage is at the period's start, whose trig is `start` itself.
+    const Vec2 a1 = i == 0 ? forward_dynamics(params_, start, v1, effective_torque) : acceleration_at(position(1), v1);
     const Vec2 v2 = velocity + 0.5 * h * a1;
     const Vec2 a2 = acceleration_at(position(1) + 0.5 * h * v1(1), v2);
     const Vec2 v3 = velocity + 0.5 * h * a2;

@@ -1,4 +1,4 @@
-// ElbowAngle::shifted against the trig of theta2 + delta in long double (an
+// ElbowShift::at against the trig of theta2 + delta in long double (an
 // independent, more precise computation), over angles of many turns and shifts
 // up to max_shift: its error must stay within that of std::cos and std::sin
 // on exactly given angles plus 1e-16, and a deliberate slip (one Taylor term
@@ -14,6 +14,7 @@
 namespace {
 
 using anmpc::ElbowAngle;
+using anmpc::ElbowShift;
 using anmpc::Real;
 
 struct Errors {
@@ -22,15 +23,15 @@ struct Errors {
 
 Errors worst_errors(Real (*sine_of_shift)(Real)) {
   std::mt19937_64 random(12345);
-  std::uniform_real_distribution<Real> angle(-20.0, 20.0), shift(-ElbowAngle::max_shift, ElbowAngle::max_shift);
+  std::uniform_real_distribution<Real> angle(-20.0, 20.0), shift(-ElbowShift::max_shift, ElbowShift::max_shift);
   Errors worst;
   for (int i = 0; i < 400000; ++i) {
     const Real theta2 = angle(random);
     // Edges and tiny shifts too, where cancellation would show.
-    const Real delta = i % 4 == 0 ? ElbowAngle::max_shift * (i % 8 == 0 ? 1 : -1) : i % 4 == 1 ? shift(random) * 1e-6 : shift(random);
+    const Real delta = i % 4 == 0 ? ElbowShift::max_shift * (i % 8 == 0 ? 1 : -1) : i % 4 == 1 ? shift(random) * 1e-6 : shift(random);
     const long double exact = static_cast<long double>(theta2) + static_cast<long double>(delta);
     const ElbowAngle from(theta2);
-    ElbowAngle shifted = from.shifted(delta);
+    ElbowAngle shifted = ElbowShift(from).at(delta);
     if (sine_of_shift) {  // the slip: sin(delta) one term short
       const Real d2 = delta * delta;
       const Real sin_d = sine_of_shift(delta);

@@ -45,28 +45,51 @@ Issue check(const ArmParams& params, const ParamNames& names = param_names) noex
 // cos and sin of theta2, computed once: every configuration-dependent term of
 // the dynamics and of the regressors needs only these two numbers.
 struct ElbowAngle {
-  // The largest |delta| shifted() takes.
-  static constexpr Real max_shift = 0.05;
-
   Real cos;
   Real sin;
   explicit ElbowAngle(Real theta2) noexcept : cos(std::cos(theta2)), sin(std::sin(theta2)) {}
 
-  // The trig of theta2 + delta from this one's, for |delta| <= max_shift, by
-  // angle addition: sin(delta) and 1 - cos(delta) from their Taylor series
-  // (truncated below 1e-17 there), so that no cancellation loses accuracy.
-  // Within a few 1e-16 of std::cos, std::sin (cpp/tests/test_elbow_shift.cpp)
-  // at a fraction of their cost: the plant's 16 evaluations per period share
-  // one sincos.
-  ElbowAngle shifted(Real delta) const noexcept {
+ private:
+  friend class ElbowShift;
+  ElbowAngle(Real cos_theta2, Real sin_theta2) noexcept : cos(cos_theta2), sin(sin_theta2) {}
+};
+
+// The trig of theta2 + delta from that of theta2, for |delta| <= max_shift,
+// by angle addition: sin(delta) and 1 - cos(delta) from their Taylor series
+// (truncated below 1e-17 there), so that no cancellation loses accuracy.
+// Within a few 1e-16 of std::cos, std::sin (cpp/tests/test_elbow_shift.cpp)
+// at a fraction of their cost: the plant's 16 evaluations per period share
+// one sincos.
+//
+// The two series have the same Horner shape, so they run side by side as one
+// pair (a single SIMD register on SSE2 and NEON), and so does the addition:
+// each lane performs exactly the scalar operations, in order.
+class ElbowShift {
+ public:
+  // The largest |delta| at() takes.
+  static constexpr Real max_shift = 0.05;
+
+  explicit ElbowShift(const ElbowAngle& from) noexcept : trig_(from.cos, from.sin), turned_(from.sin, -from.cos) {}
+
+  ElbowAngle at(Real delta) const noexcept {
     const Real d2 = delta * delta;
-    const Real sin_d = delta * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0))));
-    const Real versin_d = d2 * (0.5 + d2 * (-1.0 / 24.0 + d2 * (1.0 / 720.0 + d2 * (-1.0 / 40320.0))));
-    return ElbowAngle(cos - (cos * versin_d + sin * sin_d), sin - (sin * versin_d - cos * sin_d));
+    // (sin(delta) / delta, (1 - cos(delta)) / d2) as polynomials in d2.
+    Pair series = d2 * Pair(-1.0 / 5040.0, -1.0 / 40320.0);
+    series = Pair(1.0 / 120.0, 1.0 / 720.0) + series;
+    series = d2 * series;
+    series = Pair(-1.0 / 6.0, -1.0 / 24.0) + series;
+    series = d2 * series;
+    series = Pair(1.0, 0.5) + series;
+    const Pair sin_versin = Pair(delta, d2) * series;
+    // (cos, sin) - ((cos, sin) versin(delta) + (sin, -cos) sin(delta))
+    const Pair shifted = trig_ - (trig_ * sin_versin(1) + turned_ * sin_versin(0));
+    return ElbowAngle(shifted(0), shifted(1));
   }
 
  private:
-  ElbowAngle(Real cos_theta2, Real sin_theta2) noexcept : cos(cos_theta2), sin(sin_theta2) {}
+  using Pair = Eigen::Array<Real, 2, 1>;
+  Pair trig_;    // (cos, sin) of theta2
+  Pair turned_;  // (sin, -cos) of theta2
 };
 
 // Inline: the plant evaluates them 16 times a period, the controller and the
