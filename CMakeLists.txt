@@ -47,6 +47,18 @@ function(anmpc_set_warnings target)
   endif()
 endfunction()
 
+# How every build of the core computes, whatever the consumer's flags: no
+# fused multiply-add contraction, so that results do not depend on the CPU
+# flags, and no errno from the math functions, which the core never reads (a
+# square root is then one instruction, with no check and library call behind
+# it). Neither changes a result. MSVC's /fp:precise (its default) never
+# contracts; /fp:contract would.
+if(MSVC)
+  set(ANMPC_FLOAT_OPTIONS /fp:precise)
+else()
+  set(ANMPC_FLOAT_OPTIONS -ffp-contract=off -fno-math-errno)
+endif()
+
 # The real-time core: no exceptions, strings or heap needed (a microcontroller
 # build compiles these alone); the host part adds messages, the encoder model,
 # the knotted trajectories and the simulator.
@@ -80,15 +92,9 @@ target_include_directories(anmpc_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 find_package(Threads REQUIRED)  # the log storage's lock (simulate runs on several threads in a sweep)
 target_link_libraries(anmpc_core PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
 target_compile_features(anmpc_core PUBLIC cxx_std_17)
-# No fused multiply-add contraction: results must not depend on the CPU
-# flags. PRIVATE: it governs the core's own arithmetic; the inline Eigen code
-# a consumer compiles from the headers follows the consumer's flags.
-# MSVC's /fp:precise (its default) never contracts; /fp:contract would.
-if(MSVC)
-  target_compile_options(anmpc_core PRIVATE /fp:precise /bigobj)
-else()
-  target_compile_options(anmpc_core PRIVATE -ffp-contract=off $<$<CONFIG:Release>:-O3>)
-endif()
+# PRIVATE: the float options govern the core's own arithmetic; the inline
+# code a consumer compiles from the headers follows the consumer's flags.
+target_compile_options(anmpc_core PRIVATE ${ANMPC_FLOAT_OPTIONS} $<IF:$<BOOL:${MSVC}>,/bigobj,$<$<CONFIG:Release>:-O3>>)
 if(ANMPC_NATIVE)
   target_compile_options(anmpc_core PRIVATE $<IF:$<BOOL:${MSVC}>,/arch:AVX2,-march=native>)
 endif()
@@ -135,11 +141,10 @@ if(ANMPC_BUILD_TESTS)
   anmpc_add_core_test(no_allocation)
   anmpc_add_core_test(bad_input)
   anmpc_add_core_test(small_lu)
-  if(NOT MSVC)
-    # Both factorizations compiled alike: no fused multiply-adds in either.
-    target_compile_options(test_small_lu PRIVATE -ffp-contract=off)
-  endif()
+  # Both factorizations compiled alike: no fused multiply-adds in either.
+  target_compile_options(test_small_lu PRIVATE ${ANMPC_FLOAT_OPTIONS})
   anmpc_add_core_test(elbow_shift)
+  anmpc_add_core_test(all_finite)
   anmpc_add_core_test(simulator_log)
   if(ANMPC_BUILD_STATIC_TEST AND NOT MSVC)
     # The real-time core compiled as a microcontroller build compiles it, on the host.
@@ -148,7 +153,7 @@ if(ANMPC_BUILD_TESTS)
     target_link_libraries(test_static_core PRIVATE Eigen3::Eigen)
     target_compile_features(test_static_core PRIVATE cxx_std_17)
     target_compile_definitions(test_static_core PRIVATE ANMPC_STATIC_WINDOW=200 ANMPC_STATIC_GRID=1)
-    target_compile_options(test_static_core PRIVATE -fno-exceptions -fno-rtti -ffp-contract=off)
+    target_compile_options(test_static_core PRIVATE -fno-exceptions -fno-rtti ${ANMPC_FLOAT_OPTIONS})
     anmpc_set_warnings(test_static_core)
     add_test(NAME static_core COMMAND test_static_core)
   endif()
@@ -162,7 +167,7 @@ if(ANMPC_BUILD_TESTS)
     target_link_libraries(anmpc_rt_single PRIVATE Eigen3::Eigen)
     target_compile_features(anmpc_rt_single PRIVATE cxx_std_17)
     target_compile_definitions(anmpc_rt_single PRIVATE ANMPC_SINGLE_PRECISION)
-    target_compile_options(anmpc_rt_single PRIVATE -fsingle-precision-constant -Wdouble-promotion -ffp-contract=off)
+    target_compile_options(anmpc_rt_single PRIVATE -fsingle-precision-constant -Wdouble-promotion ${ANMPC_FLOAT_OPTIONS})
     anmpc_set_warnings(anmpc_rt_single)
     add_executable(test_single_precision cpp/tests/test_single_precision.cpp)
     target_link_libraries(test_single_precision PRIVATE anmpc_core anmpc_rt_single)

@@ -10,7 +10,7 @@ foreach(chain IN LISTS ANMPC_MCU_CHAINS)
   target_include_directories(anmpc_rt_${chain} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include)
   target_link_libraries(anmpc_rt_${chain} PUBLIC Eigen3::Eigen)
   target_compile_features(anmpc_rt_${chain} PUBLIC cxx_std_17)
-  target_compile_options(anmpc_rt_${chain} PRIVATE -ffp-contract=off)
+  target_compile_options(anmpc_rt_${chain} PRIVATE ${ANMPC_FLOAT_OPTIONS})
   if(ANMPC_MCU_SINGLE_PRECISION)
     # PUBLIC: the loop program must see the same Real as the core.
     target_compile_definitions(anmpc_rt_${chain} PUBLIC ANMPC_SINGLE_PRECISION)

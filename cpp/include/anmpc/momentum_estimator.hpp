@@ -36,6 +36,7 @@
 #include "anmpc/arm_model.hpp"
 #include "anmpc/differentiator.hpp"
 #include "anmpc/precision.hpp"
+#include "anmpc/types.hpp"
 #include "anmpc/window_estimator.hpp"
 
 ANMPC_NAMESPACE_BEGIN
@@ -117,7 +118,7 @@ class ForgettingLeastSquares {
   // max_relative_error of its value: rows that pin down only a combination
   // of the parameters, as one straight point-to-point move does, give none.
   EstimateStatus solve(Vector& estimate) const noexcept {
-    if (!information_.allFinite() || !moment_.allFinite()) return EstimateStatus::non_finite;
+    if (!all_finite(information_) || !all_finite(moment_)) return EstimateStatus::non_finite;
     Vector scale;
     for (int i = 0; i < N; ++i) {
       if (!(information_(i, i) > 0.0)) return EstimateStatus::filling;
@@ -150,7 +151,7 @@ class ForgettingLeastSquares {
       x(i) = v / l(i, i);
     }
     const Vector solution = x.cwiseProduct(scale);
-    if (!solution.allFinite()) return EstimateStatus::non_finite;
+    if (!all_finite(solution)) return EstimateStatus::non_finite;
     // Residual mean square of the weighted rows, then diag((L L^T)^-1) via L^-1.
     const Real residual = target_energy_ - 2.0 * solution.dot(moment_) +
                             solution.dot(information_ * solution);

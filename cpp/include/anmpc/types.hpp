@@ -20,4 +20,13 @@ constexpr int saturating_increment(int count) noexcept {
   return count < std::numeric_limits<int>::max() ? count + 1 : count;
 }
 
+// Whether every entry is finite, as Eigen's allFinite() tells, with one sum
+// instead of a compare and a branch per entry: x * 0 is (+-)0 for a finite x
+// and NaN for an infinite or NaN one. (IEEE arithmetic: the core is never
+// built with -ffinite-math-only.)
+template <typename Derived>
+bool all_finite(const Eigen::DenseBase<Derived>& x) noexcept {
+  return (x.derived().array() * Real(0)).sum() == Real(0);
+}
+
 ANMPC_NAMESPACE_END

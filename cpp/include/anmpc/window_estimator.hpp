@@ -9,6 +9,7 @@
 
 #include "anmpc/precision.hpp"
 #include "anmpc/small_lu.hpp"
+#include "anmpc/types.hpp"
 
 ANMPC_NAMESPACE_BEGIN
 
@@ -49,7 +50,7 @@ class WindowEstimator {
   // unless the status is ok.
   EstimateStatus solve(Vector& estimate) const noexcept {
     if (rows_seen_ < N) return EstimateStatus::filling;
-    if (!rows_.allFinite() || !torques_.allFinite()) return EstimateStatus::non_finite;
+    if (!all_finite(rows_) || !all_finite(torques_)) return EstimateStatus::non_finite;
     if (torques_.cwiseAbs().maxCoeff() < tau_min_) return EstimateStatus::low_torque;
     // Hadamard's inequality: |det A| <= prod ||row_i||, with equality for
     // orthogonal rows. The ratio is a scale-free proxy for 1 / cond(A).
@@ -58,7 +59,7 @@ class WindowEstimator {
     const Real det = lu.abs_determinant();
     if (!(det > 0.0) || row_norms > cond_max_ * det) return EstimateStatus::ill_conditioned;
     const Vector solution = lu.solve(torques_);
-    if (!solution.allFinite()) return EstimateStatus::non_finite;
+    if (!all_finite(solution)) return EstimateStatus::non_finite;
     estimate = solution;
     return EstimateStatus::ok;
   }
