@@ -22,8 +22,10 @@ constexpr int saturating_increment(int count) noexcept {
 
 // Whether every entry is finite, as Eigen's allFinite() tells, with one sum
 // instead of a compare and a branch per entry: x * 0 is (+-)0 for a finite x
-// and NaN for an infinite or NaN one. (IEEE arithmetic: the core is never
-// built with -ffinite-math-only.)
+// and NaN for an infinite or NaN one. It pays on matrices (the estimators'
+// 3x3 and 4x4); on a Vec2, allFinite() is as cheap. (Like allFinite(), it
+// needs IEEE arithmetic: not under -ffinite-math-only, which the core is never
+// built with.)
 template <typename Derived>
 bool all_finite(const Eigen::DenseBase<Derived>& x) noexcept {
   return (x.derived().array() * Real(0)).sum() == Real(0);
