@@ -43,9 +43,9 @@ static long markers_seen;
 static uint32_t periods[max_periods];
 static long period_count;
 
-/* Each entry of the marker closes the period since the previous one. The
- * marker's own block is counted before this runs (its inline add is
- * registered first), in every period alike. */
+/* Each entry of the marker closes the period since the previous one. Whether
+ * the marker's own block is already counted when this runs or not, it is so
+ * in every period alike: the periods add up to the total either way. */
 static void on_marker(unsigned int vcpu_index, void *userdata) {
   (void)vcpu_index;
   (void)userdata;
