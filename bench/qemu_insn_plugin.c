@@ -45,7 +45,7 @@ static long period_count;
 
 /* Each entry of the marker closes the period since the previous one. Whether
  * the marker's own block is already counted when this runs or not, it is so
- * in every period alike: the periods add up to the total either way. */
+ * in every period alike. */
 static void on_marker(unsigned int vcpu_index, void *userdata) {
   (void)vcpu_index;
   (void)userdata;
