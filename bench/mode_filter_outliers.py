@@ -37,7 +37,7 @@ def main():
             for x in samples:
                 f.push(x)
             errors.append(100 * abs(f.value / CENTRE - 1))
-        print(f"{seed:4d}  {errors[0]:9.3f}  {errors[1]:8.1f}")
+        print(f"{seed:4d}  {errors[0]:9.3f}  {errors[1]:8.3f}")
 
 
 if __name__ == "__main__":

@@ -55,12 +55,13 @@ def test_matches_brute_force_for_other_settings(trim, bins, levels, rng):
         assert f.value == brute_force_mode(stream[max(0, i - 99):i + 1], trim, bins, levels)
 
 
-def test_robust_to_thirty_percent_wild_outliers(rng):
+@pytest.mark.parametrize("method", [EXACT, _core.ModeMethod.grid])
+def test_robust_to_thirty_percent_wild_outliers(method, rng):
     centre = 0.0483
     inliers = rng.normal(centre, 0.002 * centre, 140)
     outliers = rng.standard_cauchy(60) * 1e3  # 30 %, scale 1e3
     stream = rng.permutation(np.concatenate([inliers, outliers]))
-    f = _core.ModeFilter(window=200, min_fill=50, method=EXACT)
+    f = _core.ModeFilter(window=200, min_fill=50, method=method)
     for x in stream:
         f.push(x)
     assert abs(f.value / centre - 1) <= 0.01
@@ -117,7 +118,8 @@ class GridReference:
     at every sample: the grid is the trimmed quantile range of the window at
     the last rebuild, cut into bins**levels cells; a rebuild happens at the
     first mode, every `window` samples after, and when more than 4 cut + 1 of
-    the window's samples lie outside the grid."""
+    the window's samples lie outside the grid. The value is the median of the
+    samples in the final cell of the descent."""
 
     def __init__(self, window, trim=0.1, bins=8, levels=3):
         self.window, self.trim, self.bins, self.levels = window, trim, bins, levels
@@ -149,6 +151,9 @@ class GridReference:
             width = self.bins ** (self.levels - 1 - level)  # finest cells per group at this level
             counts = [np.sum(cells // width == group * self.bins + j) for j in range(self.bins)]
             group = group * self.bins + int(np.argmax(counts))  # argmax: the first on ties
+        members = [x for x in recent if self.cell(x) == group]
+        if members:
+            return np.median(members)
         return self.lo if not self.scale > 0 else self.lo + (group + 0.5) / self.scale
 
 

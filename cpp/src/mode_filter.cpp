@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 ANMPC_NAMESPACE_BEGIN
 
@@ -32,6 +33,11 @@ const Real* first_greater(const Real* first, std::ptrdiff_t n, Real x) noexcept 
   return first + (*first <= x);
 }
 
+// The median of a sorted run of m >= 1 values given its two middle ones (the
+// same one for an odd m). Halved before the sum, which cannot overflow; for
+// normal values that is exactly 0.5 (lo + hi).
+Real median_of_middle(Real lo, Real hi) noexcept { return 0.5 * lo + 0.5 * hi; }
+
 }  // namespace
 
 long ModeFilterConfig::grid_cells() const noexcept {
@@ -52,6 +58,7 @@ ModeFilter::ModeFilter(const ModeFilterConfig& config, Real prior, int phase)
       ring_(static_cast<std::size_t>(config.window)),
       sorted_(config.method == ModeMethod::exact ? static_cast<std::size_t>(config.window) : 0),
       counts_(config.method == ModeMethod::grid ? static_cast<std::size_t>(config.grid_counts()) : 0),
+      members_(config.method == ModeMethod::grid ? static_cast<std::size_t>(config.window) : 0),
       phase_(phase % config.stride) {
   if (config.method != ModeMethod::grid) return;  // bins^levels may not even fit an int then
   int offset = 0;
@@ -77,24 +84,29 @@ void ModeFilter::reset(Real prior) noexcept {
   since_rebuild_ = 0;
   rebuilds_ = 0;
   path_valid_ = false;
+  member_count_ = 0;
+  member_cell_ = -1;
+  members_changed_ = false;
 }
 
 void ModeFilter::push(Real sample, Real* scratch) noexcept {
   const bool full = count_ == config_.window;
-  const Real leaving = full ? ring_[static_cast<std::size_t>(oldest_)] : 0.0;
+  const int slot = full ? oldest_ : count_;  // oldest_ is 0 until the window is full
+  const Real leaving = full ? ring_[static_cast<std::size_t>(slot)] : 0.0;
+  const bool grid = config_.method == ModeMethod::grid;
+  const bool counting = grid && rebuilds_ > 0;
+  // Out before the slot is overwritten: the final cell's samples are sorted by the ring's values.
+  if (counting && full) count(leaving, -1, slot);
+  ring_[static_cast<std::size_t>(slot)] = sample;
   if (full) {
-    ring_[static_cast<std::size_t>(oldest_)] = sample;
     oldest_ = oldest_ + 1 == config_.window ? 0 : oldest_ + 1;
   } else {
-    ring_[static_cast<std::size_t>(count_)] = sample;  // oldest_ is 0 until the window is full
     ++count_;
   }
-  const bool grid = config_.method == ModeMethod::grid;
   if (!grid) {
     insert_sorted(sample, leaving, full);
-  } else if (rebuilds_ > 0) {
-    if (full) count(leaving, -1);
-    count(sample, +1);
+  } else if (counting) {
+    count(sample, +1, slot);
     ++since_rebuild_;
   }
   const bool my_turn = tick_ == phase_;
@@ -106,9 +118,10 @@ void ModeFilter::push(Real sample, Real* scratch) noexcept {
   }
   const int cut = static_cast<int>(config_.trim * count_);
   if (rebuilds_ == 0 || since_rebuild_ >= config_.window || outside_ > 4 * cut + 1) rebuild(scratch);
-  // A kept path still ends in the cell mode_ is the centre of: only a
-  // rebuild or a changed path moves the value.
-  if (!path_valid_) mode_ = grid_mode();
+  if (!path_valid_) descend();
+  // Only a change of the final cell's samples moves the value.
+  if (members_changed_) mode_ = grid_mode();
+  members_changed_ = false;
 }
 
 void ModeFilter::insert_sorted(Real sample, Real leaving, bool full) noexcept {
@@ -135,7 +148,7 @@ void ModeFilter::insert_sorted(Real sample, Real leaving, bool full) noexcept {
   }
 }
 
-void ModeFilter::count(Real x, int delta) noexcept {
+void ModeFilter::count(Real x, int delta, int slot) noexcept {
   int cell = cell_of(x);
   if (cell < 0) {
     outside_ += delta;
@@ -149,6 +162,13 @@ void ModeFilter::count(Real x, int delta) noexcept {
     GridCount& n = counts[level_offset_[static_cast<std::size_t>(l)] + cell];
     n = static_cast<GridCount>(n + delta);
     cell = parent(cell);
+  }
+  if (index[config_.levels - 1] == member_cell_) {
+    if (delta > 0) {
+      add_member(slot);
+    } else {
+      remove_member(x, slot);
+    }
   }
   if (path_valid_) path_valid_ = path_survives(index, delta);
 }
@@ -182,12 +202,19 @@ void ModeFilter::rebuild(Real* scratch) noexcept {
   grid_lo_ = scratch[cut];
   std::nth_element(scratch + cut, scratch + (n - 1 - cut), scratch + n);
   grid_hi_ = scratch[n - 1 - cut];
-  cell_scale_ = grid_hi_ > grid_lo_ ? static_cast<Real>(cells_) / (grid_hi_ - grid_lo_) : 0.0;
-  // A range so narrow (subnormal) that its cells' scale overflows is treated
-  // as a range of a single value: its mode is grid_lo_.
-  if (!std::isfinite(cell_scale_)) cell_scale_ = 0.0;
+  const Real span = grid_hi_ - grid_lo_;
+  // A span beyond the largest double is measured in halves: the scale stays
+  // positive, and a sample whose x - grid_lo_ overflows falls in the last
+  // cell, so the cell index stays monotone in x (the final cell's samples are
+  // gathered by value). A range so narrow (subnormal) that its cells' scale
+  // overflows is treated as a range of a single value: every sample in it is
+  // in cell 0.
+  cell_scale_ = std::isfinite(span) ? static_cast<Real>(cells_) / span
+                                    : 0.5 * static_cast<Real>(cells_) / (0.5 * grid_hi_ - 0.5 * grid_lo_);
+  if (!(span > 0.0) || !std::isfinite(cell_scale_)) cell_scale_ = 0.0;
   outside_ = 0;
   path_valid_ = false;
+  member_cell_ = -1;
   // The finest level sample by sample, then each coarser level as its children's sums.
   GridCount* const counts = counts_.data();
   GridCount* const finest = counts + level_offset_[static_cast<std::size_t>(config_.levels - 1)];
@@ -214,7 +241,7 @@ void ModeFilter::rebuild(Real* scratch) noexcept {
   ++rebuilds_;
 }
 
-Real ModeFilter::grid_mode() noexcept {
+void ModeFilter::descend() noexcept {
   int group = 0;  // the densest cell's index at the current level
   for (int l = 0; l < config_.levels; ++l) {
     const GridCount* const level = counts_.data() + level_offset_[static_cast<std::size_t>(l)];
@@ -233,8 +260,89 @@ Real ModeFilter::grid_mode() noexcept {
     runner_up_[static_cast<std::size_t>(l)] = second;
   }
   path_valid_ = true;
+  if (group != member_cell_) gather_members(group);
+}
+
+const GridCount* ModeFilter::first_member_above(Real x) const noexcept {
+  return std::upper_bound(members_.data(), members_.data() + member_count_, x,
+                          [this](Real value, GridCount slot) { return value < ring_[slot]; });
+}
+
+void ModeFilter::add_member(int slot) noexcept {
+  GridCount* const first = members_.data();
+  GridCount* const end = first + member_count_;
+  GridCount* const position = const_cast<GridCount*>(first_member_above(ring_[static_cast<std::size_t>(slot)]));
+  std::copy_backward(position, end, end + 1);
+  *position = static_cast<GridCount>(slot);
+  ++member_count_;
+  members_changed_ = true;
+}
+
+void ModeFilter::remove_member(Real x, int slot) noexcept {
+  GridCount* const end = members_.data() + member_count_;
+  // Equal samples sit together, just before the first greater one.
+  GridCount* position = const_cast<GridCount*>(first_member_above(x)) - 1;
+  while (*position != slot) --position;
+  std::copy(position + 1, end, position);
+  --member_count_;
+  members_changed_ = true;
+}
+
+bool ModeFilter::cell_start(int cell, Real& start) const noexcept {
+  constexpr Real infinity = std::numeric_limits<Real>::infinity();
+  if (cell <= 0) {
+    start = grid_lo_;
+    return true;
+  }
+  if (cell >= cells_ || !(cell_scale_ > 0.0)) {
+    start = std::nextafter(grid_hi_, infinity);  // the first value past the grid
+    return true;
+  }
+  // The cell index is monotone in x: step from the nominal edge to the first
+  // value of the cell, one ulp at a time. A span so wide that x - grid_lo_
+  // overflows puts the edge far from there: give up.
+  Real x = std::clamp(grid_lo_ + static_cast<Real>(cell) / cell_scale_, grid_lo_, grid_hi_);
+  for (int step = 0; step < 8; ++step) {
+    const bool in_or_past = cell_of(x) >= cell;
+    const Real below = std::nextafter(x, -infinity);
+    if (in_or_past && cell_of(below) < cell) {  // cell_of is -1 below the grid
+      start = x;
+      return true;
+    }
+    x = in_or_past ? below : std::nextafter(x, infinity);
+  }
+  return false;
+}
+
+void ModeFilter::gather_members(int cell) noexcept {
+  // Few samples are members, each inserted in order as it is found: no sort
+  // (whose code would not fit a microcontroller's flash as well).
+  member_count_ = 0;
+  member_cell_ = cell;
+  members_changed_ = true;
+  const Real* const ring = ring_.data();
+  Real lower = 0.0;
+  Real upper = 0.0;
+  if (cell_start(cell, lower) && cell_start(cell + 1, upper)) {
+    // The cell's samples are those in [lower, upper): two compares each.
+    for (int i = 0; i < count_; ++i) {
+      if (ring[i] >= lower && ring[i] < upper) add_member(i);
+    }
+  } else {
+    for (int i = 0; i < count_; ++i) {
+      if (cell_of(ring[i]) == cell) add_member(i);
+    }
+  }
+}
+
+Real ModeFilter::grid_mode() const noexcept {
+  const int m = member_count_;
+  if (m > 0) {
+    return median_of_middle(ring_[members_[static_cast<std::size_t>((m - 1) / 2)]],
+                            ring_[members_[static_cast<std::size_t>(m / 2)]]);
+  }
   if (!(cell_scale_ > 0.0)) return grid_lo_;
-  return grid_lo_ + (static_cast<Real>(path_[static_cast<std::size_t>(config_.levels - 1)]) + 0.5) / cell_scale_;
+  return grid_lo_ + (static_cast<Real>(member_cell_) + 0.5) / cell_scale_;
 }
 
 Real ModeFilter::exact_mode() const noexcept {
@@ -269,7 +377,7 @@ Real ModeFilter::exact_mode() const noexcept {
     hi = *(b - 1);
   }
   const std::ptrdiff_t m = b - a;
-  return 0.5 * (a[(m - 1) / 2] + a[m / 2]);
+  return median_of_middle(a[(m - 1) / 2], a[m / 2]);
 }
 
 ANMPC_NAMESPACE_END

@@ -62,13 +62,14 @@ void expect_wide_exact_filter_builds() {
   CHECK(c.mode() == Mode::anmpc);
 }
 
-// The grid mode filter on windows spanning nearly all the doubles (x - lo
-// overflows to inf) or only a subnormal range (the cells' scale overflows):
-// every cell index stays defined (UBSan, in the debug-sanitize preset; found
-// by the fuzzer) and the mode stays within the samples.
-void expect_grid_filter_on_extreme_ranges() {
+// Both mode filters on windows spanning nearly all the doubles (x - lo
+// overflows to inf, and so would the sum of two samples) or only a subnormal
+// range (the grid cells' scale overflows): every cell index stays defined
+// (UBSan, in the debug-sanitize preset; found by the fuzzer), the grid's
+// final cell keeps its samples (ASan), and the mode stays within the samples.
+void expect_mode_filters_on_extreme_ranges(anmpc::ModeMethod method) {
   anmpc::ModeFilterConfig config;
-  config.method = anmpc::ModeMethod::grid;
+  config.method = method;
   std::vector<double> scratch(static_cast<std::size_t>(config.window));
   const double tiny = std::numeric_limits<double>::denorm_min();
   const double extremes[][2] = {{-1.7e308, 1.7e308}, {0.0, 3 * tiny}};
@@ -96,7 +97,8 @@ int main() {
   expect_wrong_step_stops();
   expect_saturating_count();
   expect_wide_exact_filter_builds();
-  expect_grid_filter_on_extreme_ranges();
+  expect_mode_filters_on_extreme_ranges(anmpc::ModeMethod::grid);
+  expect_mode_filters_on_extreme_ranges(anmpc::ModeMethod::exact);
   const Vec2 ok(0.1, 0.2);
   expect_stop(0.001, Vec2(kNaN, 0.0), ok, StopReason::non_finite_measurement);
   expect_stop(0.001, Vec2(0.0, kInf), ok, StopReason::non_finite_measurement);

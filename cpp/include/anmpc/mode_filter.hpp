@@ -12,9 +12,12 @@
 // grid: a fixed histogram of bins^levels cells over the trimmed quantile range
 // taken at the last rebuild, with counts kept per level and updated with each
 // sample in and out (O(levels) per sample). The densest group of `bins` cells
-// is refined level by level as above; the value is the centre of the final
-// cell. The grid is rebuilt from the window every `window` samples, and when
-// more than 4 q N + 1 samples fall outside it (the distribution moved).
+// is refined level by level as above; the value is the median of the samples
+// in the final cell, kept sorted as they come and go (the window's slots, by
+// value), so that a cell stretched by wild outliers still gives the mode of
+// the samples it holds. The grid is rebuilt from the window every `window`
+// samples, and when more than 4 q N + 1 samples fall outside it (the
+// distribution moved).
 // With stride > 1 the mode is recomputed only every `stride` samples (at the
 // filter's own phase), so that several filters can take turns: the window is
 // still updated with every sample.
@@ -76,14 +79,27 @@ class ModeFilter {
     return position < cells_ ? static_cast<int>(position) : cells_ - 1;  // the top end closes the last cell
   }
   int parent(int cell) const noexcept { return parent_shift_ >= 0 ? cell >> parent_shift_ : cell / config_.bins; }
-  void count(Real x, int delta) noexcept;
+  // One sample of ring slot `slot` in (delta +1, the slot already holding it)
+  // or out (delta -1, before the slot is overwritten).
+  void count(Real x, int delta, int slot) noexcept;
   // Whether the densest path survives a change of `delta` at the cells `index`
   // (one per level, coarse to fine), the counts already changed; keeps
   // runner_up_ an upper bound of the path's rivals.
   bool path_survives(const int* index, int delta) noexcept;
   void rebuild(Real* scratch) noexcept;
-  // Descends the levels to the densest cell, keeps that path, and returns the cell's centre.
-  Real grid_mode() noexcept;
+  // Descends the levels to the densest cell and keeps that path.
+  void descend() noexcept;
+  // The final cell's samples: one in or out, or all of them from the window.
+  const GridCount* first_member_above(Real x) const noexcept;
+  void add_member(int slot) noexcept;
+  void remove_member(Real x, int slot) noexcept;
+  void gather_members(int cell) noexcept;
+  // The smallest value whose cell is `cell` or a later one (for cell 0 the
+  // grid's lower end, past the last cell the first value above the grid), if
+  // found near the nominal edge.
+  bool cell_start(int cell, Real& start) const noexcept;
+  // The median of the final cell's samples (its centre when it holds none).
+  Real grid_mode() const noexcept;
 
   ModeFilterConfig config_;
   Real prior_;
@@ -92,6 +108,13 @@ class ModeFilter {
   SortedBuffer sorted_;  // exact: the same samples, ascending
   // grid: counts per level, level l (1..levels) at offset bins + ... + bins^(l-1)
   CountBuffer counts_;
+  // grid: the slots of ring_ whose samples lie in member_cell_, ascending by
+  // value; member_cell_ is the final cell of the path, or -1 before a descent
+  // has named one since the last rebuild.
+  SlotBuffer members_;
+  int member_count_ = 0;
+  int member_cell_ = -1;
+  bool members_changed_ = false;  // since the value was last taken from them
   // The densest cell per level (coarse to fine) of the last descent, kept
   // while no change of the counts can alter it: most samples then need none.
   std::array<GridIndex, grid_levels_capacity> path_{};

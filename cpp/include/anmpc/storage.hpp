@@ -40,11 +40,14 @@ constexpr std::size_t static_window = ANMPC_STATIC_WINDOW;
 #if defined(ANMPC_STATIC_GRID) && ANMPC_STATIC_GRID
 constexpr std::size_t static_sorted = 0;
 constexpr std::size_t static_grid_counts = static_window == 0 ? 0 : 8 + 64 + 512;  // bins = 8, levels = 3
+constexpr std::size_t static_grid_slots = static_window;
 #else
 constexpr std::size_t static_sorted = static_window;
 constexpr std::size_t static_grid_counts = 0;
+constexpr std::size_t static_grid_slots = 0;
 #endif
-// A grid count never exceeds the window: one byte when the capacity allows.
+// A grid count never exceeds the window, and a slot of the window is below
+// it: one byte when the capacity allows.
 using GridCount = std::conditional_t<(static_window < 256), std::uint8_t, std::uint16_t>;
 // The grid's levels and the index of a count: this build's layout is bins = 8,
 // levels = 3, 584 counts.
@@ -53,6 +56,7 @@ using GridIndex = std::uint16_t;
 using SampleBuffer = FixedBuffer<Real, static_window>;
 using SortedBuffer = FixedBuffer<Real, static_sorted>;
 using CountBuffer = FixedBuffer<GridCount, static_grid_counts>;
+using SlotBuffer = FixedBuffer<GridCount, static_grid_slots>;
 
 #else
 
@@ -62,6 +66,7 @@ using GridIndex = std::int32_t;
 using SampleBuffer = std::vector<Real>;
 using SortedBuffer = std::vector<Real>;
 using CountBuffer = std::vector<GridCount>;
+using SlotBuffer = std::vector<GridCount>;
 
 #endif
 
