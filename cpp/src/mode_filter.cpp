@@ -120,8 +120,10 @@ void ModeFilter::push(Real sample, Real* scratch) noexcept {
   if (rebuilds_ == 0 || since_rebuild_ >= config_.window || outside_ > 4 * cut + 1) rebuild(scratch);
   if (!path_valid_) descend();
   // Only a change of the final cell's samples moves the value.
-  if (members_changed_) mode_ = grid_mode();
-  members_changed_ = false;
+  if (members_changed_) {
+    mode_ = grid_mode();
+    members_changed_ = false;
+  }
 }
 
 void ModeFilter::insert_sorted(Real sample, Real leaving, bool full) noexcept {
@@ -316,22 +318,29 @@ bool ModeFilter::cell_start(int cell, Real& start) const noexcept {
 
 void ModeFilter::gather_members(int cell) noexcept {
   // Few samples are members, each inserted in order as it is found: no sort
-  // (whose code would not fit a microcontroller's flash as well).
+  // (whose code would not fit a microcontroller's flash as well). The cell's
+  // count says how many there are, so the pass stops at the last one.
   member_count_ = 0;
   member_cell_ = cell;
   members_changed_ = true;
+  const int members = counts_[static_cast<std::size_t>(level_offset_[static_cast<std::size_t>(config_.levels - 1)] + cell)];
+  if (members == 0) return;
   const Real* const ring = ring_.data();
+  const int n = count_;
+  const auto gather = [this, ring, n, members](auto is_member) {
+    for (int i = 0; i < n; ++i) {
+      if (is_member(ring[i])) {
+        add_member(i);
+        if (member_count_ == members) return;
+      }
+    }
+  };
   Real lower = 0.0;
   Real upper = 0.0;
   if (cell_start(cell, lower) && cell_start(cell + 1, upper)) {
-    // The cell's samples are those in [lower, upper): two compares each.
-    for (int i = 0; i < count_; ++i) {
-      if (ring[i] >= lower && ring[i] < upper) add_member(i);
-    }
+    gather([lower, upper](Real x) { return x >= lower && x < upper; });  // two compares a sample
   } else {
-    for (int i = 0; i < count_; ++i) {
-      if (cell_of(ring[i]) == cell) add_member(i);
-    }
+    gather([this, cell](Real x) { return cell_of(x) == cell; });
   }
 }
 
