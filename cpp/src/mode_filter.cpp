@@ -169,7 +169,7 @@ void ModeFilter::count(Real x, int delta, int slot) noexcept {
     if (delta > 0) {
       add_member(slot);
     } else {
-      remove_member(x, slot);
+      remove_member(slot);
     }
   }
   if (path_valid_) path_valid_ = path_survives(index, delta);
@@ -280,10 +280,10 @@ void ModeFilter::add_member(int slot) noexcept {
   members_changed_ = true;
 }
 
-void ModeFilter::remove_member(Real x, int slot) noexcept {
+void ModeFilter::remove_member(int slot) noexcept {
   GridCount* const end = members_.data() + member_count_;
   // Equal samples sit together, just before the first greater one.
-  GridCount* position = const_cast<GridCount*>(first_member_above(x)) - 1;
+  GridCount* position = const_cast<GridCount*>(first_member_above(ring_[static_cast<std::size_t>(slot)])) - 1;
   while (*position != slot) --position;
   std::copy(position + 1, end, position);
   --member_count_;

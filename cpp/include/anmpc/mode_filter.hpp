@@ -89,10 +89,11 @@ class ModeFilter {
   void rebuild(Real* scratch) noexcept;
   // Descends the levels to the densest cell and keeps that path.
   void descend() noexcept;
-  // The final cell's samples: one in or out, or all of them from the window.
+  // The final cell's samples: one in or out (its slot still holding it), or
+  // all of them from the window.
   const GridCount* first_member_above(Real x) const noexcept;
   void add_member(int slot) noexcept;
-  void remove_member(Real x, int slot) noexcept;
+  void remove_member(int slot) noexcept;
   void gather_members(int cell) noexcept;
   // The smallest value whose cell is `cell` or a later one (for cell 0 the
   // grid's lower end, past the last cell the first value above the grid), if
