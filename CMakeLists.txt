@@ -17,6 +17,7 @@ option(ANMPC_BUILD_BENCH "Build the C++ latency benchmarks" OFF)
 option(ANMPC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(ANMPC_BUILD_FUZZ "Build the libFuzzer harness (needs clang)" OFF)
 option(ANMPC_NATIVE "Compile for the build machine's CPU (-march=native); wheels must not" OFF)
+option(ANMPC_LTO "Link-time optimization of optimized GCC builds (the core, its module, tests and benchmarks)" ON)
 option(ANMPC_MCU "The real-time core alone and the bare-metal paper loop (preset cortex-m7)" OFF)
 option(ANMPC_BUILD_STATIC_TEST "With the tests: the real-time core built without exceptions, static storage" ON)
 option(ANMPC_BUILD_SINGLE_TEST "With the tests (GCC): the real-time core in single precision, against double" ON)
@@ -59,6 +60,23 @@ else()
   set(ANMPC_FLOAT_OPTIONS -ffp-contract=off -fno-math-errno)
 endif()
 
+# Link-time optimization: a controller step crosses a dozen small functions
+# in separate files (the stages, their checks, the supervisor), and inlining
+# them takes ~10 % of its instructions off (docs/design.md, "Speed"). Neither
+# changes a result: the float options above hold per function. GCC only,
+# where the core's archive can keep machine code beside its LTO bytecode (fat
+# objects), so that a consumer building without LTO, or with another
+# compiler, links the installed package as before. The microcontroller
+# toolchain files set their own.
+if(ANMPC_LTO AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT ANMPC_MCU)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT ANMPC_LTO_SUPPORTED LANGUAGES CXX)
+  if(ANMPC_LTO_SUPPORTED)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELWITHDEBINFO ON)
+  endif()
+endif()
+
 # The real-time core: no exceptions, strings or heap needed (a microcontroller
 # build compiles these alone); the host part adds messages, the encoder model,
 # the knotted trajectories and the simulator.
@@ -95,6 +113,9 @@ target_compile_features(anmpc_core PUBLIC cxx_std_17)
 # PRIVATE: the float options govern the core's own arithmetic; the inline
 # code a consumer compiles from the headers follows the consumer's flags.
 target_compile_options(anmpc_core PRIVATE ${ANMPC_FLOAT_OPTIONS} $<IF:$<BOOL:${MSVC}>,/bigobj,$<$<CONFIG:Release>:-O3>>)
+if(ANMPC_LTO_SUPPORTED)
+  target_compile_options(anmpc_core PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-ffat-lto-objects>)
+endif()
 if(ANMPC_NATIVE)
   target_compile_options(anmpc_core PRIVATE $<IF:$<BOOL:${MSVC}>,/arch:AVX2,-march=native>)
 endif()

@@ -8,8 +8,6 @@ ANMPC_NAMESPACE_BEGIN
 
 namespace {
 
-constexpr Real two_pi = 6.283185307179586;
-
 std::uint64_t splitmix64(std::uint64_t x) noexcept {
   x += 0x9E3779B97F4A7C15ull;
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;

@@ -9,8 +9,6 @@
 
 ANMPC_NAMESPACE_BEGIN
 
-constexpr Real two_pi = 6.283185307179586;
-
 class Trajectory {
  public:
   virtual ~Trajectory() = default;

@@ -14,6 +14,8 @@ using Vec3 = Eigen::Matrix<Real, 3, 1>;
 using Vec4 = Eigen::Matrix<Real, 4, 1>;
 using Mat2 = Eigen::Matrix<Real, 2, 2>;
 
+constexpr Real two_pi = 6.283185307179586;
+
 // A count of consecutive periods that stops at the largest int instead of
 // overflowing (2^31 periods is 25 days at 1 kHz).
 constexpr int saturating_increment(int count) noexcept {
