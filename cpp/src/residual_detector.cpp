@@ -5,6 +5,19 @@
 
 ANMPC_NAMESPACE_BEGIN
 
+namespace {
+
+// sqrt(a^2 + b^2) for a > 0, b >= 0, scaled by the larger so that no square
+// overflows: within an ulp or two of std::hypot, at a fifth of its
+// instructions (the library's rounding care is more than a spread needs).
+Real hypotenuse(Real a, Real b) noexcept {
+  const Real big = std::fmax(a, b);
+  const Real ratio = std::fmin(a, b) / big;
+  return big * std::sqrt(1.0 + ratio * ratio);
+}
+
+}  // namespace
+
 ResidualDetector::ResidualDetector(Real dt, Real link1_length, const ResidualConfig& c) noexcept
     : dt_(dt),
       decay_(std::exp(-c.bandwidth * dt)),
@@ -43,13 +56,24 @@ Vec2 ResidualDetector::noise() const noexcept {
   return (noise_energy_ / noise_weight_).cwiseSqrt().cwiseMax(config_.noise);
 }
 
+auto ResidualDetector::direction_momenta(const ElbowAngle& elbow, const Vec2& v) const noexcept
+    -> std::array<Momentum, basis> {
+  // momentum() of (l1^2, 0, 0), (1, 1, 0) and (0, 0, l1), without the terms
+  // their zeros cancel: the same values, but for the sign of a zero, which no
+  // sum with a nonzero term keeps.
+  const Real l1 = link1_;
+  const Real sum = v(0) + v(1);
+  std::array<Momentum, basis> d{};
+  d[0].p(0) = l1 * l1 * v(0);
+  d[1].p = Vec2(sum, sum);
+  d[2].p = Vec2(2.0 * l1 * elbow.cos * v(0) + l1 * elbow.cos * v(1), l1 * elbow.cos * v(0));
+  d[2].beta(1) = l1 * elbow.sin * v(0) * sum;
+  return d;
+}
+
 void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, const Vec4& p1,
                               const Vec3& p2, const Vec2& commanded, bool models_current) noexcept {
-  const ArmParams basis_params[basis] = {{link1_ * link1_, 0.0, 0.0, 0.0, 0.0},
-                                         {1.0, 1.0, 0.0, 0.0, 0.0},
-                                         {0.0, 0.0, link1_, 0.0, 0.0}};
-  std::array<Momentum, basis> directions;
-  for (std::size_t a = 0; a < directions.size(); ++a) directions[a] = momentum(basis_params[a], elbow, m.velocity);
+  const std::array<Momentum, basis> directions = direction_momenta(elbow, m.velocity);
   if (!primed_) {
     previous_ = m;
     previous_elbow_ = elbow;
@@ -90,7 +114,7 @@ void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, con
   for (int j = 0; j < 2; ++j) {
     Sums& s = sums_[static_cast<std::size_t>(j)];
     // The expected spread: sensor noise, and a model error that grows with the torque.
-    const Real spread = std::hypot(noise_level(j), config_.model_error * filtered_torque_(j));
+    const Real spread = hypotenuse(noise_level(j), config_.model_error * std::fabs(filtered_torque_(j)));
     const Real inv_noise = 1.0 / spread;
     const Real r = residual_(j) * inv_noise;
     const Real t = filtered_torque_(j) * inv_noise;

@@ -110,6 +110,8 @@ class ResidualDetector {
     return {mass_matrix(c, elbow) * velocity,
             Vec2(c.mu1 * velocity(0), c.c3 * elbow.sin * velocity(0) * (velocity(0) + velocity(1)) + c.mu2 * velocity(1))};
   }
+  // The momenta of the payload directions.
+  std::array<Momentum, basis> direction_momenta(const ElbowAngle& elbow, const Vec2& velocity) const noexcept;
   // dp/dt + beta over the period from `before` to `after`: a finite difference,
   // beta by the trapezoidal rule.
   Vec2 momentum_rate(const Momentum& before, const Momentum& after) const noexcept {
