@@ -89,7 +89,8 @@ def test_every_bound_type_pickles_or_refuses_under_every_protocol():
 
 @pytest.mark.parametrize("bad", [
     [0.0], [0.0, 0.0, 0.0], np.array([1j, 0.0]), np.array(["a", "b"]), ["1", 2.0], [True, 0.0],
-    np.zeros((2, 1)), {0.0, 1.0}, "12", None, [1 + 0j, 0.0], np.array([True, False]),
+    np.zeros((2, 1)), {0.0, 1.0}, "12", None, [1 + 0j, 0.0], np.array([True, False]), np.zeros(3),
+    np.zeros(4)[::2][:1],
 ])
 @pytest.mark.parametrize("field", ["theta", "theta_des", "theta_des_ahead"])
 def test_step_refuses_what_is_not_two_real_numbers(field, bad):
@@ -99,8 +100,13 @@ def test_step_refuses_what_is_not_two_real_numbers(field, bad):
 
 
 def test_step_takes_any_real_pair_alike():
+    # Float64 arrays are read in place: a row, a strided column, an unaligned
+    # view, and (through a cast) the other byte order.
+    log = np.array([[9.0, 9.0], [0.25, -0.5]])
+    unaligned = np.frombuffer(b"\0" + np.array([0.25, -0.5]).tobytes(), dtype=np.float64, offset=1)
     forms = [[0.25, -0.5], (0.25, -0.5), np.array([0.25, -0.5]), np.array([0.25, -0.5], dtype=np.float32),
-             [np.float64(0.25), np.float32(-0.5)]]
+             [np.float64(0.25), np.float32(-0.5)], log[1], np.array([[0.25, 7.0], [-0.5, 7.0]])[:, 0],
+             unaligned, np.array([0.25, -0.5], dtype=">f8")]
     torques = []
     for form in forms:
         ctrl = anmpc.Controller()

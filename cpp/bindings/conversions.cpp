@@ -1,4 +1,6 @@
 // Python values into the core's types, refused with a message naming the field.
+#include <cstring>
+
 #include <pybind11/numpy.h>
 
 #include "expose.hpp"
@@ -45,6 +47,15 @@ Vec2 as_pair(const char* name, py::handle value) {
     if (PySequence_Fast_GET_SIZE(value.ptr()) != 2) refuse_pair(name, value);
     PyObject** items = PySequence_Fast_ITEMS(value.ptr());
     if (!read_real(items[0], out(0)) || !read_real(items[1], out(1))) refuse_pair(name, value);
+    return out;
+  }
+  // float64 in native byte order (a row of a log, most often): read in place.
+  // The general path below costs ~0.1 us an argument in dtype and cast objects.
+  if (py::array_t<double>::check_(value)) {
+    const auto* array = py::detail::array_proxy(value.ptr());
+    if (array->nd != 1 || array->dimensions[0] != 2) refuse_pair(name, value);
+    std::memcpy(&out(0), array->data, sizeof(double));  // memcpy: a view may be unaligned
+    std::memcpy(&out(1), array->data + array->strides[0], sizeof(double));
     return out;
   }
   if (py::isinstance<py::array>(value)) {
