@@ -61,13 +61,11 @@ else()
 endif()
 
 # Link-time optimization: a controller step crosses a dozen small functions
-# in separate files (the stages, their checks, the supervisor), and inlining
-# them takes ~10 % of its instructions off (docs/design.md, "Speed"). Neither
-# changes a result: the float options above hold per function. GCC only,
-# where the core's archive can keep machine code beside its LTO bytecode (fat
-# objects), so that a consumer building without LTO, or with another
-# compiler, links the installed package as before. The microcontroller
-# toolchain files set their own.
+# in separate files, and inlining them takes ~10 % of its instructions off
+# without changing a result (docs/design.md §10). GCC only, where the core's
+# archive can keep machine code beside its LTO bytecode (fat objects), so
+# that a consumer building without LTO, or with another compiler, links the
+# installed package as before. The microcontroller toolchain files set their own.
 if(ANMPC_LTO AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT ANMPC_MCU)
   include(CheckIPOSupported)
   check_ipo_supported(RESULT ANMPC_LTO_SUPPORTED LANGUAGES CXX)
