@@ -105,7 +105,8 @@ class ResidualDetector {
     Vec2 p = Vec2::Zero();
     Vec2 beta = Vec2::Zero();
   };
-  // Inline: seven a step, and the rows' models use one component each.
+  // Inline: four a step (each model at both ends of the period), and the
+  // rows' models use one component each.
   static Momentum momentum(const ArmParams& c, const ElbowAngle& elbow, const Vec2& velocity) noexcept {
     return {mass_matrix(c, elbow) * velocity,
             Vec2(c.mu1 * velocity(0), c.c3 * elbow.sin * velocity(0) * (velocity(0) + velocity(1)) + c.mu2 * velocity(1))};
