@@ -317,28 +317,34 @@ bool ModeFilter::cell_start(int cell, Real& start) const noexcept {
 }
 
 void ModeFilter::gather_members(int cell) noexcept {
-  // Few samples are members, each inserted in order as it is found: no sort
-  // (whose code would not fit a microcontroller's flash as well). The cell's
-  // count says how many there are, so the pass stops at the last one.
+  // One pass over the window writes every slot at the end of the list and
+  // keeps it when it is a member, with no branch on membership: the
+  // members lie scattered, and a branch on each sample was mispredicted
+  // often enough to be the grid's costliest code in time. The cell's count
+  // says how many there are, so the pass stops at the last one. Then the
+  // members are inserted in order, as they were found: no sort (whose code
+  // would not fit a microcontroller's flash as well).
   member_count_ = 0;
   member_cell_ = cell;
   members_changed_ = true;
   const int members = counts_[static_cast<std::size_t>(level_offset_[static_cast<std::size_t>(config_.levels - 1)] + cell)];
   if (members == 0) return;
   const Real* const ring = ring_.data();
+  GridCount* const found = members_.data();
   const int n = count_;
-  const auto gather = [this, ring, n, members](auto is_member) {
-    for (int i = 0; i < n; ++i) {
-      if (is_member(ring[i])) {
-        add_member(i);
-        if (member_count_ == members) return;
-      }
+  const auto gather = [this, ring, found, n, members](auto is_member) {
+    int count = 0;
+    for (int i = 0; i < n && count < members; ++i) {
+      found[count] = static_cast<GridCount>(i);
+      count += static_cast<int>(is_member(ring[i]));
     }
+    // Each insertion shifts only the list before the slot it takes from.
+    for (int k = 0; k < count; ++k) add_member(found[k]);
   };
   Real lower = 0.0;
   Real upper = 0.0;
   if (cell_start(cell, lower) && cell_start(cell + 1, upper)) {
-    gather([lower, upper](Real x) { return x >= lower && x < upper; });  // two compares a sample
+    gather([lower, upper](Real x) { return (x >= lower) & (x < upper); });  // two compares a sample
   } else {
     gather([this, cell](Real x) { return cell_of(x) == cell; });
   }
