@@ -171,6 +171,16 @@ def test_grid_method_matches_its_definition(window, trim, bins, levels, rng):
     assert f.rebuilds > len(stream) // window  # the periodic ones, and some for drift
 
 
+@pytest.mark.parametrize("window", [7, 8, 9, 200])
+def test_grid_on_a_constant_stream_is_that_constant(window):
+    """Every sample of the window is then a member of the final cell: the
+    gather's pass, four slots at a time, ends exactly at the window's end."""
+    f = _core.ModeFilter(window=window, min_fill=1, method=_core.ModeMethod.grid)
+    for i in range(3 * window):
+        f.push(0.0483)
+        assert f.value == 0.0483, i
+
+
 def test_grid_and_exact_agree_on_the_paper_stream(paper_result):
     """The two methods side by side on the paper run's raw estimates (before the
     fault): their values differ by a median of under 0.1 % per parameter."""
