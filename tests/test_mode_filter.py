@@ -173,8 +173,8 @@ def test_grid_method_matches_its_definition(window, trim, bins, levels, rng):
 
 @pytest.mark.parametrize("window", [7, 8, 9, 200])
 def test_grid_on_a_constant_stream_is_that_constant(window):
-    """Every sample of the window is then a member of the final cell: the
-    gather's pass, four slots at a time, ends exactly at the window's end."""
+    """Every sample of the window is then a member of the final cell, and the
+    member list is as long as the window."""
     f = _core.ModeFilter(window=window, min_fill=1, method=_core.ModeMethod.grid)
     for i in range(3 * window):
         f.push(0.0483)

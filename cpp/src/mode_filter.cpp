@@ -338,7 +338,8 @@ void ModeFilter::gather_members(int cell) noexcept {
       found[count] = static_cast<GridCount>(i);
       count += static_cast<int>(is_member(ring[i]));
     }
-    // Each insertion shifts only the list before the slot it takes from.
+    // In place: the k-th insertion shifts entries below index k only, so the
+    // slots still to insert are untouched.
     for (int k = 0; k < count; ++k) add_member(found[k]);
   };
   Real lower = 0.0;
