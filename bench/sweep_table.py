@@ -1,10 +1,12 @@
 """The fault-detection table over random scenarios, per sensor (README, "Sweeps").
 
-    python bench/sweep_table.py --runs 1000 --out bench/out/sweeps [--chain momentum] [--controller '{"window": 100}']
+    python bench/sweep_table.py --runs 1000 --out bench/out/sweeps [--chain momentum] [--controller '{"window": 100}'] [--first-seed 1000]
 
 For each sensor (ideal, 2^16 and 2^12 counts/rev, sigma = 1e-6 rad of noise) it
-sweeps seeds 0..runs-1 of scenarios.random(family="mixed", fault="any"), writes
-each sweep's files into OUT/<sensor>/ and prints one Markdown table.
+sweeps seeds first-seed..first-seed+runs-1 of scenarios.random(family="mixed",
+fault="any"), writes each sweep's files into OUT/<sensor>/ and prints one
+Markdown table. The README's tables are of seeds 0-999, on which the defaults
+were tuned: judge a change of the method on others too (--first-seed 1000).
 """
 
 import argparse
@@ -35,6 +37,7 @@ def main():
     parser.add_argument("--out", type=pathlib.Path, required=True)
     parser.add_argument("--chain", choices=["paper", "momentum"], default="paper")
     parser.add_argument("--controller", default="{}", help="more ControllerConfig fields, as JSON")
+    parser.add_argument("--first-seed", type=int, default=0, help="the first scenario seed")
     args = parser.parse_args()
     chain = anmpc.config.MOMENTUM_CHAIN if args.chain == "momentum" else {}
     config = anmpc.ControllerConfig(**{**chain, **json.loads(args.controller)})
@@ -46,7 +49,7 @@ def main():
     for name, sensor in SENSORS.items():
         runs = [anmpc.scenarios.random(seed, controller=config,
                                        sensor=anmpc.Encoder(seed=seed, **sensor))
-                for seed in range(args.runs)]
+                for seed in range(args.first_seed, args.first_seed + args.runs)]
         table = sweeps.sweep(runs, progress=False)
         folder = args.out / name.replace(" ", "_").replace("/", "_").replace("^", "")
         sweeps.write(table, folder)
