@@ -8,8 +8,8 @@ ANMPC_NAMESPACE_BEGIN
 namespace {
 
 // sqrt(a^2 + b^2) for a > 0, b >= 0, scaled by the larger so that no square
-// overflows: within an ulp or two of std::hypot, at a fifth of its
-// instructions (the library's rounding care is more than a spread needs).
+// overflows: within 2 ulp of std::hypot, at about half its instructions
+// (the library's rounding care is more than a spread needs).
 Real hypotenuse(Real a, Real b) noexcept {
   const Real big = std::fmax(a, b);
   const Real ratio = std::fmin(a, b) / big;
