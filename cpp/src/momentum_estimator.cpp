@@ -102,6 +102,7 @@ void MomentumEstimator::reset() noexcept {
   rows_.reset();
   restart();
   skipping_ = 0;
+  fit2_turn_ = true;
 }
 
 void MomentumEstimator::restart() noexcept {
@@ -156,10 +157,17 @@ bool MomentumEstimator::update(const Measurement& estimate, const ElbowAngle& el
   }
   fit1_.add(row1, integral(0), min_speed_);
   fit2_.add(row2, integral(1), min_speed_);
-  status1_ = gate(fit1_.weight(), fit1_.row_rms());
-  if (status1_ == EstimateStatus::ok) status1_ = fit1_.solve(p1_);
-  status2_ = gate(fit2_.weight(), fit2_.row_rms());
-  if (status2_ == EstimateStatus::ok) status2_ = fit2_.solve(p2_);
+  // The fits take turns to be solved, one per row: a row changes a fit's
+  // information by about dt / memory, so a solution one row old is as good,
+  // and a step holds one solve, at worst as on average (docs/design.md §12).
+  if (fit2_turn_) {
+    status2_ = gate(fit2_.weight(), fit2_.row_rms());
+    if (status2_ == EstimateStatus::ok) status2_ = fit2_.solve(p2_);
+  } else {
+    status1_ = gate(fit1_.weight(), fit1_.row_rms());
+    if (status1_ == EstimateStatus::ok) status1_ = fit1_.solve(p1_);
+  }
+  fit2_turn_ = !fit2_turn_;
   return false;
 }
 

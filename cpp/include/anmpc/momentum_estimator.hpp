@@ -19,7 +19,8 @@
 // (filtering both sides of a linear relation).
 //
 // Each row enters an exponentially weighted least-squares fit whose normal
-// equations are solved by a Jacobi-scaled Cholesky factorization; a solution
+// equations are solved by a Jacobi-scaled Cholesky factorization, the two
+// fits on alternate rows; a solution
 // is produced only when the fit's information is well conditioned and it
 // holds enough rows. When both joints' rows stop agreeing with the current
 // solution at once, the arm has changed (a payload: a fault moves one joint's
@@ -269,6 +270,7 @@ class MomentumEstimator {
   Real change_ratio_;
   int skip_rows_;  // rows to drop after a restart: those that span the change
   int skipping_ = 0;
+  bool fit2_turn_ = true;  // whose turn the next row is (the fits alternate)
   Vec2 error_energy_ = Vec2::Zero();   // EW sums of squared prediction errors
   Vec2 target_energy_ = Vec2::Zero();  // and of squared targets
   Vec2 usual_error_ = Vec2::Zero();    // slow EW means of the relative squared error
