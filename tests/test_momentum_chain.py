@@ -148,6 +148,20 @@ def test_payload_phases_raise_no_flag_and_estimates_follow():
         assert abs(errors["c1"]) < 0.05 and abs(errors["mu1"]) < 0.05, phase
 
 
+def test_the_fits_take_turns():
+    """P1 and P2 are solved on alternate rows: no step changes both, and
+    neither changes on two steps in a row, yet both follow the motion."""
+    r = run(scenario_kwargs=dict(fault_time=None, payload_interval=None, duration=4.0))
+    def changed(raw):  # NaN until a first solution: no change while it lasts
+        before, after = raw[:-1], raw[1:]
+        return np.any((before != after) & ~(np.isnan(before) & np.isnan(after)), axis=1)
+
+    changed1, changed2 = changed(r.raw_p1), changed(r.raw_p2)
+    assert changed1.sum() > 500 and changed2.sum() > 500
+    assert not np.any(changed1 & changed2)
+    assert not np.any(changed1[1:] & changed1[:-1]) and not np.any(changed2[1:] & changed2[:-1])
+
+
 def test_residual_follows_h_minus_one_times_the_torque():
     h = 0.5
     r = run(scenario_kwargs=dict(fault_time=None, payload_interval=None, duration=8.0),

@@ -187,10 +187,10 @@ void ResidualDetector::flag(int j, Real h) noexcept {
   const auto i = static_cast<std::size_t>(j);
   h_hat_(j) = std::clamp(h, 0.0, 1.0);
   kind_[i] = h_hat_(j) < config_.total_threshold ? FaultKind::total : FaultKind::partial;
-  // The refinement starts from the flag's estimate, worth the least torque
-  // evidence a flag rests on: confirm_steps samples at the smallest tested
-  // torque. A flag near a torque reversal would otherwise be refined from a
-  // few noisy ratios r / tau, which can swing below total_threshold and stop
+  // The refinement starts from the flag's estimate, weighted as a test
+  // window of samples at the smallest tested torque. Started from the flag's
+  // single sample r tau instead, a flag near a torque reversal is refined
+  // from a few noisy ratios, which can swing below total_threshold and stop
   // the arm for good.
   const Real prior = config_.min_torque * config_.min_torque / (1.0 - window_decay_);
   refine_tt_[i] = prior;
