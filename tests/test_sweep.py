@@ -38,8 +38,10 @@ def test_rows_in_input_order_with_meta_columns(local_table):
 
 
 def test_a_local_cluster_gives_the_identical_table(local_table):
+    # ":0", a free port: with None the scheduler's HTTP server still takes
+    # 8787, and warns (an error here) when another cluster holds it.
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+                                  dashboard_address=":0") as cluster, distributed.Client(cluster) as client:
         on_cluster = anmpc.sweep(small_sweep(200), client=client, progress=False)
     pd.testing.assert_frame_equal(comparable(on_cluster), comparable(local_table))
 
