@@ -10,8 +10,8 @@ namespace {
 // sqrt(a^2 + b^2) for a > 0, b >= 0, scaled by the larger so that no square
 // overflows: within 2 ulp of std::hypot, at about half its instructions
 // (the library's rounding care is more than a spread needs). std::max and
-// std::min, not fmax and fmin: those are library calls, for NaN rules that a
-// NaN b (a broken torque) meets alike, giving a sqrt(2).
+// std::min, not the library calls fmax and fmin: for a > 0 they agree, a NaN
+// b (a broken torque) included, where both give a sqrt(2).
 Real hypotenuse(Real a, Real b) noexcept {
   const Real big = std::max(a, b);
   const Real ratio = std::min(a, b) / big;
