@@ -20,9 +20,8 @@
 //
 // Each row enters an exponentially weighted least-squares fit whose normal
 // equations are solved by a Jacobi-scaled Cholesky factorization, the two
-// fits on alternate rows; a solution
-// is produced only when the fit's information is well conditioned and it
-// holds enough rows. When both joints' rows stop agreeing with the current
+// fits on alternate rows; a solution is produced only when the fit's
+// information is well conditioned and it holds enough rows. When both joints' rows stop agreeing with the current
 // solution at once, the arm has changed (a payload: a fault moves one joint's
 // row only), and the fits restart from the rows that begin after the change.
 #pragma once
