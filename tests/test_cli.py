@@ -1,5 +1,5 @@
 """`anmpc run`: scenario files, the folder written whole or not at all, bad
-targets refused before simulating, and runs without matplotlib."""
+targets refused before simulating, missing extras, and unknown options."""
 
 import subprocess
 import sys
@@ -96,14 +96,46 @@ def test_config_errors_exit_2(args, message, tmp_path):
     assert done.returncode == 2 and message in done.stderr, done.stderr
 
 
-def test_without_matplotlib_the_data_is_written_and_a_warning_says_why(tmp_path):
-    code = ("import sys; sys.modules['matplotlib'] = None; from anmpc.cli import main;"
-            f"sys.exit(main(['run', 'paper', '--duration', '1', '--out', {str(tmp_path / 'o')!r}]))")
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+def hidden(modules, args):
+    """The command line run with `modules` made unimportable, as without their extra."""
+    code = (f"import sys; sys.modules.update(dict.fromkeys({modules!r})); from anmpc.cli import main;"
+            f"sys.exit(main({[str(a) for a in args]!r}))")
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+
+
+@pytest.mark.parametrize("modules, args, extra", [
+    (["matplotlib"], ["run", "paper", "--duration", "1"], "plot"),
+    (["matplotlib"], ["run", "paper", "--duration", "1", "--no-figures", "--animate"], "plot"),
+    (["dask", "distributed"], ["sweep", "--runs", "2", "--no-figures"], "sweep"),
+    (["tqdm"], ["sweep", "--runs", "2", "--no-figures"], "sweep"),
+    (["matplotlib"], ["sweep", "--runs", "2"], "plot"),
+])
+def test_a_missing_extra_is_one_line_and_exit_2_before_any_work(modules, args, extra, tmp_path):
+    done = hidden(modules, [*args, "--out", tmp_path / "o"])
+    assert done.returncode == 2, done.stderr
+    assert done.stderr.count("\n") == 1 and f"pip install 'anmpc[{extra}]'" in done.stderr, done.stderr
+    assert not (tmp_path / "o").exists()
+
+
+def test_without_matplotlib_no_figures_writes_the_data(tmp_path):
+    done = hidden(["matplotlib"], ["run", "paper", "--duration", "1", "--no-figures", "--out", tmp_path / "o"])
     assert done.returncode == 0, done.stderr
-    assert "figures skipped: they need the plot extra" in done.stderr
     assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["metrics.json", "result.csv", "result.npz",
                                                                    "scenario.toml"]
+
+
+@pytest.mark.parametrize("args, message", [
+    (["run", "paper", "--ouT", "x"], "unrecognized option --ouT (did you mean --out?)"),
+    (["run", "paper", "--ou", "x"], "unrecognized option --ou (did you mean --out?)"),
+    (["run", "paper", "--fault-jiont", "1", "--out", "x"], "(did you mean --fault-joint?)"),
+    (["run", "paper", "--out=x", "--no-figure"], "(did you mean --no-figures?)"),
+    (["sweep", "--runs", "2", "--out", "x", "--bogus"], "unrecognized option --bogus\n"),
+    (["--vers"], "(did you mean --version?)"),
+])
+def test_unknown_options_are_named_with_the_closest_known_one(args, message, tmp_path):
+    done = run(*args, cwd=tmp_path)
+    assert done.returncode == 2 and message in done.stderr, done.stderr
+    assert not (tmp_path / "x").exists()
 
 
 def test_animate_writes_the_gif(tmp_path):
@@ -113,6 +145,9 @@ def test_animate_writes_the_gif(tmp_path):
     assert (tmp_path / "o" / "arm.gif").read_bytes()[:6] == b"GIF89a"
 
 
-def test_help_shows_the_defaults():
-    text = run("run", "--help").stdout
-    assert "default 25" in text and "replaced whole" in text
+def test_help_shows_each_default_once():
+    text = " ".join(run("run", "--help").stdout.split())
+    assert "default 25" in text and "replaced whole" in text and "(default: None)" not in text
+    sweep = " ".join(run("sweep", "--help").stdout.split())
+    assert "(default: mixed)" in sweep and "--runs RUNS number of scenarios --seed" in sweep
+    assert "(default: None)" not in sweep and "(default: False)" not in sweep

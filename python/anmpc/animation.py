@@ -8,6 +8,7 @@ import pathlib
 
 import numpy as np
 
+from . import extras
 from .result_table import MODE_NAMES
 from .results import SimResult
 from .scenarios import TABLE_II
@@ -38,6 +39,7 @@ def animate(result: SimResult, path, fps: float = 15.0, speed: float = 1.0, size
     for name, value in (("fps", fps), ("speed", speed), ("size", size), ("dpi", dpi)):
         if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
             raise ValueError(f"{name}: must be a finite number > 0 (got {value!r})")
+    extras.plotting()
     from matplotlib.animation import FuncAnimation, PillowWriter
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure

@@ -5,19 +5,20 @@ scenario.toml --out DIR` and `anmpc sweep --runs N --out DIR [...]` (also
 from __future__ import annotations
 
 import argparse
+import difflib
 import json
 import pathlib
 import sys
-from typing import List, Optional
+from typing import Dict, List, Optional, Tuple
 
-from . import scenario_file, scenarios
+from . import extras, scenario_file, scenarios, sweeps
 from ._core import __version__
 from .config import ControllerConfig
 from .output_folder import check_target, replaced_folder
 from .plotting import PAPER_FIGURES
 from .scenario import Scenario, simulate
 from .sensor import Encoder
-from .sweeps import strict_json
+from .extras import MissingExtra
 
 
 _NO_FAULT = object()  # --fault-time none (None means: not given)
@@ -33,12 +34,43 @@ def _fault_time(text: str):
     return value
 
 
-def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="anmpc", description=__doc__)
+class _DefaultsFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Shows a default only where there is one: not for a required option,
+    a flag, or an option whose help says what leaving it out means."""
+
+    def _get_help_string(self, action):
+        if action.required or action.default is None or action.default is False:
+            return action.help
+        return super()._get_help_string(action)
+
+
+class _Parser(argparse.ArgumentParser):
+    """No abbreviated options (`--ou` is not `--out`), and an unknown option
+    is reported first, with the closest known one."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("allow_abbrev", False)
+        kwargs.setdefault("formatter_class", _DefaultsFormatter)
+        super().__init__(*args, **kwargs)
+
+    def check_options(self, tokens: List[str]) -> None:
+        """Exit 2 at the first long option this parser does not know (argparse
+        would first complain of a missing required one)."""
+        known = list(self._option_string_actions)
+        for token in tokens:
+            if token == "--":
+                return
+            name = token.split("=", 1)[0]
+            if name.startswith("--") and name not in known:
+                close = difflib.get_close_matches(name.lower(), known, n=1, cutoff=0.75)
+                self.error(f"unrecognized option {name}" + (f" (did you mean {close[0]}?)" if close else ""))
+
+
+def _parser() -> Tuple[_Parser, Dict[str, _Parser]]:
+    parser = _Parser(prog="anmpc", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"anmpc {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
-    run = commands.add_parser("run", help="simulate a scenario and write its figures and data",
-                              formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    run = commands.add_parser("run", help="simulate a scenario and write its figures and data")
     run.add_argument("scenario", nargs="?", choices=["paper"],
                      help="the paper's scenario (the default without --config)")
     run.add_argument("--config", type=pathlib.Path, default=None,
@@ -53,13 +85,13 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     run.add_argument("--animate", action="store_true", help="also write arm.gif, the arm moving")
 
-    sweep = commands.add_parser(
-        "sweep", help="Monte Carlo sweep of random scenarios (needs the 'sweep' extra)",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    sweep = commands.add_parser("sweep", help="Monte Carlo sweep of random scenarios (needs the 'sweep' extra)")
     sweep.add_argument("--runs", type=_positive_int, required=True, help="number of scenarios")
     sweep.add_argument("--seed", type=_non_negative_int, default=0, help="seed of the first run; run i uses seed + i")
-    sweep.add_argument("--family", default="mixed", choices=[*scenarios.FAMILIES, "mixed"])
-    sweep.add_argument("--fault", default="any", choices=[*scenarios.FAULT_KINDS, "any"])
+    sweep.add_argument("--family", default="mixed", choices=[*scenarios.FAMILIES, "mixed"],
+                       help="scenario family (mixed: one of the others per run)")
+    sweep.add_argument("--fault", default="any", choices=[*scenarios.FAULT_KINDS, "any"],
+                       help="fault kind (any: one of the others per run)")
     sweep.add_argument("--duration", type=float, default=30.0, help="seconds per run")
     sweep.add_argument("--chain", choices=["paper", "momentum"], default="paper",
                        help="estimation and detection chain")
@@ -72,7 +104,7 @@ def _parser() -> argparse.ArgumentParser:
     sweep.add_argument("--out", required=True, type=pathlib.Path, help="output directory")
     sweep.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     sweep.add_argument("--no-progress", action="store_true", help="no progress bar")
-    return parser
+    return parser, {"run": run, "sweep": sweep}
 
 
 def _positive_int(text: str) -> int:
@@ -108,7 +140,9 @@ def _table(metrics: dict) -> str:
 
 def _sweep(args) -> int:
     try:
-        from . import sweeps
+        sweeps.require_extra()
+        if not args.no_figures:
+            extras.plotting()
         controller = ControllerConfig.momentum_chain() if args.chain == "momentum" else ControllerConfig()
         scenario_list = [
             scenarios.random(args.seed + i, family=args.family, fault=args.fault, duration=args.duration,
@@ -118,8 +152,7 @@ def _sweep(args) -> int:
             for i in range(args.runs)]
         client = None
         if args.scheduler is not None:
-            from distributed import Client
-            client = Client(args.scheduler)
+            client = extras.sweeping("distributed").Client(args.scheduler)
     except (ValueError, ImportError, OSError) as error:
         print(f"anmpc: error: {error}", file=sys.stderr)
         return 2
@@ -147,29 +180,19 @@ def _run_scenario(args) -> Scenario:
     return scenarios.paper(**given)
 
 
-def _has_matplotlib() -> bool:
-    try:
-        import matplotlib  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
 def _run(args) -> int:
     try:
         scenario = _run_scenario(args)
         check_target(args.out, RUN_FILES)
-    except ValueError as error:
-        print(f"anmpc: error: {error}", file=sys.stderr)
+        if not args.no_figures or args.animate:
+            extras.plotting()
+    except (ValueError, MissingExtra) as error:
+        hint = " (or --no-figures)" if isinstance(error, MissingExtra) and not args.animate else ""
+        print(f"anmpc: error: {error}{hint}", file=sys.stderr)
         return 2
     except OSError as error:  # the scenario file
         print(f"anmpc: error: --config: {error.filename}: {error.strerror}", file=sys.stderr)
         return 2
-    figures = not args.no_figures or args.animate
-    if figures and not _has_matplotlib():
-        print("anmpc: warning: figures skipped: they need the plot extra (pip install 'anmpc[plot]')",
-              file=sys.stderr)
-        figures = False
     result = simulate(scenario)
     metrics = result.metrics()
     try:
@@ -177,12 +200,13 @@ def _run(args) -> int:
             result.to_npz(staging / "result.npz")
             result.to_csv(staging / "result.csv")
             # Strict JSON: a metric that does not exist (NaN) is written as null.
-            (staging / "metrics.json").write_text(json.dumps(strict_json(metrics), indent=2, allow_nan=False) + "\n")
+            text = json.dumps(sweeps.strict_json(metrics), indent=2, allow_nan=False)
+            (staging / "metrics.json").write_text(text + "\n")
             scenario.to_toml(staging / "scenario.toml")
-            if figures and not args.no_figures:
+            if not args.no_figures:
                 from .plotting import paper_figures
                 paper_figures(result, staging)
-            if figures and args.animate:
+            if args.animate:
                 from .animation import animate
                 animate(result, staging / "arm.gif")
     except OSError as error:
@@ -194,7 +218,13 @@ def _run(args) -> int:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
-    args = _parser().parse_args(argv)
+    tokens = sys.argv[1:] if argv is None else list(argv)
+    parser, commands = _parser()
+    at = next((i for i, token in enumerate(tokens) if token in commands), len(tokens))
+    parser.check_options(tokens[:at])
+    if at < len(tokens):
+        commands[tokens[at]].check_options(tokens[at + 1:])
+    args = parser.parse_args(tokens)
     return _sweep(args) if args.command == "sweep" else _run(args)
 
 

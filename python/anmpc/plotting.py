@@ -13,6 +13,7 @@ from typing import List, Optional, Tuple
 
 import numpy as np
 
+from . import extras
 from .metrics import PARAM_NAMES
 from .result_table import PARAM_UNITS
 from .results import SimResult
@@ -27,10 +28,7 @@ PAPER_FIGURES = ("fig7_tracking.png", "fig8_estimates_joint1.png", "fig9_estimat
 
 
 def _new_figure(figsize) -> "Figure":  # noqa: F821
-    try:
-        import matplotlib.pyplot as plt
-    except ImportError as error:  # pragma: no cover - depends on the install
-        raise ImportError("plotting needs matplotlib: pip install 'anmpc[plot]'") from error
+    plt = extras.plotting("matplotlib.pyplot")
     return plt.figure(figsize=figsize, layout="constrained")
 
 

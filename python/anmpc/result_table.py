@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, Dict, Iterator, List, Tuple
 
 import numpy as np
 
-from . import _core
+from . import _core, extras
 from .metrics import PARAM_NAMES
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -79,15 +79,8 @@ def units(result: "SimResult") -> Dict[str, str]:
     return {"t": "s", **{name: u for name, _s, u, _v in columns(result) if u}}
 
 
-def _extra(module: str):
-    try:
-        return __import__(module)
-    except ImportError as error:
-        raise ImportError(f"{module} is needed here: pip install 'anmpc[analysis]'") from error
-
-
 def to_pandas(result: "SimResult"):
-    pd = _extra("pandas")
+    pd = extras.analysis("pandas")
 
     data = {}
     for name, series, _unit, values in columns(result):
@@ -99,7 +92,7 @@ def to_pandas(result: "SimResult"):
 
 
 def to_xarray(result: "SimResult"):
-    xr = _extra("xarray")
+    xr = extras.analysis("xarray")
 
     coords = {"time": ("time", result.t, {"units": "s"}), "joint": list(JOINTS), "param": list(PARAM_NAMES),
               "p1_param": list(P1_NAMES), "p2_param": list(P2_NAMES)}

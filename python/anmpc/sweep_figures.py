@@ -5,10 +5,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import extras
+
 
 def sweep_figures(table) -> dict:
     """The sweep's figures as matplotlib Figures (no pyplot, no backend
     change): file name -> Figure."""
+    extras.plotting()
     from matplotlib.figure import Figure
 
     from .sweeps import roc

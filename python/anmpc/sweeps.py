@@ -19,17 +19,16 @@ from typing import Any, Dict, Iterable, List, Optional
 
 import numpy as np
 
+from . import extras
 from .metrics import ROC_SCALES, run_row
 from .scenario import Scenario, simulate
 
-EXTRA_HINT = "sweeps need the 'sweep' extra: pip install 'anmpc[sweep]'"
 
 
-def _require(module: str):
-    try:
-        return importlib.import_module(module)
-    except ImportError as error:
-        raise ImportError(f"{EXTRA_HINT} ({module} is missing)") from error
+def require_extra():
+    """dask, pandas and tqdm, or MissingExtra naming the 'sweep' extra: a
+    caller checks this before it builds the scenarios."""
+    return extras.sweeping("dask"), extras.sweeping("pandas"), extras.sweeping("tqdm").tqdm
 
 
 def run_one(scenario: Scenario) -> Dict[str, Any]:
@@ -72,9 +71,7 @@ def sweep(scenarios: Iterable[Scenario], *, client=None, progress: bool = True):
     (processes, no server); a dask.distributed.Client runs the same tasks on
     its cluster unchanged. progress shows a tqdm bar.
     """
-    dask = _require("dask")
-    pandas = _require("pandas")
-    tqdm = _require("tqdm").tqdm
+    dask, pandas, tqdm = require_extra()
     scenarios = list(scenarios)
     for i, scenario in enumerate(scenarios):
         if not isinstance(scenario, Scenario):
@@ -86,7 +83,7 @@ def sweep(scenarios: Iterable[Scenario], *, client=None, progress: bool = True):
         with _progress_callback(tqdm, len(tasks)) if progress else contextlib.nullcontext():
             rows = list(dask.compute(*tasks, scheduler="processes", num_workers=os.cpu_count()))
     else:
-        distributed = _require("distributed")
+        distributed = extras.sweeping("distributed")
         futures = client.map(run_one, scenarios, pure=False)
         index = {future.key: i for i, future in enumerate(futures)}
         rows = [None] * len(futures)
