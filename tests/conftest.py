@@ -1,3 +1,5 @@
+import time
+
 import numpy as np
 import pytest
 
@@ -16,3 +18,15 @@ def rng():
 def paper_result():
     """The 30 s paper scenario, simulated once for every test that reads it."""
     return anmpc.simulate(anmpc.scenarios.paper())
+
+
+@pytest.fixture
+def progress(pytestconfig):
+    """say(text): a line on the terminal as a long step starts, past pytest's
+    capture, so that a long-tier build is never silent for minutes."""
+    capture = pytestconfig.pluginmanager.getplugin("capturemanager")
+
+    def say(text):
+        with capture.global_and_fixture_disabled():
+            print(f"\n  [{time.strftime('%H:%M:%S')}] {text}", flush=True)
+    return say

@@ -1,10 +1,12 @@
 """The C++ core as an installed CMake package: configure, build and install it
 into a temporary prefix, then build and run a consumer project against it with
 find_package(anmpc CONFIG), with cmeel-eigen. The same with a system Eigen is
-the README's C++ block, which tests/test_readme.py runs."""
+the README's C++ block, which tests/test_docs.py runs."""
 
 import pathlib
 import subprocess
+
+import pytest
 
 from cmake_tools import build_env, cmake_prefix, tool
 
@@ -17,10 +19,12 @@ def run(command, **kwargs):
     return done
 
 
-def test_installed_package_builds_and_runs_a_consumer(tmp_path):
+@pytest.mark.long
+def test_installed_package_builds_and_runs_a_consumer(tmp_path, progress):
     cmake = tool("cmake")
     env = build_env()
     prefix = tmp_path / "prefix"
+    progress("CMake package: build and install the core, then the consumer")
     run([cmake, "-S", ROOT, "-B", tmp_path / "core", "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
          "-DANMPC_BUILD_TESTS=OFF", f"-DCMAKE_INSTALL_PREFIX={prefix}", f"-DCMAKE_PREFIX_PATH={cmake_prefix()}"],
         env=env)

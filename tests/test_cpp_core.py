@@ -15,18 +15,21 @@ import anmpc
 from cmake_tools import build_env, cmake_prefix, tool
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.long
 
 
 @pytest.mark.parametrize("preset", ["release", "debug-sanitize"])
-def test_cpp_tests_pass(preset, tmp_path):
+def test_cpp_tests_pass(preset, tmp_path, progress):
     cmake = tool("cmake")
     build = tmp_path / preset
     env = build_env()
     configure = [cmake, "--preset", preset, "-B", str(build), "-G", "Ninja",
                  f"-DCMAKE_PREFIX_PATH={cmake_prefix()}", f"-DPython_EXECUTABLE={sys.executable}"]
-    for command in (configure, [cmake, "--build", str(build)]):
+    for step, command in (("configure", configure), ("build (minutes)", [cmake, "--build", str(build)])):
+        progress(f"C++ tests, preset {preset}: {step}")
         done = subprocess.run(command, cwd=ROOT, env=env, capture_output=True, text=True)
         assert done.returncode == 0, done.stdout[-4000:] + done.stderr[-4000:]
+    progress(f"C++ tests, preset {preset}: ctest")
     run = subprocess.run([tool("ctest"), "--test-dir", str(build), "--output-on-failure"],
                          cwd=ROOT, env=env, capture_output=True, text=True)
     assert run.returncode == 0, run.stdout + run.stderr

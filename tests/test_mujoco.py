@@ -6,6 +6,7 @@ import pytest
 import anmpc
 from conftest import TABLE_II
 
+pytestmark = pytest.mark.long
 mujoco = pytest.importorskip("mujoco")
 
 

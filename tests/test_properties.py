@@ -1,10 +1,12 @@
 """Property tests (hypothesis) on Controller.step: whatever the measurements and
 times, the torque is finite, saturation holds, and SAFE_STOP latches until reset.
-10^4 generated sequences per property run in CI."""
+Each property runs 10^3 generated sequences in the default tier and 10^4 in
+the long tier (`python -m pytest -m long`)."""
 
 import math
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -29,8 +31,13 @@ CONFIGS = [
     anmpc.ControllerConfig(window=8, min_fill=4, mode_stride=3, on_fault="stop_faulted", horizon=1,
                            mode_method="grid"),
 ]
-RUN = settings(max_examples=10_000, deadline=None, database=None,
-               suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+EXAMPLES = [pytest.param(1000, id="10^3"), pytest.param(10_000, id="10^4", marks=pytest.mark.long)]
+
+
+def check(prop, examples, **strategies):
+    """Run the property `prop` on `examples` generated inputs."""
+    settings(max_examples=examples, deadline=None, database=None,
+             suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])(given(**strategies)(prop))()
 
 
 def drive(controller, sequence):
@@ -40,9 +47,18 @@ def drive(controller, sequence):
         yield t, controller.step(t, theta, des, ahead), controller.mode
 
 
-@RUN
-@given(config=st.sampled_from(CONFIGS), sequence=SEQUENCE)
-def test_torque_is_finite_and_saturated(config, sequence):
+@pytest.mark.parametrize("examples", EXAMPLES)
+def test_torque_is_finite_and_saturated(examples):
+    check(torque_is_finite_and_saturated, examples, config=st.sampled_from(CONFIGS), sequence=SEQUENCE)
+
+
+@pytest.mark.parametrize("examples", EXAMPLES)
+def test_safe_stop_latches_until_reset(examples):
+    check(safe_stop_latches_until_reset, examples, config=st.sampled_from(CONFIGS), sequence=SEQUENCE,
+          after=SEQUENCE)
+
+
+def torque_is_finite_and_saturated(config, sequence):
     controller = anmpc.Controller(config)
     limit = np.inf if config.tau_max is None else np.broadcast_to(config.tau_max, 2)
     for _, tau, mode in drive(controller, sequence):
@@ -52,9 +68,7 @@ def test_torque_is_finite_and_saturated(config, sequence):
             assert np.all(tau == 0.0)
 
 
-@RUN
-@given(config=st.sampled_from(CONFIGS), sequence=SEQUENCE, after=SEQUENCE)
-def test_safe_stop_latches_until_reset(config, sequence, after):
+def safe_stop_latches_until_reset(config, sequence, after):
     controller = anmpc.Controller(config)
     stopped = False
     for _, tau, mode in drive(controller, sequence + after):

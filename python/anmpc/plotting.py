@@ -69,6 +69,14 @@ def _legend(ax, **kwargs) -> None:
               fontsize=7, frameon=False, **kwargs)
 
 
+def _figure_legend(fig, ax) -> None:
+    """`ax`'s entries once, below every panel of a figure whose rows share
+    them (a legend per row, wider than its axes, would take the figure's width)."""
+    handles, labels = ax.get_legend_handles_labels()
+    unique = dict(zip(labels, handles))
+    fig.legend(unique.values(), unique.keys(), loc="outside lower center", ncol=6, fontsize=7, frameon=False)
+
+
 def fault_window(result: SimResult) -> Optional[Tuple[float, float]]:
     """A window around the first actuator fault and its flag, or None."""
     fault = result.first_fault_event()
@@ -255,7 +263,6 @@ def estimates_figure(result: SimResult, joint: int, fig=None):
     params = LAW_PARAMS[joint]
     for row, ((ax, zoom_ax), param) in enumerate(zip(_grid(fig, len(params), window is not None), params)):
         plot_estimate(result, param, ax, joint)
-        _legend(ax)
         if zoom_ax is not None:
             plot_estimate(result, param, zoom_ax, joint, zoom=True)
             _zoom(zoom_ax, result, window, row == len(params) - 1)
@@ -266,6 +273,7 @@ def estimates_figure(result: SimResult, joint: int, fig=None):
             zoom_ax.set_ylim(shown.min() - margin, shown.max() + margin)  # the blow-up, whole
     fig.axes[-1 if window is None else -2].set_xlabel("time [s]")
     fig.suptitle(f"Fig. {7 + joint}: joint {joint}'s estimator P{joint}", fontsize=10)
+    _figure_legend(fig, fig.axes[0])
     return fig
 
 

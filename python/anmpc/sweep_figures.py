@@ -17,46 +17,12 @@ def sweep_figures(table) -> dict:
     from .sweeps import roc
 
     ok = table[table["error"] == ""]
-    figures = {}
+    return {"delay_histogram.png": _delay_histogram(Figure(figsize=(7, 4), layout="constrained"), ok),
+            "roc.png": _roc(Figure(figsize=(5.5, 5), layout="constrained"), roc(ok)),
+            "false_alarms_by_family.png": _false_alarms_by_family(Figure(figsize=(6, 4), layout="constrained"), ok)}
 
-    fig = Figure(figsize=(7, 4), layout="constrained")
-    ax = fig.add_subplot()
-    faulted = ok[ok["fault"] != "none"]
-    delays = {}
-    for kind in ("total", "partial"):
-        rows = faulted[faulted["fault"] == kind]
-        joint_delay = np.where(rows["fault_joint"] == 1, rows["j1_delay"], rows["j2_delay"]).astype(float)
-        delays[kind] = 1e3 * joint_delay[np.isfinite(joint_delay)]
-    finite = np.concatenate([d for d in delays.values()] + [np.array([1.0])])
-    bins = np.geomspace(max(finite.min(), 1.0), max(finite.max(), 10.0), 40)
-    for kind, values in delays.items():
-        ax.hist(values, bins=bins, alpha=0.6, label=f"{kind} faults ({values.size} flagged)")
-    ax.set_xscale("log")
-    ax.set_xlabel("detection delay, from the fault or the first driven period [ms]")
-    ax.set_ylabel("runs")
-    ax.legend()
-    figures["delay_histogram.png"] = fig
 
-    fig = Figure(figsize=(5.5, 5), layout="constrained")
-    ax = fig.add_subplot()
-    points = roc(ok)
-    fa = [p["false_alarm_rate"] for p in points]
-    det = [p["detection_rate"] for p in points]
-    ax.plot(fa, det, "o-", color="tab:blue")
-    for p in points:
-        ax.annotate(f"×{p['scale']:.2g}", (p["false_alarm_rate"], p["detection_rate"]),
-                    textcoords="offset points", xytext=(4, -10), fontsize=7)
-    # Linear below 1 %, logarithmic above: good detectors live near 0.
-    ax.set_xscale("symlog", linthresh=0.01, linscale=0.5)
-    ax.set_xlim(0.0, 1.0)
-    ax.set_ylim(-0.02, 1.02)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.set_xlabel("false-alarm rate (runs)")
-    ax.set_ylabel("detection rate (faulted runs)")
-    ax.set_title("ROC over the detector's threshold (×: scale of the configured one)", fontsize=9)
-    figures["roc.png"] = fig
-
-    fig = Figure(figsize=(6, 4), layout="constrained")
+def _false_alarms_by_family(fig, ok):
     ax = fig.add_subplot()
     families = sorted(set(ok["family"]))
     false_alarm = ok["j1_false_alarm"] | ok["j2_false_alarm"]
@@ -68,5 +34,79 @@ def sweep_figures(table) -> dict:
                     ha="center", va="bottom", fontsize=8)
     ax.set_ylim(0, 105)
     ax.set_ylabel("runs with a false alarm [%]")
-    figures["false_alarms_by_family.png"] = fig
-    return figures
+    return fig
+
+
+def _say(ax, text: str) -> None:
+    """A panel with nothing to draw says so, instead of showing empty axes."""
+    ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center", fontsize=9, wrap=True)
+    ax.set_yticks([])
+
+
+def _delay_histogram(fig, ok):
+    ax = fig.add_subplot()
+    faulted = ok[ok["fault"] != "none"]
+    delays = {}
+    for kind in ("total", "partial"):
+        rows = faulted[faulted["fault"] == kind]
+        joint_delay = np.where(rows["fault_joint"] == 1, rows["j1_delay"], rows["j2_delay"]).astype(float)
+        delays[kind] = 1e3 * joint_delay[np.isfinite(joint_delay)]
+    ax.set_xlabel("detection delay, from the fault or the first driven period [ms]")
+    flagged = np.concatenate(list(delays.values()))
+    if not flagged.size:
+        early = int((faulted["j1_false_alarm"] | faulted["j2_false_alarm"]).sum())
+        _say(ax, f"no fault was flagged: {len(faulted)} faulted runs, {early} of them stopped by a false alarm first"
+             if len(faulted) else "no faulted runs")
+        ax.set_xticks([])
+        return fig
+    low = max(flagged.min(), 1.0)
+    bins = np.geomspace(low, max(flagged.max(), 10.0 * low), 40)  # a decade at least: equal delays make no bins
+    for kind, values in delays.items():
+        ax.hist(values, bins=bins, alpha=0.6, label=f"{kind} faults ({values.size} flagged)")
+    ax.set_xscale("log")
+    ax.set_ylabel("runs")
+    ax.legend()
+    return fig
+
+
+# Labels of ROC points closer than this (points, at the label's font size)
+# would print on top of each other: such runs of points share one label.
+LABEL_WIDTH, LABEL_HEIGHT = 34.0, 10.0
+
+
+def _roc(fig, points):
+    ax = fig.add_subplot()
+    fa = np.array([p["false_alarm_rate"] for p in points])
+    det = np.array([p["detection_rate"] for p in points])
+    # Linear below 1 %, logarithmic above: good detectors live near 0.
+    ax.set_xscale("symlog", linthresh=0.01, linscale=0.5)
+    ax.set_xlim(0.0, 1.0)
+    ax.set_ylim(-0.02, 1.02)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.set_xlabel("false-alarm rate (runs)")
+    ax.set_ylabel("detection rate (faulted runs)")
+    ax.set_title("ROC over the detector's threshold (×: scale of the configured one)", fontsize=9)
+    if not np.isfinite(det).any():
+        _say(ax, "no faulted runs: no detection rate")
+        return fig
+    ax.plot(fa, det, "o-", color="tab:blue")
+    for first, last in _label_runs(ax, fa, det):
+        scales = points[first]["scale"], points[last]["scale"]
+        text = f"×{scales[0]:.2g}" if first == last else f"×{scales[0]:.2g}–{scales[1]:.2g}"
+        right = fa[first] > 0.3  # near the right edge: the label to the point's left, inside the frame
+        ax.annotate(text, (fa[first], det[first]), textcoords="offset points", xytext=(-4 if right else 4, -10),
+                    ha="right" if right else "left", fontsize=7)
+    return fig
+
+
+def _label_runs(ax, x, y):
+    """(first, last) index of each run of consecutive points whose labels
+    would overlap the run's first one (in points on the page)."""
+    at = ax.transData.transform(np.column_stack([x, y])) * 72.0 / ax.figure.dpi
+    runs = []
+    for i in range(len(x)):
+        if runs and np.all(np.abs(at[i] - at[runs[-1][0]]) < (LABEL_WIDTH, LABEL_HEIGHT)):
+            runs[-1][1] = i
+        else:
+            runs.append([i, i])
+    return runs

@@ -1,12 +1,13 @@
-"""The README runs: every fenced python and sh block is executed (in a copy of
-the source tree, with a temporary HOME), and the paper run's printed output
-and metrics are compared with a fresh run.
+"""The README and the pages under docs/ run: every fenced python and sh block
+is executed (in a copy of the source tree, with a temporary HOME), and the
+printed output and metrics they quote are compared with a fresh run.
 
 A block may be preceded by one HTML comment that says how it is run:
   <!-- not run by tests: REASON -->   (e.g. the set-up, which .ci/run runs)
   <!-- needs: PATH-OR-COMMAND -->     skipped with a message where it is missing
+  <!-- long tier: PATH-OR-COMMAND --> the same, in the long tier (it builds C++)
   <!-- output of: COMMAND -->         a plain block, compared with COMMAND's output
-  <!-- same as: FILE -->               a toml block, compared with the repository's FILE
+  <!-- same as: FILE -->               a block quoting the repository's FILE (toml: its data)
 """
 
 import json
@@ -23,32 +24,40 @@ import pytest
 from cmake_tools import build_env
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-README = ROOT / "README.md"
+DOCUMENTS = [ROOT / "README.md", ROOT / "CHANGELOG.md", *sorted((ROOT / "docs").glob("*.md"))]
+KEYS = (None, "not run by tests", "needs", "long tier", "output of", "same as")
 FENCE = re.compile(r"(?:<!-- (?P<key>[a-z ]+): (?P<value>.*?) -->\n)?^```(?P<lang>\w*)\n(?P<code>.*?)^```$",
                    re.M | re.S)
-SOURCE_IGNORE = shutil.ignore_patterns(".git", "build", "out", "__pycache__", "*.egg-info", ".venv")
+SOURCE_IGNORE = shutil.ignore_patterns(".git", "build", "out", "__pycache__", "*.egg-info", ".venv", "site",
+                                       "*.so")
 
 
 def blocks():
-    text = README.read_text()
     found = []
-    for match in FENCE.finditer(text):
-        line = text.count("\n", 0, match.start("lang")) + 1
-        found.append(dict(line=line, lang=match["lang"], code=match["code"],
-                          key=match["key"], value=match["value"]))
+    for document in DOCUMENTS:
+        text = document.read_text()
+        for match in FENCE.finditer(text):
+            line = text.count("\n", 0, match.start("lang")) + 1
+            found.append(dict(where=f"{document.relative_to(ROOT)}:{line}", lang=match["lang"],
+                              code=match["code"], key=match["key"], value=match["value"]))
     return found
 
 
-RUNNABLE = [b for b in blocks() if b["lang"] in ("python", "sh")]
+def _param(block):
+    marks = [pytest.mark.long] if block["key"] == "long tier" else []
+    return pytest.param(block, id=f"{block['where']}-{block['lang']}", marks=marks)
+
+
+RUNNABLE = [_param(b) for b in blocks() if b["lang"] in ("python", "sh")]
 
 
 def test_every_block_is_accounted_for():
     """A block is run, explicitly not run (with a reason), or an output that is compared."""
     for block in blocks():
-        assert block["key"] in (None, "not run by tests", "needs", "output of", "same as"), block
+        assert block["key"] in KEYS, block
         if block["lang"] not in ("python", "sh"):
-            assert (block["lang"], block["key"]) in (("", "output of"), ("toml", "same as")), \
-                f"README.md:{block['line']}: a plain block must say what it is the output of"
+            assert block["key"] == ("output of" if block["lang"] == "" else "same as"), \
+                f"{block['where']}: a block that is not run must be an output or a repository file"
 
 
 @pytest.fixture(scope="module")
@@ -59,11 +68,11 @@ def source_copy(tmp_path_factory):
     return copy
 
 
-@pytest.mark.parametrize("block", RUNNABLE, ids=[f"line{b['line']}-{b['lang']}" for b in RUNNABLE])
-def test_block_runs(block, source_copy, tmp_path):
+@pytest.mark.parametrize("block", RUNNABLE)
+def test_block_runs(block, source_copy, tmp_path, progress):
     if block["key"] == "not run by tests":
         pytest.skip(block["value"])
-    if block["key"] == "needs":
+    if block["key"] in ("needs", "long tier"):
         need = block["value"]
         if not (pathlib.Path(need).exists() if need.startswith("/") else shutil.which(need)):
             pytest.skip(f"needs {need}")
@@ -74,14 +83,16 @@ def test_block_runs(block, source_copy, tmp_path):
         command = [sys.executable, "-c", block["code"]]
     else:
         command = ["bash", "-euo", "pipefail", "-c", block["code"]]
+    if block["key"] == "long tier":
+        progress(f"{block['where']}: running its {block['lang']} block")
     done = subprocess.run(command, cwd=source_copy, env=env, capture_output=True, text=True, timeout=600)
-    assert done.returncode == 0, f"README.md:{block['line']}\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
+    assert done.returncode == 0, f"{block['where']}\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
 
 
 OUTPUTS = [b for b in blocks() if b["key"] == "output of"]
 
 
-@pytest.mark.parametrize("block", OUTPUTS, ids=[f"line{b['line']}" for b in OUTPUTS])
+@pytest.mark.parametrize("block", OUTPUTS, ids=[b["where"] for b in OUTPUTS])
 def test_printed_output_and_metrics_are_a_fresh_runs(block, source_copy):
     """The numbers the README and the committed metrics.json quote, from a fresh run."""
     args = shlex.split(block["value"])
@@ -104,7 +115,11 @@ def test_quoted_files_are_the_repositorys():
     else:  # pragma: no cover
         import tomli as tomllib
     for block in (b for b in blocks() if b["key"] == "same as"):
-        assert tomllib.loads(block["code"]) == tomllib.loads((ROOT / block["value"]).read_text()), block["value"]
+        original = (ROOT / block["value"]).read_text()
+        if block["lang"] == "toml":  # quoted without the file's comments
+            assert tomllib.loads(block["code"]) == tomllib.loads(original), block["where"]
+        else:
+            assert block["code"] == original, block["where"]
 
 
 def flatten(value, prefix=""):
@@ -119,3 +134,14 @@ def flatten(value, prefix=""):
     for key, item in items:
         flat.update(flatten(item, f"{prefix}.{key}" if prefix else str(key)))
     return flat
+
+
+def test_site_builds_with_warnings_as_errors(tmp_path):
+    """The MkDocs site (mkdocs.yml): every page, link, image and API entry resolves."""
+    pytest.importorskip("mkdocs")
+    done = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "--site-dir", str(tmp_path / "site")],
+                          cwd=ROOT, capture_output=True, text=True, env=dict(os.environ, NO_MKDOCS_2_WARNING="1"))
+    assert done.returncode == 0, done.stderr[-4000:]
+    api = (tmp_path / "site" / "api" / "index.html").read_text()
+    for name in ("ControllerConfig", "ArmParams", "simulate", "momentum_chain", "from_physical"):
+        assert name in api, name
