@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 import anmpc
+from anmpc.scenarios import TABLE_II
 from anmpc import plotting
-from anmpc.animation import frame_indices, link_points
+from anmpc.animation import arm_figure, frame_durations, frame_indices, link_points
 
 matplotlib = pytest.importorskip("matplotlib")
 from matplotlib.figure import Figure  # noqa: E402
@@ -72,8 +73,43 @@ def test_animation_frames_count_and_differ(result, tmp_path):
     path = anmpc.animate(result, tmp_path / "arm.gif", fps=10, size=2.0, dpi=50)
     with Image.open(path) as gif:
         frames = [np.asarray(f.convert("RGB")) for f in ImageSequence.Iterator(gif)]
+        durations = [f.info["duration"] for f in ImageSequence.Iterator(gif)]
+    assert durations == frame_durations(result, frame_indices(result, 10, 1.0), 1.0) == [100] * 60
     assert len(frames) == len(frame_indices(result, 10, 1.0)) == 60
-    assert frames[0].shape == (100, 100, 3)
+    assert frames[0].shape == (130, 100, 3)
     assert np.abs(frames[0].astype(int) - frames[30].astype(int)).sum() > 0
     with pytest.raises(ValueError, match="^fps"):
         anmpc.animate(result, tmp_path / "x.gif", fps=0)
+
+
+@pytest.mark.parametrize("fps, speed", [(15, 1.0), (10, 1.0), (24, 2.0), (7, 0.5)])
+def test_frames_play_at_the_run_s_pace(result, fps, speed):
+    """Frame i is shown at i / fps seconds of video and at its row's run time
+    / speed, both to within the GIF's 5 ms rounding, with no drift."""
+    frames = frame_indices(result, fps, speed)
+    starts = np.concatenate([[0], np.cumsum(frame_durations(result, frames, speed))[:-1]]) / 1e3
+    run_time = (result.t[frames] - result.t[0]) / speed
+    np.testing.assert_allclose(starts, run_time, atol=0.005 + 1e-9)
+    np.testing.assert_allclose(run_time, np.arange(len(frames)) / fps, atol=result.dt / speed / 2 + 1e-9)
+
+
+def test_the_frame_holds_the_arm_and_its_legend(tmp_path):
+    """The whole reach, markers included, inside the axes; the text and the
+    legend outside it: no pose of the arm leaves the frame or hides under them."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    fig, ax, artists = arm_figure(3.2, 80)
+    artists["text"].set_text("t =  30.00 s\nmode EXCITATION\nflags J1 J2")
+    FigureCanvasAgg(fig).draw()
+    renderer = fig.canvas.get_renderer()
+    box = ax.get_window_extent(renderer)
+    assert box.x0 >= 0 and box.y0 >= 0 and box.x1 <= fig.bbox.x1 + 1e-9 and box.y1 <= fig.bbox.y1 + 1e-9
+    reach = (TABLE_II["l1"] + TABLE_II["l2"]) * np.array([[1, 0], [0, 1], [-1, 0], [0, -1]])
+    marker_px = artists["arm"].get_markersize() / 72 * fig.dpi / 2
+    for corner in ax.transData.transform(reach):
+        assert box.x0 + marker_px <= corner[0] <= box.x1 - marker_px
+        assert box.y0 + marker_px <= corner[1] <= box.y1 - marker_px
+    legend = fig.legends[0]
+    assert [t.get_text() for t in legend.get_texts()] == ["arm (true angles)", "desired pose", "tip, last second"]
+    top, bottom = ax.transData.transform([[0, reach[0, 0]], [0, -reach[0, 0]]])[:, 1]
+    assert artists["text"].get_window_extent(renderer).y0 >= top
+    assert legend.get_window_extent(renderer).y1 <= bottom
