@@ -243,13 +243,16 @@ def test_trajectory_overrides_that_simulate_would_ignore_are_refused():
 
 
 def test_a_log_too_large_is_refused_before_allocating():
-    scenario = anmpc.Scenario(duration=1e6)  # 1e9 periods
-    with pytest.raises(ValueError, match=r"^duration: the log of 1000000000 periods needs 310000000000 bytes"):
-        anmpc.simulate(scenario)
     small = anmpc.Scenario(duration=0.01)
+    logged = anmpc.simulate(small)
+    per_period = sum(getattr(logged, name)[0].nbytes for name in logged._array_fields()
+                     if name not in ("fault_events", "v_threshold"))  # the log's columns, one row
+    scenario = anmpc.Scenario(duration=1e6)  # 1e9 periods
+    with pytest.raises(ValueError, match=rf"^duration: the log of 1000000000 periods needs {per_period}000000000 bytes"):
+        anmpc.simulate(scenario)
     with pytest.raises(ValueError, match="max_log_bytes=1000"):
         anmpc.simulate(small, max_log_bytes=1000)
-    assert anmpc.simulate(small, max_log_bytes=10 * 310).t.size == 10
+    assert anmpc.simulate(small, max_log_bytes=10 * per_period).t.size == 10
     with pytest.raises(ValueError, match="^duration: "):
         anmpc.Scenario(duration=1e300)
 

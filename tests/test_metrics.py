@@ -28,7 +28,8 @@ def make_result(n=10000, faults=(), flags=None, tau=1.0, v=None):
         estimate=nominal, true_params=nominal, gains=gains,
         v=np.zeros((n, 2)) if v is None else v, raw_p1=np.zeros((n, 4)), raw_p2=np.zeros((n, 3)),
         fault=fault, fault_kind=fault.astype(np.uint8) * 2, statistic=(np.zeros((n, 2)) if v is None else v) / np.array([1.0, 0.5]),
-        h_hat=1.0 - fault, residual=np.zeros((n, 2)), mode=np.zeros(n, np.uint8), reason=np.zeros(n, np.uint8),
+        h_hat=1.0 - fault, residual=np.zeros((n, 2)), residual_spread=np.zeros((n, 2)),
+        tested_gain=np.full((n, 2), np.nan), mode=np.zeros(n, np.uint8), reason=np.zeros(n, np.uint8),
         fault_events=np.array(faults, float).reshape(-1, 3), v_threshold=np.array([1.0, 0.5]))
 
 

@@ -1,6 +1,7 @@
 """Figures: drawn on the caller's axes and figures, returned, never switching
 the backend; the paper figures and the overview; the arm animation."""
 
+import dataclasses
 import subprocess
 import sys
 
@@ -8,8 +9,8 @@ import numpy as np
 import pytest
 
 import anmpc
-from anmpc.scenarios import TABLE_II
 from anmpc import plotting
+from anmpc.scenarios import TABLE_II
 from anmpc.animation import arm_figure, frame_durations, frame_indices, link_points
 
 matplotlib = pytest.importorskip("matplotlib")
@@ -113,3 +114,35 @@ def test_the_frame_holds_the_arm_and_its_legend(tmp_path):
     top, bottom = ax.transData.transform([[0, reach[0, 0]], [0, -reach[0, 0]]])[:, 1]
     assert artists["text"].get_window_extent(renderer).y0 >= top
     assert legend.get_window_extent(renderer).y1 <= bottom
+
+
+@pytest.fixture(scope="module")
+def half_fault():
+    """The paper scenario on the momentum chain, joint 2 at h = 0.5 from 25 s."""
+    scenario = anmpc.scenarios.paper(controller=anmpc.ControllerConfig.momentum_chain())
+    events = [anmpc.ActuatorFault(e.t, e.joint, 0.5) if isinstance(e, anmpc.ActuatorFault) else e
+              for e in scenario.events]
+    return anmpc.simulate(dataclasses.replace(scenario, events=events))
+
+
+def test_the_residual_detector_s_view_is_logged(half_fault, result):
+    r = half_fault
+    healthy = r.t < 25.0
+    # The fault hypothesis r = (h - 1) tau fits h = 1 on the healthy arm, and the
+    # residual stays within its expected spread.
+    np.testing.assert_allclose(np.nanmedian(r.tested_gain[healthy], axis=0), 1.0, atol=1e-3)
+    assert np.all(np.mean(np.abs(r.residual[healthy]) <= 3 * r.residual_spread[healthy], axis=0) > 0.95)
+    flagged = np.searchsorted(r.t, r.fault_time(2))
+    assert r.tested_gain[flagged, 1] < r.scenario.controller.partial_threshold
+    assert np.all(np.isnan(r.tested_gain[flagged + 1:, 1]))  # a flagged joint is no longer tested
+    # The paper's chain has no residual test.
+    assert not result.residual_spread.any() and np.isnan(result.tested_gain).all()
+
+
+def test_the_momentum_chain_s_detection_figure_shows_what_its_detector_sees(half_fault):
+    fig = plotting.detection_figure(half_fault, fig=Figure())
+    labels = [ax.get_ylabel() for ax in fig.axes[::2]]
+    assert labels == ["r1 [N m]", "r2 [N m]", "gain h [1]", "statistic [1]"]
+    assert fig.axes[2].collections  # the residual's band
+    delay_ms = 1e3 * (half_fault.fault_time(2) - 25.0)
+    assert any(t.get_text() == f"{delay_ms:.0f} ms" for t in fig.axes[-1].texts)

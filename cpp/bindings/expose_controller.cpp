@@ -323,6 +323,12 @@ void expose_controller(py::module_& m) {
                              "Believed fault gain per joint (1: healthy).")
       .def_property_readonly("residual", [](const StepInfo& i) { return Vec2(i.residual); },
                              "Momentum residual per joint, N m (momentum chain).")
+      .def_property_readonly("residual_spread", [](const StepInfo& i) { return Vec2(i.residual_spread); },
+                             "The residual's expected spread per joint, N m: the residual test's unit "
+                             "(momentum chain).")
+      .def_property_readonly("tested_gain", [](const StepInfo& i) { return Vec2(i.tested_gain); },
+                             "The gain the fault hypothesis fits per joint, NaN where the joint is not "
+                             "tested (momentum chain).")
       .def_property_readonly("fault", [](const StepInfo& i) { return py::make_tuple(i.fault[0], i.fault[1]); })
       .def_property_readonly("fault_kind", [](const StepInfo& i) {
         return py::make_tuple(i.fault_kind[0], i.fault_kind[1]);

@@ -130,6 +130,8 @@ py::dict log_arrays(SimulationLog&& log, std::int64_t steps) {
   out["statistic"] = to_array(std::move(log.statistic), n, 2);
   out["h_hat"] = to_array(std::move(log.h_hat), n, 2);
   out["residual"] = to_array(std::move(log.residual), n, 2);
+  out["residual_spread"] = to_array(std::move(log.residual_spread), n, 2);
+  out["tested_gain"] = to_array(std::move(log.tested_gain), n, 2);
   out["mode"] = to_array(std::move(log.mode), n, 1);
   out["reason"] = to_array(std::move(log.reason), n, 1);
   return out;

@@ -324,6 +324,8 @@ void Controller::record_verdict() noexcept {
     info_.statistic = d.statistic();
     info_.h_hat = d.h_hat();
     info_.residual = d.residual();
+    info_.residual_spread = d.spread();
+    info_.tested_gain = d.tested_gain();
     for (int i = 0; i < 2; ++i) {
       info_.fault[static_cast<std::size_t>(i)] = d.fault(i);
       info_.fault_kind[static_cast<std::size_t>(i)] = d.kind(i);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 ANMPC_NAMESPACE_BEGIN
 
@@ -44,6 +45,8 @@ void ResidualDetector::reset() noexcept {
   sums_ = {};
   h_hat_.setOnes();
   statistic_.setZero();
+  spread_.setZero();
+  tested_gain_.setConstant(std::numeric_limits<Real>::quiet_NaN());
   streak_ = {0, 0};
   structural_streak_ = {0, 0};
   kind_ = {FaultKind::none, FaultKind::none};
@@ -117,6 +120,7 @@ void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, con
     Sums& s = sums_[static_cast<std::size_t>(j)];
     // The expected spread: sensor noise, and a model error that grows with the torque.
     const Real spread = hypotenuse(noise_level(j), config_.model_error * std::fabs(filtered_torque_(j)));
+    spread_(j) = spread;
     const Real inv_noise = 1.0 / spread;
     const Real r = residual_(j) * inv_noise;
     const Real t = filtered_torque_(j) * inv_noise;
@@ -128,6 +132,7 @@ void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, con
     s.ww = window_decay_ * s.ww + w * w.transpose();
     s.weight = window_decay_ * s.weight + 1.0;
   }
+  tested_gain_.setConstant(std::numeric_limits<Real>::quiet_NaN());
   for (int j = 0; j < 2; ++j) {
     if (kind_[static_cast<std::size_t>(j)] == FaultKind::none) {
       if (models_current) {
@@ -163,6 +168,7 @@ void ResidualDetector::test(int j) noexcept {
     const bool explains = explained >= config_.explained * own.rr;
     const bool quiet = other.rr <= config_.quiet * other.weight;
     const Real h = 1.0 + g;
+    tested_gain_(j) = h;
     // The payload fits, the test's costliest part, only when the rest holds.
     if (significant && explains && quiet && beats_every_payload(own, other, explained)) {
       statistic_(j) = (1.0 - h) / (1.0 - config_.partial_threshold);

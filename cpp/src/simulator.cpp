@@ -49,6 +49,8 @@ void log_step(SimulationLog& log, std::int64_t k, const StepInfo& info) {
   store(log.statistic, k, info.statistic);
   store(log.h_hat, k, info.h_hat);
   store(log.residual, k, info.residual);
+  store(log.residual_spread, k, info.residual_spread);
+  store(log.tested_gain, k, info.tested_gain);
   store<4>(log.raw_p1, k, info.raw_p1, info.status_p1 == EstimateStatus::ok);
   store<3>(log.raw_p2, k, info.raw_p2, info.status_p2 == EstimateStatus::ok);
   for (std::size_t i = 0; i < 2; ++i) {
@@ -64,7 +66,7 @@ void log_step(SimulationLog& log, std::int64_t k, const StepInfo& info) {
 void SimulationLog::resize(std::int64_t steps) {
   const auto n = static_cast<std::size_t>(steps);
   for (auto* column : {&theta, &theta_measured, &theta_des, &velocity, &tau, &gains, &v, &statistic,
-                       &h_hat, &residual}) {
+                       &h_hat, &residual, &residual_spread, &tested_gain}) {
     column->resize(2 * n);
   }
   t.resize(n);

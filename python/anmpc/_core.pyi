@@ -659,6 +659,11 @@ class StepInfo:
         Momentum residual per joint, N m (momentum chain).
         """
     @property
+    def residual_spread(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        The residual's expected spread per joint, N m: the residual test's unit (momentum chain).
+        """
+    @property
     def statistic(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         The detector's statistic per joint; a joint is flagged above 1.
@@ -669,6 +674,11 @@ class StepInfo:
     @property
     def status_p2(self) -> EstimateStatus:
         ...
+    @property
+    def tested_gain(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        The gain the fault hypothesis fits per joint, NaN where the joint is not tested (momentum chain).
+        """
     @property
     def v(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...

@@ -61,12 +61,14 @@ def mark_events(ax, result: SimResult, joint: Optional[int] = None) -> None:
             ax.axvline(flagged, color=FLAG_COLOR, lw=1.0, label=f"joint {j} flagged at {flagged:.3f} s")
 
 
-def _legend(ax, **kwargs) -> None:
-    """Above the axes, so that it covers no data; duplicates dropped."""
+def _legend(ax, ncol: int = 6) -> None:
+    """Above the axes, so that it covers no data; duplicates dropped. Beside
+    a zoom column, fewer columns: a legend wider than its axes widens the
+    layout's column and leaves a gap before the zoom."""
     handles, labels = ax.get_legend_handles_labels()
     unique = dict(zip(labels, handles))
-    ax.legend(unique.values(), unique.keys(), loc="lower left", bbox_to_anchor=(0, 1.0), ncol=6,
-              fontsize=7, frameon=False, **kwargs)
+    ax.legend(unique.values(), unique.keys(), loc="lower left", bbox_to_anchor=(0, 1.0), ncol=ncol,
+              fontsize=7, frameon=False)
 
 
 def _figure_legend(fig, ax) -> None:
@@ -187,6 +189,52 @@ def plot_statistics(result: SimResult, ax=None):
     return ax
 
 
+def plot_residual(result: SimResult, joint: int, ax=None):
+    """The momentum residual of `joint` against its expected spread (the
+    residual test's unit): a fault pulls it out of the band, (h − 1)·τ."""
+    ax = _axes(ax)
+    i = joint - 1
+    band = 3.0 * result.residual_spread[:, i]
+    ax.fill_between(result.t, -band, band, color="tab:blue", alpha=0.15, lw=0, label="±3 × expected spread")
+    ax.plot(result.t, result.residual[:, i], color="tab:blue", lw=0.8, label=f"residual r{joint}")
+    mark_events(ax, result, joint)
+    ax.set_ylabel(f"r{joint} [N m]")
+    return ax
+
+
+def plot_fault_hypothesis(result: SimResult, ax=None):
+    """Each joint's gain as the fault hypothesis fits it (dots, where the
+    joint is tested) against the partial and total thresholds, and the gain
+    the controller believes (lines). A flag needs the fit below the partial
+    threshold while the fit is significant, explains the residual, the other
+    joint is quiet and no payload explains it better."""
+    ax = _axes(ax)
+    config = result.scenario.controller if result.scenario is not None else None
+    for i, color in enumerate(("tab:blue", "tab:orange")):
+        ax.plot(result.t, np.clip(result.tested_gain[:, i], -0.5, 2.0), ".", ms=1.0, color=color,
+                label=f"fault fit, joint {i + 1}")
+        ax.plot(result.t, result.h_hat[:, i], color=color, lw=1.2, label=f"ĥ{i + 1} (believed)")
+    if config is not None:
+        ax.axhline(config.partial_threshold, color="k", lw=0.8, ls="--", label="partial threshold")
+        ax.axhline(config.total_threshold, color="k", lw=0.8, ls=":", label="total threshold")
+    ax.set_ylim(-0.55, 2.05)
+    mark_events(ax, result)
+    ax.set_ylabel("gain h [1]")
+    return ax
+
+
+def plot_decision(result: SimResult, ax=None):
+    """The residual test's statistic per joint against its threshold (1): zero
+    wherever one of the fault hypothesis's other conditions fails."""
+    ax = _axes(ax)
+    for i, color in enumerate(("tab:blue", "tab:orange")):
+        ax.plot(result.t, result.statistic[:, i], color=color, lw=0.8, label=f"statistic, joint {i + 1}")
+    ax.axhline(1.0, color="k", lw=0.8, ls="--", label="threshold (1)")
+    mark_events(ax, result)
+    ax.set_ylabel("statistic [1]")
+    return ax
+
+
 def plot_mode(result: SimResult, ax=None):
     from .result_table import MODE_NAMES
     ax = _axes(ax)
@@ -277,9 +325,38 @@ def estimates_figure(result: SimResult, joint: int, fig=None):
     return fig
 
 
+RESIDUAL_PANELS = (lambda r, ax: plot_residual(r, 1, ax), lambda r, ax: plot_residual(r, 2, ax),
+                   plot_fault_hypothesis, plot_decision)
+
+
+def residual_detection_figure(result: SimResult, fig=None):
+    """Fig. 10 for the momentum chain: what its detector sees. Each joint's
+    residual against its expected spread, the fault hypothesis's fitted gain
+    and the believed ĥ against the thresholds, and the decision statistic;
+    beside each, the fault's window in ms with the delay written on."""
+    fig = fig if fig is not None else _new_figure((10, 9))
+    window = fault_window(result)
+    rows = _grid(fig, len(RESIDUAL_PANELS), window is not None)
+    for row, ((ax, zoom_ax), panel) in enumerate(zip(rows, RESIDUAL_PANELS)):
+        panel(result, ax)
+        _legend(ax, ncol=4)
+        if zoom_ax is not None:
+            panel(result, zoom_ax)
+            _zoom(zoom_ax, result, window, row == len(RESIDUAL_PANELS) - 1)
+            if row == len(RESIDUAL_PANELS) - 1:
+                for joint in (1, 2):
+                    _annotate_delay(zoom_ax, result, joint)
+    rows[-1][0].set_xlabel("time [s]")
+    fig.suptitle("Fig. 10: fault detection (momentum residual)", fontsize=10)
+    return fig
+
+
 def detection_figure(result: SimResult, fig=None):
     """Fig. 10 redrawn: each joint's statistic against its threshold, and the
-    fault's window in ms, with the detection delay written on."""
+    fault's window in ms, with the detection delay written on. For the
+    momentum chain, residual_detection_figure."""
+    if not _is_paper_detector(result):
+        return residual_detection_figure(result, fig)
     fig = fig if fig is not None else _new_figure((10, 5.5))
     window = fault_window(result)
     for joint, (ax, zoom_ax) in zip((1, 2), _grid(fig, 2, window is not None)):
@@ -308,7 +385,7 @@ def paper_figures(result: SimResult, outdir) -> List[pathlib.Path]:
     figures = ((PAPER_FIGURES[0], (9, 8), tracking_figure),
                (PAPER_FIGURES[1], (10, 5.4), lambda r, fig: estimates_figure(r, 1, fig)),
                (PAPER_FIGURES[2], (10, 7.8), lambda r, fig: estimates_figure(r, 2, fig)),
-               (PAPER_FIGURES[3], (10, 5.5), detection_figure))
+               (PAPER_FIGURES[3], (10, 5.5) if _is_paper_detector(result) else (10, 9), detection_figure))
     paths = []
     for name, size, draw in figures:
         draw(result, Figure(figsize=size, layout="constrained")).savefig(out / name, dpi=110)

@@ -29,7 +29,9 @@ class SimResult:
     fault_kind: anmpc FaultKind values per joint (0 none, 1 partial, 2 total);
     statistic: the detector's statistic per joint (flagged above 1; V_i / V_i^s
     for the paper's detector); h_hat: the believed fault gain per joint;
-    residual: the momentum residual (N m, momentum chain); fault_events: rows
+    residual: the momentum residual (N m, momentum chain), residual_spread its
+    expected spread (the residual test's unit), tested_gain the gain the fault
+    hypothesis fits (NaN where untested; momentum chain); fault_events: rows
     (t, joint, gain). `scenario` and `version` say how the result was made
     (anmpc.result_table lists every column with its unit).
     """
@@ -51,6 +53,8 @@ class SimResult:
     statistic: np.ndarray
     h_hat: np.ndarray
     residual: np.ndarray
+    residual_spread: np.ndarray
+    tested_gain: np.ndarray
     mode: np.ndarray
     reason: np.ndarray
     fault_events: np.ndarray

@@ -203,7 +203,7 @@ def _core_arguments(scenario: Scenario, steps: int, max_log_bytes: int) -> tuple
 def simulate(scenario: Scenario, *, max_log_bytes: int = _core.default_max_log_bytes) -> SimResult:
     """Run the whole scenario in C++ (GIL released); one row per control step.
 
-    A run whose log would exceed `max_log_bytes` (4 GiB by default: 13.9 M
+    A run whose log would exceed `max_log_bytes` (4 GiB by default: 12.6 M
     periods) is refused before anything is allocated; Ctrl-C stops a run
     within milliseconds with KeyboardInterrupt.
     """

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 #include <variant>
 
@@ -40,6 +41,10 @@ struct StepInfo {
   Vec2 statistic = Vec2::Zero();
   Vec2 h_hat = Vec2::Ones();      // the believed fault gain (the paper's detector: 0 once flagged)
   Vec2 residual = Vec2::Zero();   // momentum residual, N m (zero for the paper's chain)
+  // The residual detector's view (ResidualDetector::spread, tested_gain):
+  // zero and NaN for the paper's chain.
+  Vec2 residual_spread = Vec2::Zero();
+  Vec2 tested_gain = Vec2::Constant(std::numeric_limits<Real>::quiet_NaN());
   std::array<bool, 2> fault{false, false};
   std::array<FaultKind, 2> fault_kind{FaultKind::none, FaultKind::none};
 };

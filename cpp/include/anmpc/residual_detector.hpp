@@ -17,6 +17,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <cstdint>
 
 #include <Eigen/Core>
@@ -77,6 +78,13 @@ class ResidualDetector {
   const Vec2& h_hat() const noexcept { return h_hat_; }
   // The test statistic per joint, in units of its threshold (flag above 1).
   const Vec2& statistic() const noexcept { return statistic_; }
+  // What the test weighs, per joint, for figures and logs: the residual's
+  // expected spread (sensor noise and the torque's model error: the test's
+  // unit, N m), and the gain h the fault hypothesis fits on the test window,
+  // NaN where the joint is not tested (|filtered torque| under min_torque,
+  // models not current, or already flagged).
+  const Vec2& spread() const noexcept { return spread_; }
+  const Vec2& tested_gain() const noexcept { return tested_gain_; }
   // The residual's noise level per joint used to scale the test (N m).
   Vec2 noise() const noexcept;
   bool fault(int joint_index) const noexcept { return kind_[joint_index] != FaultKind::none; }
@@ -139,6 +147,8 @@ class ResidualDetector {
   std::array<Sums, 2> sums_{};
   Vec2 h_hat_ = Vec2::Ones();
   Vec2 statistic_ = Vec2::Zero();
+  Vec2 spread_ = Vec2::Zero();
+  Vec2 tested_gain_ = Vec2::Constant(std::numeric_limits<Real>::quiet_NaN());
   std::array<int, 2> streak_{0, 0};
   std::array<int, 2> structural_streak_{0, 0};
   std::array<FaultKind, 2> kind_{FaultKind::none, FaultKind::none};

@@ -45,9 +45,9 @@ struct SensorFaultEvent {
 // RK4 substeps per period: enough for any period these arms run at; the bound
 // keeps one period from running for minutes.
 constexpr std::int64_t max_substeps = 10000;
-// What the log holds per control period: 38 doubles and 6 bytes.
-constexpr std::int64_t log_bytes_per_step = 38 * 8 + 6;
-// The log size refused unless the caller allows more (4 GiB: 13.9 M periods).
+// What the log holds per control period: 42 doubles and 6 bytes.
+constexpr std::int64_t log_bytes_per_step = 42 * 8 + 6;
+// The log size refused unless the caller allows more (4 GiB: 12.6 M periods).
 constexpr std::int64_t default_max_log_bytes = std::int64_t{4} << 30;
 
 struct SimulationSetup {
@@ -73,7 +73,8 @@ struct SimulationLog {
   // theta is the arm's true angle; theta_measured what the controller was given
   // (the encoder's reading, then any sensor fault).
   LogColumn<Real> t, theta, theta_measured, theta_des, velocity, tau, estimate /*k*5*/, true_params /*k*5*/,
-      gains, v, raw_p1 /*k*4, NaN when skipped*/, raw_p2 /*k*3*/, statistic, h_hat, residual;
+      gains, v, raw_p1 /*k*4, NaN when skipped*/, raw_p2 /*k*3*/, statistic, h_hat, residual,
+      residual_spread, tested_gain;
   LogColumn<std::uint8_t> fault, fault_kind, mode, reason;
   std::int64_t steps_run = 0;
 
