@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "../cpp/tests/paper_loop.hpp"
+#include "anmpc/paper_loop.hpp"
 #include "anmpc/control_law.hpp"
 
 namespace {
@@ -48,7 +48,7 @@ void do_not_optimize(const T& value) {
 
 // Everything the stages see, one entry per closed-loop period.
 struct Recording {
-  std::vector<anmpc_test::PaperLoop::Inputs> inputs;
+  std::vector<anmpc::PaperLoop::Inputs> inputs;
   std::vector<Measurement> measurement;
   std::vector<Vec2> torque;
   std::vector<Vec4> state;  // plant state at the start of each period
@@ -79,7 +79,7 @@ std::array<long, 3>& modes_of(const std::string& name) {
 }
 
 Recording record(const ControllerConfig& config) {
-  anmpc_test::PaperLoop loop;
+  anmpc::PaperLoop loop;
   loop.controller = Controller(config, ArmParams::nominal());
   Recording r;
   std::int64_t produced = 0;
@@ -147,7 +147,7 @@ std::function<void(long)> estimator_calls(const Recording& r, const ControllerCo
 
 Component loop_component(const ControllerConfig& config, const std::string& name) {
   return [config, name] {
-    auto loop = std::make_shared<anmpc_test::PaperLoop>();
+    auto loop = std::make_shared<anmpc::PaperLoop>();
     loop->controller = Controller(config, ArmParams::nominal());
     auto& modes = modes_of(name);
     return std::function<void(long)>([loop, &modes](long) {

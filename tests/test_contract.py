@@ -204,7 +204,7 @@ def test_scenario_rules_are_the_cores(kwargs, match):
 def test_core_refuses_what_python_did_not_check():
     """The same rules hold for the core's own entry point, without the dataclasses."""
     ok = anmpc.Scenario(duration=1.0, events=[anmpc.SensorFault(0.1, 0.2, 1)])
-    args = list(anmpc.scenario._core_arguments(ok, ok.steps, _core.default_max_log_bytes))
+    args = list(anmpc.scenario.core_arguments(ok, ok.steps, _core.default_max_log_bytes))
     assert _core.simulation_error(*args) == ""
     args[10] = [(0.1, 0.2, 1, "stuck"), (0.2, 0.2, 1, "dropout")]
     assert "overlaps" in _core.simulation_error(*args)

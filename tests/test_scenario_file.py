@@ -84,7 +84,7 @@ gain = 0.5
 def test_bad_files_name_the_key(text, match, tmp_path):
     (tmp_path / "s.toml").write_text(text)
     with pytest.raises(ValueError, match=match):
-        scenario_file.load(tmp_path / "s.toml")
+        anmpc.Scenario.from_toml(tmp_path / "s.toml")
 
 
 def test_toml_writer_matches_tomllib_on_awkward_values():

@@ -1,9 +1,9 @@
 // The paper scenario of section IV on a bare Cortex-M7: the nominal arm, the
 // 1 kg payload over 10-20 s, joint 2's actuator failing at 25 s, 30 s at 1 ms;
 // the simulated plant and the controller both on the target, in the loop the
-// C++ tests run (cpp/tests/paper_loop.hpp). Prints the calls per mode and the flag times, which
+// C++ tests run (anmpc/paper_loop.hpp). Prints the calls per mode and the flag times, which
 // .ci/mcu compares with the host's. Built once per chain (cmake/mcu.cmake).
-#include "../tests/paper_loop.hpp"
+#include "anmpc/paper_loop.hpp"
 #include "semihosting.hpp"
 
 namespace {
@@ -23,7 +23,7 @@ ControllerConfig chain_config() {
 }
 
 // In .bss, not on the stack: the controller holds its windows.
-anmpc_test::PaperLoop loop(chain_config(), fault_at);
+anmpc::PaperLoop loop(chain_config(), fault_at);
 
 void report(const char* label, long value) {
   mcu::write(label);

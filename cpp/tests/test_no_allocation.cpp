@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "paper_loop.hpp"
+#include "anmpc/paper_loop.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -23,7 +23,7 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 // 1e5 closed-loop steps of `config`, counting the allocations after construction.
 long allocations_in_loop(const anmpc::ControllerConfig& config) {
-  anmpc_test::PaperLoop loop;  // constructed (and allocated) before counting
+  anmpc::PaperLoop loop;  // constructed (and allocated) before counting
   loop.controller = anmpc::Controller(config, anmpc::ArmParams::nominal());
   double checksum = 0.0;
   allocations = 0;

@@ -9,7 +9,7 @@
 
 #include "anmpc/controller.hpp"
 #include "anmpc/plant.hpp"
-#include "paper_loop.hpp"
+#include "anmpc/paper_loop.hpp"
 #include "test_support.hpp"
 
 using namespace anmpc;
@@ -53,7 +53,7 @@ void expect_refusals_are_safe() {
 int main(int argc, char** argv) {
   const bool print = argc > 1 && std::strcmp(argv[1], "--torques") == 0;
   expect_refusals_are_safe();
-  anmpc_test::PaperLoop loop(grid_config(), 25000);
+  anmpc::PaperLoop loop(grid_config(), 25000);
   long flagged[2] = {-1, -1};
   for (long k = 0; k < 30000; ++k) {
     const Vec2 tau = loop.step();

@@ -27,7 +27,9 @@ from .controller import Controller
 from .results import SimResult
 from .sensor import Encoder
 from .sweeps import sweep
-from .scenario import ActuatorFault, ParamChange, Scenario, SensorFault, simulate
+from .events import ActuatorFault, ParamChange, SensorFault
+from .scenario import Scenario
+from .simulation import simulate
 
 from ._core import __version__
 

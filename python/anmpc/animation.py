@@ -5,14 +5,16 @@ from __future__ import annotations
 
 import math
 import pathlib
-from typing import List
+from typing import TYPE_CHECKING, List
 
 import numpy as np
 
 from . import extras
 from .result_table import MODE_NAMES
-from .results import SimResult
 from .scenarios import TABLE_II
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .results import SimResult
 
 
 def link_points(theta: np.ndarray, lengths=(TABLE_II["l1"], TABLE_II["l2"])) -> np.ndarray:

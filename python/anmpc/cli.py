@@ -11,12 +11,13 @@ import pathlib
 import sys
 from typing import Dict, List, Optional, Tuple
 
-from . import extras, scenario_file, scenarios, sweeps
+from . import extras, scenarios, sweeps
 from ._core import __version__
 from .config import ControllerConfig
 from .output_folder import check_target, replaced_folder
 from .plotting import PAPER_FIGURES
-from .scenario import Scenario, simulate
+from .scenario import Scenario
+from .simulation import simulate
 from .sensor import Encoder
 from .extras import MissingExtra
 
@@ -174,7 +175,7 @@ def _run_scenario(args) -> Scenario:
         if args.scenario is not None or given:
             options = ", ".join("--" + name.replace("_", "-") for name in given) or "paper"
             raise ValueError(f"--config: cannot be combined with {options} (put them in the file)")
-        return scenario_file.load(args.config)
+        return Scenario.from_toml(args.config)
     if "fault_time" in given and given["fault_time"] is _NO_FAULT:
         given["fault_time"] = None
     return scenarios.paper(**given)

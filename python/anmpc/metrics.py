@@ -20,7 +20,7 @@ Definitions (docs/design.md, "Metrics"):
 from __future__ import annotations
 
 import math
-from typing import Dict, Optional, Tuple
+from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 
@@ -175,3 +175,27 @@ def roc_row(result, faults, first_fault: float, first_flag: float) -> Dict[str, 
                 delay = max(0.0, float(t[crossing]) - detection_start(result, joint, failed_at))
         row[f"roc_delay_x{scale:.3g}"] = delay
     return row
+
+
+def roc(table) -> List[Dict[str, float]]:
+    """False-alarm and detection rates and the median delay against the
+    threshold scale (1 = the configured threshold), from the per-run columns
+    that metrics.roc_row writes; no run is repeated.
+
+    A run that false-alarmed at scale 1 is counted as false-alarming at every
+    higher scale too: its healthy trace after the flag does not exist."""
+    points = []
+    peak = np.fmax(table["stat_peak_j1"].to_numpy(float), table["stat_peak_j2"].to_numpy(float))
+    flagged_falsely = (table["j1_false_alarm"] | table["j2_false_alarm"]).to_numpy(bool)
+    faulted = (table["fault"] != "none").to_numpy(bool)
+    for scale in ROC_SCALES:
+        false_alarm = (peak > scale) | (flagged_falsely & (scale >= 1.0))
+        delays = table[f"roc_delay_x{scale:.3g}"].to_numpy(float)[faulted]
+        detected = np.isfinite(delays)
+        points.append({
+            "scale": scale,
+            "false_alarm_rate": float(false_alarm.mean()) if len(table) else math.nan,
+            "detection_rate": float(detected.mean()) if faulted.any() else math.nan,
+            "median_delay": float(np.median(delays[detected])) if detected.any() else math.nan,
+        })
+    return points

@@ -9,14 +9,16 @@ Every function returns what it drew on.
 from __future__ import annotations
 
 import pathlib
-from typing import List, Optional, Tuple
+from typing import TYPE_CHECKING, List, Optional, Tuple
 
 import numpy as np
 
 from . import extras
 from .metrics import PARAM_NAMES
 from .result_table import PARAM_UNITS
-from .results import SimResult
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .results import SimResult
 
 PARAM_LABELS = {"c1": "c1", "c2": "c2", "c3": "c3", "mu1": "μ1", "mu2": "μ2"}
 # The parameters each joint's estimator gives the law (docs/design.md §5).

@@ -5,17 +5,15 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-from typing import TYPE_CHECKING, Any, Dict, List, Optional
+from typing import Any, Dict, List, Optional
 
 import numpy as np
 
 from . import metrics as run_metrics, result_table
 from ._core import __version__
 from .metrics import PARAM_NAMES
-
-if TYPE_CHECKING:  # pragma: no cover
-    from .scenario import Scenario
-
+from .plotting import overview
+from .scenario import Scenario
 
 @dataclasses.dataclass
 class SimResult:
@@ -59,7 +57,7 @@ class SimResult:
     reason: np.ndarray
     fault_events: np.ndarray
     v_threshold: np.ndarray
-    scenario: Optional["Scenario"] = None
+    scenario: Optional[Scenario] = None
     version: str = __version__
 
     def __post_init__(self) -> None:
@@ -175,12 +173,10 @@ class SimResult:
             version = str(data["anmpc_version"]) if "anmpc_version" in data.files else ""
         scenario = None
         if scenario_json:
-            from .scenario import Scenario
             scenario = Scenario.from_dict(json.loads(scenario_json))
         return cls(**arrays, scenario=scenario, version=version)
 
     def plot(self, fig=None):
         """The overview figure (anmpc.plotting.overview): angles, errors,
         torques, the detector's statistic and the mode. Returns the Figure."""
-        from .plotting import overview
         return overview(self, fig=fig)

@@ -1,16 +1,15 @@
-"""Scenario: everything a closed-loop run needs, validated; and simulate()."""
+"""Scenario: everything a closed-loop run needs, validated (by the core's
+rules), and its conversions to plain data and TOML (anmpc.scenario_file)."""
 
 from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any, Mapping, Optional, Sequence, Union
+from typing import Any, Mapping, Optional, Sequence
 
-import numpy as np
-
-from . import _core
+from . import _core, scenario_file
 from .config import ControllerConfig, _as_int, _is_number
-from .results import SimResult
+from .events import ActuatorFault, Event, ParamChange, SensorFault
 from .sensor import Encoder
 
 ArmParams = _core.ArmParams
@@ -18,60 +17,6 @@ CosineTrajectory = _core.CosineTrajectory
 SampledTrajectory = _core.SampledTrajectory
 WaypointTrajectory = _core.WaypointTrajectory
 SineSumTrajectory = _core.SineSumTrajectory
-
-
-def _as_time(owner: str, name: str, value) -> float:
-    if not _is_number(value):
-        raise ValueError(f"events: {owner}.{name} needs a number, got {value!r}")
-    return float(value)
-
-
-@dataclasses.dataclass(frozen=True)
-class ParamChange:
-    """The plant's parameters become `params` at time `t` (a period boundary)."""
-
-    t: float
-    params: ArmParams
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "t", _as_time("ParamChange", "t", self.t))
-        if not isinstance(self.params, ArmParams):
-            raise ValueError("events: ParamChange.params must be an ArmParams")
-
-
-@dataclasses.dataclass(frozen=True)
-class ActuatorFault:
-    """The fault gain h of `joint` (1 or 2) becomes `gain` at time `t`."""
-
-    t: float
-    joint: int
-    gain: float = 0.0
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "t", _as_time("ActuatorFault", "t", self.t))
-        object.__setattr__(self, "joint", _as_int("events: ActuatorFault.joint", self.joint))
-        object.__setattr__(self, "gain", _as_time("ActuatorFault", "gain", self.gain))
-
-
-@dataclasses.dataclass(frozen=True)
-class SensorFault:
-    """The encoder of `joint` (1 or 2) misreads over [t, t + duration):
-    kind "stuck" reports the angle it read at t; "dropout" reports NaN."""
-
-    t: float
-    duration: float
-    joint: int
-    kind: str = "stuck"
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "t", _as_time("SensorFault", "t", self.t))
-        object.__setattr__(self, "duration", _as_time("SensorFault", "duration", self.duration))
-        object.__setattr__(self, "joint", _as_int("events: SensorFault.joint", self.joint))
-        if not isinstance(self.kind, str):
-            raise ValueError(f"events: SensorFault.kind needs a string, got {self.kind!r}")
-
-
-Event = Union[ParamChange, ActuatorFault, SensorFault]
 
 
 # Periods beyond this cannot be passed to the core (int64); the log limit refuses far fewer.
@@ -154,7 +99,7 @@ class Scenario:
         object.__setattr__(self, "events", events)
         # Every other rule is the core's, checked where the run checks it; the
         # log size is left to simulate(), whose limit the caller may raise.
-        error = _core.simulation_error(*_core_arguments(self, _steps(self.duration, self.dt), 2**63 - 1))
+        error = _core.simulation_error(*core_arguments(self, _steps(self.duration, self.dt), 2**63 - 1))
         if error:
             raise ValueError(error)
 
@@ -164,29 +109,26 @@ class Scenario:
 
     def to_dict(self) -> dict:
         """Plain data (numbers, strings, lists, tables): TOML or JSON as it is (anmpc.scenario_file)."""
-        from .scenario_file import to_dict
-        return to_dict(self)
+        return scenario_file.to_dict(self)
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> "Scenario":
         """The inverse of to_dict; a partial dict takes the defaults. ValueError names a bad key."""
-        from .scenario_file import from_dict
-        return from_dict(data)
+        return cls(**scenario_file.scenario_arguments(data))
 
     @classmethod
     def from_toml(cls, path) -> "Scenario":
-        from .scenario_file import load
-        return load(path)
+        """The scenario of a TOML file; ValueError names a bad key or value."""
+        return cls.from_dict(scenario_file.read_toml(path))
 
     def to_toml(self, path) -> None:
         """Writes the TOML file that from_toml reads back to the same scenario."""
-        from .scenario_file import dumps
-        text = dumps(self.to_dict())
+        text = scenario_file.dumps(self.to_dict())
         with open(path, "w") as f:
             f.write(text)
 
 
-def _core_arguments(scenario: Scenario, steps: int, max_log_bytes: int) -> tuple:
+def core_arguments(scenario: Scenario, steps: int, max_log_bytes: int) -> tuple:
     """What _core.simulate and _core.simulation_error take."""
     changes = [(e.t, e.params) for e in scenario.events if isinstance(e, ParamChange)]
     faults = [(e.t, e.joint, e.gain) for e in scenario.events if isinstance(e, ActuatorFault)]
@@ -198,23 +140,3 @@ def _core_arguments(scenario: Scenario, steps: int, max_log_bytes: int) -> tuple
             (scenario.sensor or Encoder()).to_core(), scenario.desired,
             changes, [(t, clamp(j), g) for t, j, g in faults],
             [(t, d, clamp(j), k) for t, d, j, k in sensors], max_log_bytes)
-
-
-def simulate(scenario: Scenario, *, max_log_bytes: int = _core.default_max_log_bytes) -> SimResult:
-    """Run the whole scenario in C++ (GIL released); one row per control step.
-
-    A run whose log would exceed `max_log_bytes` (4 GiB by default: 12.6 M
-    periods) is refused before anything is allocated; Ctrl-C stops a run
-    within milliseconds with KeyboardInterrupt.
-    """
-    if not isinstance(scenario, Scenario):
-        raise ValueError("scenario: needs an anmpc.Scenario")
-    max_log_bytes = _as_int("max_log_bytes", max_log_bytes)
-    arrays = _core.simulate(*_core_arguments(scenario, scenario.steps, max(0, min(max_log_bytes, 2**63 - 1))))
-    faults = [(e.t, e.joint, e.gain) for e in scenario.events if isinstance(e, ActuatorFault)]
-    return SimResult(
-        **arrays,
-        fault_events=np.array(faults, dtype=float).reshape(-1, 3),
-        v_threshold=np.array(scenario.controller.v_threshold),
-        scenario=scenario,
-    )

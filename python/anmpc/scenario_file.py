@@ -22,7 +22,7 @@ import numpy as np
 
 from . import _core
 from .config import ControllerConfig
-from .scenario import ActuatorFault, ParamChange, Scenario, SensorFault
+from .events import ActuatorFault, ParamChange, SensorFault
 from .sensor import Encoder
 
 PARAM_KEYS = ("c1", "c2", "c3", "mu1", "mu2")
@@ -76,7 +76,7 @@ def event_to_dict(event) -> Dict[str, Any]:
     return {"type": kind, **_plain(fields)}
 
 
-def to_dict(scenario: Scenario) -> Dict[str, Any]:
+def to_dict(scenario) -> Dict[str, Any]:
     """Everything the run depends on (None values are left out: they are the defaults)."""
     out: Dict[str, Any] = {
         "duration": scenario.duration, "dt": scenario.dt, "substeps": scenario.substeps,
@@ -156,7 +156,9 @@ def event_from_dict(value: Any, where: str):
     return _build(where, cls, **table)
 
 
-def from_dict(data: Mapping[str, Any]) -> Scenario:
+def scenario_arguments(data: Mapping[str, Any]) -> Dict[str, Any]:
+    """The keyword arguments of the Scenario a plain dict describes
+    (Scenario.from_dict builds it); ValueError names a bad key or value."""
     data = _table(data, "scenario")
     _known(data, SCENARIO_KEYS, "")
     if "duration" not in data:
@@ -181,13 +183,13 @@ def from_dict(data: Mapping[str, Any]) -> Scenario:
     kwargs["events"] = tuple(event_from_dict(e, f"events[{i}]") for i, e in enumerate(events))
     if "meta" in data:
         kwargs["meta"] = dict(_table(data["meta"], "meta"))
-    return Scenario(**kwargs)
+    return kwargs
 
 
 # ------------------------------------------------------------------- TOML
 
-def load(path) -> Scenario:
-    """A Scenario from a TOML file (tomllib; tomli before Python 3.11)."""
+def read_toml(path) -> Dict[str, Any]:
+    """A TOML file's data (tomllib; tomli before Python 3.11), for Scenario.from_toml."""
     if sys.version_info >= (3, 11):
         import tomllib
     else:  # pragma: no cover - depends on the interpreter
@@ -197,7 +199,7 @@ def load(path) -> Scenario:
             data = tomllib.load(f)
         except tomllib.TOMLDecodeError as error:
             raise ValueError(f"{path}: not valid TOML: {error}") from None
-    return from_dict(data)
+    return data
 
 
 _BARE_KEY = re.compile(r"^[A-Za-z0-9_-]+$")

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import extras
+from .metrics import roc
 
 
 def sweep_figures(table) -> dict:
@@ -13,8 +14,6 @@ def sweep_figures(table) -> dict:
     change): file name -> Figure."""
     extras.plotting()
     from matplotlib.figure import Figure
-
-    from .sweeps import roc
 
     ok = table[table["error"] == ""]
     return {"delay_histogram.png": _delay_histogram(Figure(figsize=(7, 4), layout="constrained"), ok),

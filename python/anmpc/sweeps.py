@@ -20,8 +20,10 @@ from typing import Any, Dict, Iterable, List, Optional
 import numpy as np
 
 from . import extras
-from .metrics import ROC_SCALES, run_row
-from .scenario import Scenario, simulate
+from .metrics import roc, run_row
+from .scenario import Scenario
+from .simulation import simulate
+from .sweep_figures import sweep_figures
 
 
 
@@ -164,30 +166,6 @@ def _finite_quantile(column, q: float) -> Optional[float]:
     return float(np.percentile(values, q)) if values.size else None
 
 
-def roc(table) -> List[Dict[str, float]]:
-    """False-alarm and detection rates and the median delay against the
-    threshold scale (1 = the configured threshold), from the per-run columns
-    that metrics.roc_row writes; no run is repeated.
-
-    A run that false-alarmed at scale 1 is counted as false-alarming at every
-    higher scale too: its healthy trace after the flag does not exist."""
-    points = []
-    peak = np.fmax(table["stat_peak_j1"].to_numpy(float), table["stat_peak_j2"].to_numpy(float))
-    flagged_falsely = (table["j1_false_alarm"] | table["j2_false_alarm"]).to_numpy(bool)
-    faulted = (table["fault"] != "none").to_numpy(bool)
-    for scale in ROC_SCALES:
-        false_alarm = (peak > scale) | (flagged_falsely & (scale >= 1.0))
-        delays = table[f"roc_delay_x{scale:.3g}"].to_numpy(float)[faulted]
-        detected = np.isfinite(delays)
-        points.append({
-            "scale": scale,
-            "false_alarm_rate": float(false_alarm.mean()) if len(table) else math.nan,
-            "detection_rate": float(detected.mean()) if faulted.any() else math.nan,
-            "median_delay": float(np.median(delays[detected])) if detected.any() else math.nan,
-        })
-    return points
-
-
 def write(table, out: pathlib.Path, *, figures: bool = True) -> List[pathlib.Path]:
     """Write runs.parquet (runs.csv without pyarrow), summary.json and the
     figures into `out`, each file through a temporary name then renamed, so
@@ -203,7 +181,6 @@ def write(table, out: pathlib.Path, *, figures: bool = True) -> List[pathlib.Pat
     text = json.dumps(strict_json(summary(table)), indent=2, allow_nan=False) + "\n"
     written.append(_atomic(out / "summary.json", lambda path: pathlib.Path(path).write_text(text)))
     if figures:
-        from .sweep_figures import sweep_figures
         for fig_name, fig in sweep_figures(table).items():
             written.append(_atomic(out / fig_name, lambda path, f=fig: f.savefig(path, dpi=110, format="png")))
     return written
