@@ -84,7 +84,8 @@ set(ANMPC_REALTIME_SOURCES
   cpp/src/mode_filter.cpp
   cpp/src/controller_config.cpp
   cpp/src/supervisor.cpp
-  cpp/src/chain_stages.cpp
+  cpp/src/paper_chain.cpp
+  cpp/src/momentum_chain.cpp
   cpp/src/controller.cpp
   cpp/src/cosine_trajectory.cpp
   cpp/src/momentum_estimator.cpp

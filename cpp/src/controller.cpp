@@ -9,10 +9,6 @@ ANMPC_NAMESPACE_BEGIN
 
 namespace {
 
-// m, l1 of Table II: it fixes the point-mass payload directions of the
-// residual test and of joint 1's model while P1 re-fits.
-constexpr Real link1_length = 0.243;
-
 // rad: a desired path that moves less than this over the horizon is still.
 constexpr Real hold_tolerance = 1e-12;
 
@@ -37,31 +33,25 @@ ArmParams usable(const ArmParams& estimate) {
 Controller::Controller(const ControllerConfig& config, const ArmParams& initial_estimate)
     : config_(usable(config)),
       initial_estimate_(usable(initial_estimate)),
-      stages_(make_stages(config_, initial_estimate_)),
+      chain_(make_chain(config_, initial_estimate_)),
       supervisor_(config_) {
   built_invalid_ = static_cast<bool>(check(config)) || static_cast<bool>(check(initial_estimate));
   reset();
 }
 
-Controller::Stages Controller::make_stages(const ControllerConfig& config, const ArmParams& initial_estimate) {
+Controller::Chain Controller::make_chain(const ControllerConfig& config, const ArmParams& initial_estimate) {
   if (config.estimator == Estimator::momentum) {
-    return Stages(std::in_place_type<MomentumStages>, config, initial_estimate, link1_length);
+    return Chain(std::in_place_type<MomentumChain>, config, initial_estimate);
   }
-  return Stages(std::in_place_type<PaperStages>, config, initial_estimate);
+  return Chain(std::in_place_type<PaperChain>, config, initial_estimate);
 }
 
 void Controller::reset() noexcept {
-  const ArmParams& p = initial_estimate_;
-  // Not std::visit: it may throw (abort, without exceptions) on a valueless variant.
-  if (config_.estimator == Estimator::momentum) {
-    momentum().reset(p);
-  } else {
-    paper().reset(p);
-  }
+  with_chain([this](auto& chain) { chain.reset(initial_estimate_); });
   supervisor_.reset();
   measurement_ = Measurement{};
   info_ = StepInfo{};
-  info_.estimate = p;
+  info_.estimate = initial_estimate_;
   estimates_produced_ = 0;
   torque_lag1_.setZero();
   torque_lag2_.setZero();
@@ -73,15 +63,11 @@ void Controller::reset() noexcept {
 }
 
 Vec4 Controller::filtered_p1() const noexcept {
-  if (config_.estimator == Estimator::momentum) return momentum().fitted_p1;
-  const auto& f = paper().filters1;
-  return Vec4(f[0].value(), f[1].value(), f[2].value(), f[3].value());
+  return with_chain([](const auto& chain) { return chain.law_p1(); });
 }
 
 Vec3 Controller::filtered_p2() const noexcept {
-  if (config_.estimator == Estimator::momentum) return momentum().fitted_p2;
-  const auto& f = paper().filters2;
-  return Vec3(f[0].value(), f[1].value(), f[2].value());
+  return with_chain([](const auto& chain) { return chain.law_p2(); });
 }
 
 bool Controller::accept_input(Real t, const Vec2& theta, const Vec2& desired,
@@ -102,42 +88,30 @@ bool Controller::accept_input(Real t, const Vec2& theta, const Vec2& desired,
   return false;
 }
 
-Vec2 Controller::step(Real t, const Vec2& theta, const Vec2& desired,
-                      const Vec2& desired_ahead) noexcept {
-  // Backward differences of theta would be paired with exact-mode torque lags.
-  if (config_.differentiation != Differentiation::backward) supervisor_.stop(StopReason::wrong_step);
-  if (!accept_input(t, theta, desired, desired_ahead)) return finish(Vec2::Zero());
-  measurement_ = config_.estimator == Estimator::momentum ? momentum().velocity_filter.update(theta)
-                                                          : paper().differentiator.update(theta);
-  return run(t, desired, desired_ahead);
-}
-
-Vec2 Controller::step_exact(Real t, const Measurement& m, const Vec2& desired,
-                            const Vec2& desired_ahead) noexcept {
-  if (config_.differentiation != Differentiation::exact) supervisor_.stop(StopReason::wrong_step);
-  if (!accept_input(t, m.theta, desired, desired_ahead)) return finish(Vec2::Zero());
-  if (!m.velocity.allFinite() || !m.acceleration.allFinite()) {
-    supervisor_.stop(StopReason::non_finite_measurement);
-    return finish(Vec2::Zero());
-  }
-  measurement_ = m;
-  return run(t, desired, desired_ahead);
-}
-
-Vec2 Controller::run(Real t, const Vec2& desired, const Vec2& desired_ahead) noexcept {
+template <class C>
+Vec2 Controller::run(C& chain, Real t, const Vec2& desired, const Vec2& desired_ahead) noexcept {
   has_stepped_ = true;
   last_time_ = t;
   const ElbowAngle elbow(measurement_.theta(1));
-  estimate_parameters(elbow);
-  const Vec4 p1 = filtered_p1();
-  const Vec3 p2 = filtered_p2();
+  const ChainStep step{initial_estimate_, measurement_, elbow, torque_lag1_, torque_lag2_};
+  chain.estimate(step, info_);
+  if (info_.status_p1 == EstimateStatus::ok && info_.status_p2 == EstimateStatus::ok) ++estimates_produced_;
+  const Vec4 p1 = chain.law_p1();
+  const Vec3 p2 = chain.law_p2();
+  adopt_estimate(p1, p2);
+  chain.detect(step, p1, p2, info_);
+  return steer(t, desired, desired_ahead, elbow);
+}
+
+void Controller::adopt_estimate(const Vec4& p1, const Vec3& p2) noexcept {
   // The law takes c1, mu1 from P1 and c2, c3, mu2 from the better-conditioned
   // P2, but only as a set that is physical: joints' filters settle at different
   // steps after a change, and a mixed set can have an indefinite mass matrix.
   const ArmParams candidate{p1(0), p2(0), p2(1), p1(3), p2(2)};
   if (candidate.is_physical()) info_.estimate = candidate;
-  detect(elbow, p1, p2);
+}
 
+Vec2 Controller::steer(Real t, const Vec2& desired, const Vec2& desired_ahead, const ElbowAngle& elbow) noexcept {
   // A joint whose torque is off swings freely: its error says nothing of tracking.
   Vec2 error = desired - measurement_.theta;
   Vec2 velocity = measurement_.velocity;
@@ -150,82 +124,27 @@ Vec2 Controller::run(Real t, const Vec2& desired, const Vec2& desired_ahead) noe
   return finish(control_torque(t, desired, desired_ahead, elbow));
 }
 
-void Controller::estimate_parameters(const ElbowAngle& elbow) noexcept {
-  if (config_.estimator == Estimator::momentum) {
-    estimate_momentum(elbow);
-  } else {
-    estimate_paper(elbow);
-  }
-  if (info_.status_p1 == EstimateStatus::ok && info_.status_p2 == EstimateStatus::ok) ++estimates_produced_;
+Vec2 Controller::step(Real t, const Vec2& theta, const Vec2& desired,
+                      const Vec2& desired_ahead) noexcept {
+  // Backward differences of theta would be paired with exact-mode torque lags.
+  if (config_.differentiation != Differentiation::backward) supervisor_.stop(StopReason::wrong_step);
+  if (!accept_input(t, theta, desired, desired_ahead)) return finish(Vec2::Zero());
+  return with_chain([&](auto& chain) {
+    measurement_ = chain.measure(theta);
+    return run(chain, t, desired, desired_ahead);
+  });
 }
 
-void Controller::estimate_momentum(const ElbowAngle& elbow) noexcept {
-  MomentumStages& m = momentum();
-  // The rows pair the motion with the torque the joints were believed to
-  // receive: after a compensated partial fault, h_hat times the command.
-  const Vec2& torque = m.torque_filter.update(torque_lag1_).theta;
-  // Changes are judged against the models in use, once joint 2 (and through
-  // it joint 1) has a model fitted after the last change.
-  if (m.momentum.update(measurement_, elbow, info_.h_hat.cwiseProduct(torque), m.fitted_p1, m.fitted_p2,
-                        m.refitted[1])) {
-    // The arm changed (a payload taken or dropped). Until the fits hold new
-    // rows, the law uses the initial estimate: overestimated inertia makes the
-    // law's loop gain too high, so a stale heavier model must not linger.
-    m.restart_fits(initial_estimate_);
-    m.refit_wait = std::llround(config_.residual.refit_wait / config_.dt);
-    m.refitted[0] = m.refitted[1] = false;
+Vec2 Controller::step_exact(Real t, const Measurement& m, const Vec2& desired,
+                            const Vec2& desired_ahead) noexcept {
+  if (config_.differentiation != Differentiation::exact) supervisor_.stop(StopReason::wrong_step);
+  if (!accept_input(t, m.theta, desired, desired_ahead)) return finish(Vec2::Zero());
+  if (!m.velocity.allFinite() || !m.acceleration.allFinite()) {
+    supervisor_.stop(StopReason::non_finite_measurement);
+    return finish(Vec2::Zero());
   }
-  info_.status_p1 = m.momentum.status_p1();
-  info_.status_p2 = m.momentum.status_p2();
-  if (info_.status_p1 == EstimateStatus::ok) info_.raw_p1 = m.momentum.p1();
-  if (info_.status_p2 == EstimateStatus::ok) info_.raw_p2 = m.momentum.p2();
-  // A flagged joint's row no longer describes the arm alone: keep its last fit.
-  if (info_.status_p1 == EstimateStatus::ok && !info_.fault[0]) m.fitted_p1 = info_.raw_p1;
-  if (info_.status_p2 == EstimateStatus::ok && !info_.fault[1]) m.fitted_p2 = info_.raw_p2;
-  m.refitted[0] = m.refitted[0] || info_.status_p1 == EstimateStatus::ok;
-  m.refitted[1] = m.refitted[1] || info_.status_p2 == EstimateStatus::ok;
-  if (m.refitted[1] && !m.refitted[0] && !info_.fault[0]) m.fitted_p1 = joint1_from_point_mass(m.fitted_p2);
-  if (m.refitted[0] && m.refitted[1]) m.refit_wait = 0;
-  if (m.refit_wait > 0) --m.refit_wait;
-}
-
-void Controller::detect(const ElbowAngle& elbow, const Vec4& filtered1, const Vec3& filtered2) noexcept {
-  if (config_.detector == Detector::residual) {
-    detect_residual(elbow);
-  } else {
-    paper().detector.update(filtered1, filtered2);
-  }
-  record_verdict();
-}
-
-void Controller::detect_residual(const ElbowAngle& elbow) noexcept {
-  MomentumStages& m = momentum();
-  m.residual.update(measurement_, elbow, m.fitted_p1, m.fitted_p2, m.torque_filter.estimate().theta,
-                    m.refit_wait == 0);
-  // Only fits of this arm, not P2 standing in for P1 after a restart.
-  if (m.refit_wait == 0 && m.refitted[0] && m.refitted[1]) {
-    // A fit that has absorbed its joint's fault holds c / h: scaled back by
-    // h it is the arm's model again, for the residual and the law.
-    const int flagged = m.residual.compare_fits(m.fitted_p1.segment<2>(1), m.fitted_p2.head<2>());
-    if (flagged == 0) m.fitted_p1 *= m.residual.h_hat()(0);
-    if (flagged == 1) m.fitted_p2 *= m.residual.h_hat()(1);
-  }
-}
-
-Vec4 Controller::joint1_from_point_mass(const Vec3& p2) const noexcept {
-  // P1 pins its parameters down more slowly than P2. Until it has, joint 1's
-  // model follows P2 as if the change were a point mass m at s on link 2: it
-  // adds m s^2 to c2, m l1 s to c3 and m (l1^2 + s^2) = dc2 + dc3^2 / dc2 to c1.
-  // A change that no point mass on the link explains keeps c1 as it was:
-  // an underestimated inertia only softens the law, an overestimated one can
-  // destabilize it.
-  const ArmParams& p = initial_estimate_;
-  const Real dc2 = p2(0) - p.c2;
-  const Real dc3 = p2(1) - p.c3;
-  const Real position = dc2 > 0.0 && dc3 > 0.0 ? link1_length * dc2 / dc3 : 0.0;
-  const bool on_link = position >= 0.05 && position <= 0.35;
-  const Real dc1 = on_link ? dc2 + dc3 * dc3 / dc2 : 0.0;
-  return Vec4(p.c1 + dc1, p2(0), p2(1), p.mu1);
+  measurement_ = m;
+  return with_chain([&](auto& chain) { return run(chain, t, desired, desired_ahead); });
 }
 
 bool Controller::fault_stop() const noexcept {
@@ -238,27 +157,6 @@ bool Controller::fault_stop() const noexcept {
   }
   return config_.on_fault == OnFault::stop_all ? must_stop[0] || must_stop[1]
                                                : must_stop[0] && must_stop[1];
-}
-
-void Controller::estimate_paper(const ElbowAngle& elbow) noexcept {
-  PaperStages& stages = paper();
-  const Measurement& m = measurement_;
-  // Row j pairs with the torque that drove the samples behind its differences
-  // (docs/design.md §5): tau(j-1) for exact derivatives, else the chosen pairing.
-  const bool lag1 = config_.differentiation == Differentiation::exact ||
-                    config_.pairing == Pairing::lag1;
-  const Vec2 u = lag1 ? torque_lag1_ : Vec2(0.5 * (torque_lag1_ + torque_lag2_));
-  stages.estimator1.push(regressor_joint1(elbow, m.velocity, m.acceleration), u(0));
-  stages.estimator2.push(regressor_joint2(elbow, m.velocity, m.acceleration), u(1));
-  info_.status_p1 = stages.estimator1.solve(info_.raw_p1);
-  info_.status_p2 = stages.estimator2.solve(info_.raw_p2);
-  Real* const scratch = stages.filter_scratch.data();
-  if (info_.status_p1 == EstimateStatus::ok) {
-    for (int i = 0; i < 4; ++i) stages.filters1[static_cast<std::size_t>(i)].push(info_.raw_p1(i), scratch);
-  }
-  if (info_.status_p2 == EstimateStatus::ok) {
-    for (int i = 0; i < 3; ++i) stages.filters2[static_cast<std::size_t>(i)].push(info_.raw_p2(i), scratch);
-  }
 }
 
 Vec2 Controller::control_torque(Real t, const Vec2& desired, const Vec2& desired_ahead,
@@ -315,33 +213,6 @@ Vec2 Controller::finish(Vec2 torque) noexcept {
   info_.mode = supervisor_.mode();
   info_.reason = supervisor_.reason();
   return torque;
-}
-
-void Controller::record_verdict() noexcept {
-  if (config_.detector == Detector::residual) {
-    const ResidualDetector& d = momentum().residual;
-    info_.v.setZero();
-    info_.statistic = d.statistic();
-    info_.h_hat = d.h_hat();
-    info_.residual = d.residual();
-    info_.residual_spread = d.spread();
-    info_.tested_gain = d.tested_gain();
-    for (int i = 0; i < 2; ++i) {
-      info_.fault[static_cast<std::size_t>(i)] = d.fault(i);
-      info_.fault_kind[static_cast<std::size_t>(i)] = d.kind(i);
-    }
-    return;
-  }
-  const FaultDetector& d = paper().detector;
-  info_.v = d.v();
-  info_.statistic = d.v().cwiseQuotient(config_.v_threshold);
-  info_.residual.setZero();
-  for (int i = 0; i < 2; ++i) {
-    const bool fault = d.fault(i);
-    info_.fault[static_cast<std::size_t>(i)] = fault;
-    info_.fault_kind[static_cast<std::size_t>(i)] = fault ? FaultKind::total : FaultKind::none;
-    info_.h_hat(i) = fault ? 0.0 : 1.0;
-  }
 }
 
 ANMPC_NAMESPACE_END

@@ -35,6 +35,11 @@ struct ArmParams {
   bool operator!=(const ArmParams& other) const noexcept { return !(*this == other); }
 };
 
+// Table II's link 1 length l1, m: the lumped parameters do not hold it, and
+// the momentum chain's point-mass payload hypothesis needs it (a mass m at s
+// on link 2 adds m s^2 to c2 and m l1 s to c3).
+constexpr Real link1_length = 0.243;
+
 // The fields' names in messages, in the order c1, c2, c3, mu1, mu2.
 using ParamNames = const char* const[5];
 constexpr ParamNames param_names = {"c1", "c2", "c3", "mu1", "mu2"};

@@ -31,6 +31,7 @@ class FaultDetector {
   }
 
   const Vec2& v() const noexcept { return v_; }
+  const Vec2& thresholds() const noexcept { return thresholds_; }
   bool fault(int joint_index) const noexcept { return fault_[joint_index]; }
   bool any_fault() const noexcept { return fault_[0] || fault_[1]; }
 

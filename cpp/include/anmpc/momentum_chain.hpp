@@ -1,0 +1,44 @@
+// The momentum chain (docs/design.md §12): kinematic velocity filters, the
+// generalized-momentum least squares of P1 and P2, and the residual detector
+// with its fault size; first derivatives only, for real encoders.
+#pragma once
+
+#include <cstdint>
+
+#include "anmpc/chain.hpp"
+#include "anmpc/kinematic_filter.hpp"
+#include "anmpc/momentum_estimator.hpp"
+
+ANMPC_NAMESPACE_BEGIN
+
+class MomentumChain {
+ public:
+  MomentumChain(const ControllerConfig& config, const ArmParams& initial_estimate);
+  void reset(const ArmParams& initial_estimate) noexcept;
+  Measurement measure(const Vec2& theta) noexcept { return velocity_filter_.update(theta); }
+  void estimate(const ChainStep& step, StepInfo& info) noexcept;
+  Vec4 law_p1() const noexcept { return fitted_p1_; }
+  Vec3 law_p2() const noexcept { return fitted_p2_; }
+  void detect(const ChainStep& step, const Vec4& p1, const Vec3& p2, StepInfo& info) noexcept;
+
+ private:
+  // The fits start again from the initial estimate (at reset, and when the arm changed).
+  void restart_fits(const ArmParams& initial_estimate) noexcept;
+  void record_verdict(StepInfo& info) const noexcept;
+
+  std::int64_t refit_wait_periods_;  // residual.refit_wait in periods
+  KinematicFilter velocity_filter_;
+  // The applied torque through the same filter as the angle, so that the
+  // momentum rows and the residual compare like with like.
+  KinematicFilter torque_filter_;
+  MomentumEstimator momentum_;
+  ResidualDetector residual_;
+  Vec4 fitted_p1_;  // the last accepted solutions
+  Vec3 fitted_p2_;
+  // Periods left in which, after a restart of the fits, the residual test
+  // waits for both joints to be re-fitted.
+  std::int64_t refit_wait_ = 0;
+  bool refitted_[2] = {true, true};
+};
+
+ANMPC_NAMESPACE_END

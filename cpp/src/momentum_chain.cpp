@@ -1,0 +1,106 @@
+#include "anmpc/momentum_chain.hpp"
+
+#include <cmath>
+
+ANMPC_NAMESPACE_BEGIN
+
+namespace {
+
+Vec4 joint1_from_point_mass(const ArmParams& p, const Vec3& p2) noexcept {
+  // P1 pins its parameters down more slowly than P2. Until it has, joint 1's
+  // model follows P2 as if the change were a point mass m at s on link 2: it
+  // adds m s^2 to c2, m l1 s to c3 and m (l1^2 + s^2) = dc2 + dc3^2 / dc2 to c1.
+  // A change that no point mass on the link explains keeps c1 as it was:
+  // an underestimated inertia only softens the law, an overestimated one can
+  // destabilize it.
+  const Real dc2 = p2(0) - p.c2;
+  const Real dc3 = p2(1) - p.c3;
+  const Real position = dc2 > 0.0 && dc3 > 0.0 ? link1_length * dc2 / dc3 : 0.0;
+  const bool on_link = position >= 0.05 && position <= 0.35;
+  const Real dc1 = on_link ? dc2 + dc3 * dc3 / dc2 : 0.0;
+  return Vec4(p.c1 + dc1, p2(0), p2(1), p.mu1);
+}
+
+}  // namespace
+
+MomentumChain::MomentumChain(const ControllerConfig& config, const ArmParams& p)
+    : refit_wait_periods_(std::llround(config.residual.refit_wait / config.dt)),
+      velocity_filter_(config.momentum.velocity_bandwidth, config.dt),
+      torque_filter_(config.momentum.velocity_bandwidth, config.dt),
+      momentum_(config.dt, config.momentum),
+      residual_(config.dt, link1_length, config.residual),
+      fitted_p1_(p.c1, p.c2, p.c3, p.mu1),
+      fitted_p2_(p.c2, p.c3, p.mu2) {}
+
+void MomentumChain::reset(const ArmParams& p) noexcept {
+  velocity_filter_.reset();
+  torque_filter_.reset();
+  momentum_.reset();
+  residual_.reset();
+  restart_fits(p);
+  refit_wait_ = 0;
+  refitted_[0] = refitted_[1] = true;
+}
+
+void MomentumChain::restart_fits(const ArmParams& p) noexcept {
+  fitted_p1_ << p.c1, p.c2, p.c3, p.mu1;
+  fitted_p2_ << p.c2, p.c3, p.mu2;
+}
+
+void MomentumChain::estimate(const ChainStep& step, StepInfo& info) noexcept {
+  // The rows pair the motion with the torque the joints were believed to
+  // receive: after a compensated partial fault, h_hat times the command.
+  const Vec2& torque = torque_filter_.update(step.torque_lag1).theta;
+  // Changes are judged against the models in use, once joint 2 (and through
+  // it joint 1) has a model fitted after the last change.
+  if (momentum_.update(step.measurement, step.elbow, info.h_hat.cwiseProduct(torque), fitted_p1_, fitted_p2_,
+                       refitted_[1])) {
+    // The arm changed (a payload taken or dropped). Until the fits hold new
+    // rows, the law uses the initial estimate: overestimated inertia makes the
+    // law's loop gain too high, so a stale heavier model must not linger.
+    restart_fits(step.initial_estimate);
+    refit_wait_ = refit_wait_periods_;
+    refitted_[0] = refitted_[1] = false;
+  }
+  info.status_p1 = momentum_.status_p1();
+  info.status_p2 = momentum_.status_p2();
+  if (info.status_p1 == EstimateStatus::ok) info.raw_p1 = momentum_.p1();
+  if (info.status_p2 == EstimateStatus::ok) info.raw_p2 = momentum_.p2();
+  // A flagged joint's row no longer describes the arm alone: keep its last fit.
+  if (info.status_p1 == EstimateStatus::ok && !info.fault[0]) fitted_p1_ = info.raw_p1;
+  if (info.status_p2 == EstimateStatus::ok && !info.fault[1]) fitted_p2_ = info.raw_p2;
+  refitted_[0] = refitted_[0] || info.status_p1 == EstimateStatus::ok;
+  refitted_[1] = refitted_[1] || info.status_p2 == EstimateStatus::ok;
+  if (refitted_[1] && !refitted_[0] && !info.fault[0]) fitted_p1_ = joint1_from_point_mass(step.initial_estimate, fitted_p2_);
+  if (refitted_[0] && refitted_[1]) refit_wait_ = 0;
+  if (refit_wait_ > 0) --refit_wait_;
+}
+
+void MomentumChain::detect(const ChainStep& step, const Vec4&, const Vec3&, StepInfo& info) noexcept {
+  residual_.update(step.measurement, step.elbow, fitted_p1_, fitted_p2_, torque_filter_.estimate().theta,
+                   refit_wait_ == 0);
+  // Only fits of this arm, not P2 standing in for P1 after a restart.
+  if (refit_wait_ == 0 && refitted_[0] && refitted_[1]) {
+    // A fit that has absorbed its joint's fault holds c / h: scaled back by
+    // h it is the arm's model again, for the residual and the law.
+    const int flagged = residual_.compare_fits(fitted_p1_.segment<2>(1), fitted_p2_.head<2>());
+    if (flagged == 0) fitted_p1_ *= residual_.h_hat()(0);
+    if (flagged == 1) fitted_p2_ *= residual_.h_hat()(1);
+  }
+  record_verdict(info);
+}
+
+void MomentumChain::record_verdict(StepInfo& info) const noexcept {
+  info.v.setZero();
+  info.statistic = residual_.statistic();
+  info.h_hat = residual_.h_hat();
+  info.residual = residual_.residual();
+  info.residual_spread = residual_.spread();
+  info.tested_gain = residual_.tested_gain();
+  for (int i = 0; i < 2; ++i) {
+    info.fault[static_cast<std::size_t>(i)] = residual_.fault(i);
+    info.fault_kind[static_cast<std::size_t>(i)] = residual_.kind(i);
+  }
+}
+
+ANMPC_NAMESPACE_END
