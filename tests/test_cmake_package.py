@@ -1,7 +1,8 @@
 """The C++ core as an installed CMake package: configure, build and install it
 into a temporary prefix, then build and run a consumer project against it with
-find_package(anmpc CONFIG), with cmeel-eigen. The same with a system Eigen is
-the README's C++ block, which tests/test_docs.py runs."""
+find_package(anmpc CONFIG), with cmeel-eigen: the paper loop and the 1 kHz
+hosting loop. The README's C++ block, which tests/test_docs.py runs, is the
+same with the commands written out."""
 
 import pathlib
 import subprocess
@@ -39,6 +40,10 @@ def test_installed_package_builds_and_runs_a_consumer(tmp_path, progress):
     run([cmake, "--build", tmp_path / "consumer"], env=env)
     done = run([tmp_path / "consumer" / "paper_loop"])
     assert "mode ANMPC" in done.stdout
+    # The 1 kHz hosting loop: 0.3 s through the lifecycle, inactive at the end.
+    hosted = run([tmp_path / "consumer" / "hosting_loop", "0.3"])
+    assert hosted.stdout.startswith("periods 300, deadlines missed ")
+    assert "after deactivate: mode SAFE_STOP, reason inactive, active no" in hosted.stdout
 
 
 def test_one_version_number():

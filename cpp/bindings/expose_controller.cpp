@@ -23,6 +23,17 @@ void require_differentiation(const Controller& c, Differentiation wanted, const 
               (wanted == Differentiation::exact ? "exact" : "backward") + "'");
 }
 
+// One backward-difference control period from Python: `step`, and `update` under the lifecycle's name.
+Vec2 step_from_python(Controller& c, double t, py::handle theta, py::handle desired, py::handle ahead) {
+  require_differentiation(c, Differentiation::backward, "step");
+  return c.step(t, as_pair("theta", theta), as_pair("theta_des", desired), as_pair("theta_des_ahead", ahead));
+}
+
+// A lifecycle call's Issue as Python's ValueError.
+void raise_issue(const Issue& issue) {
+  require(!issue, issue ? message(issue) : std::string());
+}
+
 template <class Vector>
 py::object ok_or_none(EstimateStatus status, const Vector& x) {
   return status == EstimateStatus::ok ? py::cast(Vector(x)) : py::none();
@@ -339,16 +350,22 @@ void expose_controller(py::module_& m) {
       .def(py::init<const ControllerConfig&, const ArmParams&>(), py::arg("config"),
            py::arg("initial_estimate"))
       .def("reset", &Controller::reset)
-      .def(
-          "step",
-          [](Controller& c, double t, py::handle theta, py::handle desired, py::handle ahead) {
-            require_differentiation(c, Differentiation::backward, "step");
-            return c.step(t, as_pair("theta", theta), as_pair("theta_des", desired),
-                          as_pair("theta_des_ahead", ahead));
-          },
-          py::arg("t"), py::arg("theta"), py::arg("theta_des"), py::arg("theta_des_ahead"),
-          "One control period; returns (tau1, tau2). theta_des_ahead is theta_s(t + H dt);\n"
-          "each of theta, theta_des, theta_des_ahead is two real numbers.")
+      .def("step", &step_from_python, py::arg("t"), py::arg("theta"), py::arg("theta_des"),
+           py::arg("theta_des_ahead"),
+           "One control period; returns (tau1, tau2). theta_des_ahead is theta_s(t + H dt);\n"
+           "each of theta, theta_des, theta_des_ahead is two real numbers.")
+      .def("configure", [](Controller& c, const ControllerConfig& config) { raise_issue(c.configure(config)); },
+           py::arg("config"),
+           "Replaces the config (not real-time); the controller is inactive after it, also when the\n"
+           "config is refused (ValueError, the old config kept).")
+      .def("activate", [](Controller& c, const ArmParams& estimate) { raise_issue(c.activate(estimate)); },
+           py::arg("initial_estimate"), "Starts from initial_estimate as a fresh controller would.")
+      .def("update", &step_from_python, py::arg("t"), py::arg("theta"), py::arg("theta_des"),
+           py::arg("theta_des_ahead"), "step() under the lifecycle's name.")
+      .def("deactivate", &Controller::deactivate,
+           "Latches SAFE_STOP (reason inactive) and returns the torque to leave on: (0, 0).")
+      .def_property_readonly("active", &Controller::active,
+                             "Activated and not deactivated since (a fault's SAFE_STOP is still active).")
       .def(
           "step_exact",
           [](Controller& c, double t, const Eigen::VectorXd& state, py::handle desired,

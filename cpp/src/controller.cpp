@@ -62,6 +62,34 @@ void Controller::reset() noexcept {
   info_.reason = supervisor_.reason();
 }
 
+Issue Controller::configure(const ControllerConfig& config) {
+  const Issue issue = check(config);
+  if (!issue) {
+    config_ = config;
+    chain_ = make_chain(config_, initial_estimate_);
+    supervisor_ = Supervisor(config_);
+    built_invalid_ = false;
+    reset();
+  }
+  deactivate();
+  return issue;
+}
+
+Issue Controller::activate(const ArmParams& initial_estimate) noexcept {
+  const Issue issue = check(initial_estimate, initial_estimate_names);
+  if (issue) return issue;
+  initial_estimate_ = initial_estimate;
+  reset();
+  return issue;
+}
+
+Vec2 Controller::deactivate() noexcept {
+  supervisor_.deactivate();
+  info_.mode = supervisor_.mode();
+  info_.reason = supervisor_.reason();
+  return Vec2::Zero();
+}
+
 Vec4 Controller::filtered_p1() const noexcept {
   return with_chain([](const auto& chain) { return chain.law_p1(); });
 }

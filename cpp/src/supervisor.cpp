@@ -26,6 +26,11 @@ void Supervisor::stop(StopReason reason) noexcept {
   reason_ = reason;
 }
 
+void Supervisor::deactivate() noexcept {
+  mode_ = Mode::safe_stop;
+  reason_ = StopReason::inactive;
+}
+
 bool Supervisor::tracking_lost(const Vec2& error, const Vec2& velocity) const noexcept {
   return error.cwiseAbs().maxCoeff() > trip_error_ ||
          velocity.cwiseAbs().maxCoeff() > trip_velocity_;

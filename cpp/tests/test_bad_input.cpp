@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "anmpc/controller.hpp"
@@ -93,7 +94,29 @@ void expect_saturating_count() {
 
 }  // namespace
 
+// The lifecycle refuses a bad config or estimate with the rule it breaks and
+// keeps a safe state: an inactive controller whose update gives zero torque.
+void expect_lifecycle_refusals() {
+  Controller c(anmpc::ControllerConfig{}, anmpc::ArmParams::nominal());
+  anmpc::ControllerConfig bad;
+  bad.horizon = 0;
+  const anmpc::Issue refused = c.configure(bad);
+  CHECK(refused && std::string(refused.field) == "horizon");
+  CHECK(!c.active() && c.reason() == StopReason::inactive);
+  CHECK(c.config().horizon == 10);  // the old config kept
+  CHECK(c.update(0.0, Vec2(0.1, 0.2), Vec2(0.5, 0.5), Vec2(0.5, 0.5)).isZero(0.0));
+  anmpc::ArmParams indefinite = anmpc::ArmParams::nominal();
+  indefinite.c3 = 1.0;  // c1 c2 - c2^2 - c3^2 < 0
+  const anmpc::Issue estimate = c.activate(indefinite);
+  CHECK(estimate && std::string(estimate.field).rfind("initial_estimate", 0) == 0);
+  CHECK(!c.active());
+  CHECK(!c.activate(anmpc::ArmParams::nominal()) && c.active() && c.mode() == Mode::anmpc);
+  CHECK(c.update(0.0, Vec2(0.1, 0.2), Vec2(0.5, 0.5), Vec2(0.5, 0.5)).allFinite());
+  CHECK(c.deactivate().isZero(0.0) && c.reason() == StopReason::inactive && !c.active());
+}
+
 int main() {
+  expect_lifecycle_refusals();
   expect_wrong_step_stops();
   expect_saturating_count();
   expect_wide_exact_filter_builds();

@@ -123,6 +123,7 @@ class StopReason(enum.IntEnum):
     """
     actuator_fault: typing.ClassVar[StopReason]
     angle_out_of_range: typing.ClassVar[StopReason]
+    inactive: typing.ClassVar[StopReason]
     invalid_config: typing.ClassVar[StopReason]
     non_finite_desired: typing.ClassVar[StopReason]
     non_finite_measurement: typing.ClassVar[StopReason]
@@ -695,6 +696,19 @@ class Controller:
         ...
     def __reduce__(self) -> typing.Any:
         ...
+    def activate(self, initial_estimate: ArmParams) -> None:
+        """
+        Starts from initial_estimate as a fresh controller would.
+        """
+    def configure(self, config: CoreConfig) -> None:
+        """
+        Replaces the config (not real-time); the controller is inactive after it, also when the
+        config is refused (ValueError, the old config kept).
+        """
+    def deactivate(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        Latches SAFE_STOP (reason inactive) and returns the torque to leave on: (0, 0).
+        """
     def reset(self) -> None:
         ...
     def step(self, t: typing.SupportsFloat | typing.SupportsIndex, theta: typing.Any, theta_des: typing.Any, theta_des_ahead: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
@@ -704,6 +718,15 @@ class Controller:
         """
     def step_exact(self, t: typing.SupportsFloat | typing.SupportsIndex, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], theta_des: typing.Any, theta_des_ahead: typing.Any, acceleration: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
+    def update(self, t: typing.SupportsFloat | typing.SupportsIndex, theta: typing.Any, theta_des: typing.Any, theta_des_ahead: typing.Any) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        step() under the lifecycle's name.
+        """
+    @property
+    def active(self) -> bool:
+        """
+        Activated and not deactivated since (a fault's SAFE_STOP is still active).
+        """
     @property
     def estimate(self) -> ArmParams:
         """

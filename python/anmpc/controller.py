@@ -15,6 +15,11 @@ class Controller(_core.Controller):
     returns (tau1, tau2); `theta_des_ahead` is theta_s(t + horizon * dt).
     After each step, `info` holds its whole outcome (a StepInfo snapshot);
     `mode`, `reason`, `estimate`, `raw_estimate`, `v`, `fault` read it field by field.
+
+    A host's control loop may drive it by its lifecycle instead: `configure`,
+    `activate(initial_estimate)`, `update` (= `step`) each period, and
+    `deactivate()`, which stops it (SAFE_STOP, reason `inactive`) until the
+    next `activate`.
     """
 
     def __init__(
@@ -33,3 +38,12 @@ class Controller(_core.Controller):
     @property
     def config(self) -> ControllerConfig:
         return self._config
+
+    def configure(self, config: ControllerConfig) -> None:
+        """The lifecycle's first call (configure -> activate -> update ->
+        deactivate, as a robot's control framework drives it): replaces the
+        config, not in real time; the controller is inactive until activate()."""
+        if not isinstance(config, ControllerConfig):
+            raise ValueError(f"config: needs an anmpc.ControllerConfig, got {type(config).__name__}")
+        super().configure(config.to_core())
+        self._config = config

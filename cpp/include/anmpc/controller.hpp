@@ -34,6 +34,27 @@ class Controller {
 
   void reset() noexcept;
 
+  // The lifecycle a robot's control framework drives (as ros2_control's
+  // controller interface has it: configure -> activate -> update ->
+  // deactivate). A controller constructed from a config is configured and
+  // active; these let a host build it once and start and stop it.
+  // configure: the new config if it is valid (an empty Issue), else the rule
+  // it breaks, keeping the old one; either way the controller is inactive
+  // after it. Not real-time: the paper chain's mode filters allocate.
+  Issue configure(const ControllerConfig& config);
+  // Starts from `initial_estimate` as a fresh controller would (state, fits,
+  // filters and flags reset); an invalid estimate is refused (the Issue) and
+  // the controller stays as it was.
+  Issue activate(const ArmParams& initial_estimate) noexcept;
+  // One control period: step() under the lifecycle's name.
+  Vec2 update(Real t, const Vec2& theta, const Vec2& desired, const Vec2& desired_ahead) noexcept {
+    return step(t, theta, desired, desired_ahead);
+  }
+  // Latches SAFE_STOP (reason inactive) and returns the torque to leave on
+  // the actuators: zero, the stop the controller makes after a fault.
+  Vec2 deactivate() noexcept;
+  bool active() const noexcept { return supervisor_.reason() != StopReason::inactive; }
+
   // One control period in backward-difference mode: theta is the measured
   // angle at t, desired = theta_s(t), desired_ahead = theta_s(t + H dt).
   // Never allocates, never throws, never returns a non-finite torque.

@@ -24,11 +24,12 @@ enum class StopReason : std::uint8_t {
   non_finite_torque,
   wrong_step,  // step() on a config with exact differentiation, or step_exact() on a backward one
   invalid_config,  // built from an invalid config or estimate (builds without exceptions)
+  inactive,        // configured but not (or no longer) activated: Controller::activate starts it
 };
 constexpr const char* stop_reason_names[] = {
     "none", "actuator_fault", "non_finite_measurement", "angle_out_of_range",
     "non_finite_desired", "time_not_advancing", "non_finite_torque", "wrong_step",
-    "invalid_config"};
+    "invalid_config", "inactive"};
 
 class Supervisor {
  public:
@@ -49,6 +50,9 @@ class Supervisor {
 
   // Latches SAFE_STOP (bad input); only reset() leaves it.
   void stop(StopReason reason) noexcept;
+  // SAFE_STOP because the host stopped the controller (reason inactive,
+  // whatever stopped it before); only reset() leaves it.
+  void deactivate() noexcept;
 
   Vec2 excitation_torque(Real t) const noexcept;
   Mode mode() const noexcept { return mode_; }
