@@ -204,12 +204,17 @@ def test_scenario_rules_are_the_cores(kwargs, match):
 def test_core_refuses_what_python_did_not_check():
     """The same rules hold for the core's own entry point, without the dataclasses."""
     ok = anmpc.Scenario(duration=1.0, events=[anmpc.SensorFault(0.1, 0.2, 1)])
-    args = list(anmpc.scenario.core_arguments(ok, ok.steps, _core.default_max_log_bytes))
-    assert _core.simulation_error(*args) == ""
-    args[10] = [(0.1, 0.2, 1, "stuck"), (0.2, 0.2, 1, "dropout")]
-    assert "overlaps" in _core.simulation_error(*args)
+    fields = dict(steps=ok.steps, dt=ok.dt, substeps=ok.substeps, plant_params=ok.plant_params,
+                  initial_estimate=ok.initial_estimate, controller=ok.controller.to_core(),
+                  sensor=anmpc.Encoder().to_core(), desired=ok.desired, param_changes=[], faults=[],
+                  sensor_faults=[(0.1, 0.2, 1, "stuck")], max_log_bytes=_core.default_max_log_bytes)
+    assert _core.SimulationSetup(**fields).validation_error() == ""
+    bad = _core.SimulationSetup(**dict(fields, sensor_faults=[(0.1, 0.2, 1, "stuck"), (0.2, 0.2, 1, "dropout")]))
+    assert "overlaps" in bad.validation_error()
     with pytest.raises(ValueError, match="overlaps"):
-        _core.simulate(*args)
+        _core.simulate(bad)
+    with pytest.raises(TypeError):  # by name only
+        _core.SimulationSetup(*fields.values())
 
 
 @pytest.mark.parametrize("event, match", [
@@ -248,7 +253,8 @@ def test_a_log_too_large_is_refused_before_allocating():
     per_period = sum(getattr(logged, name)[0].nbytes for name in logged._array_fields()
                      if name not in ("fault_events", "v_threshold"))  # the log's columns, one row
     scenario = anmpc.Scenario(duration=1e6)  # 1e9 periods
-    with pytest.raises(ValueError, match=rf"^duration: the log of 1000000000 periods needs {per_period}000000000 bytes"):
+    needs = rf"^duration: the log of 1000000000 periods needs {per_period}000000000 bytes"
+    with pytest.raises(ValueError, match=needs):
         anmpc.simulate(scenario)
     with pytest.raises(ValueError, match="max_log_bytes=1000"):
         anmpc.simulate(small, max_log_bytes=1000)
@@ -279,3 +285,15 @@ def test_ctrl_c_stops_simulate():
     assert word == "interrupted"
     # The run needs minutes; the latency itself (a few ms) is measured in the README.
     assert float(when) - sent < 5.0
+
+
+def test_the_log_s_columns_are_declared_once_in_the_core():
+    """SimResult's arrays and the tables' series are the core's log columns
+    (ANMPC_LOG_COLUMNS), with their widths; a column added there and not here fails."""
+    columns = dict(_core.log_columns)
+    result = anmpc.simulate(anmpc.Scenario(duration=0.01))
+    logged = [name for name in result._array_fields() if name not in ("fault_events", "v_threshold")]
+    assert sorted(logged) == sorted(columns)
+    for name, width in columns.items():
+        assert getattr(result, name).shape == ((10,) if width == 1 else (10, width)), name
+    assert {series.field for series in anmpc.result_table.SERIES} | {"t"} == set(columns)

@@ -72,11 +72,6 @@ Eigen::VectorXd evaluate(const Trajectory& trajectory, const Eigen::VectorXd& t)
   return out;
 }
 
-void require_valid(const SimulationSetup& setup) {
-  const std::string error = validation_error(setup);
-  require(error.empty(), error);
-}
-
 SensorFault sensor_fault_kind(const std::string& kind) {
   for (std::size_t i = 0; i < std::size(sensor_fault_names); ++i) {
     if (kind == sensor_fault_names[i]) return static_cast<SensorFault>(i);
@@ -84,57 +79,79 @@ SensorFault sensor_fault_kind(const std::string& kind) {
   throw std::invalid_argument("events: SensorFault.kind must be 'stuck' or 'dropout' (got '" + kind + "')");
 }
 
-// simulate()'s positional arguments, as Python's anmpc.simulate packs them.
-SimulationSetup make_setup(const py::args& args) {
-  require(args.size() == 12, "simulate: needs 12 arguments, got " + std::to_string(args.size()));
-  SimulationSetup setup;
-  setup.steps = args[0].cast<std::int64_t>();
-  setup.dt = args[1].cast<double>();
-  setup.substeps = args[2].cast<std::int64_t>();
-  setup.plant_params = args[3].cast<ArmParams>();
-  setup.initial_estimate = args[4].cast<ArmParams>();
-  setup.controller = args[5].cast<ControllerConfig>();
-  setup.sensor = args[6].cast<EncoderConfig>();
-  setup.desired = args[7].cast<std::shared_ptr<Trajectory>>();
-  for (const auto& [t, p] : args[8].cast<std::vector<std::pair<double, ArmParams>>>()) {
-    setup.param_changes.push_back({t, p});
-  }
-  for (const auto& [t, joint, gain] : args[9].cast<std::vector<std::tuple<double, int, double>>>()) {
-    setup.faults.push_back({t, joint, gain});
-  }
-  for (const auto& [t, duration, joint, kind] :
-       args[10].cast<std::vector<std::tuple<double, double, int, std::string>>>()) {
+using ParamChanges = std::vector<std::pair<double, ArmParams>>;
+using Faults = std::vector<std::tuple<double, int, double>>;
+using SensorFaults = std::vector<std::tuple<double, double, int, std::string>>;
+
+// The events as Python writes them: (t, params), (t, joint, gain), (t, duration, joint, kind).
+void set_events(SimulationSetup& setup, const ParamChanges& changes, const Faults& faults,
+                const SensorFaults& sensor_faults) {
+  setup.param_changes.clear();
+  setup.faults.clear();
+  setup.sensor_faults.clear();
+  for (const auto& [t, p] : changes) setup.param_changes.push_back({t, p});
+  for (const auto& [t, joint, gain] : faults) setup.faults.push_back({t, joint, gain});
+  for (const auto& [t, duration, joint, kind] : sensor_faults) {
     setup.sensor_faults.push_back({t, duration, joint, sensor_fault_kind(kind)});
   }
-  setup.max_log_bytes = args[11].cast<std::int64_t>();
+}
+
+SimulationSetup make_setup(std::int64_t steps, double dt, std::int64_t substeps, const ArmParams& plant_params,
+                           const ArmParams& initial_estimate, const ControllerConfig& controller,
+                           const EncoderConfig& sensor, std::shared_ptr<Trajectory> desired,
+                           const ParamChanges& param_changes, const Faults& faults,
+                           const SensorFaults& sensor_faults, std::int64_t max_log_bytes) {
+  SimulationSetup setup;
+  setup.steps = steps;
+  setup.dt = dt;
+  setup.substeps = substeps;
+  setup.plant_params = plant_params;
+  setup.initial_estimate = initial_estimate;
+  setup.controller = controller;
+  setup.sensor = sensor;
+  setup.desired = std::move(desired);
+  setup.max_log_bytes = max_log_bytes;
+  set_events(setup, param_changes, faults, sensor_faults);
   return setup;
 }
 
 py::dict log_arrays(SimulationLog&& log, std::int64_t steps) {
   const auto n = static_cast<py::ssize_t>(steps);
   py::dict out;
-  out["t"] = to_array(std::move(log.t), n, 1);
-  out["theta"] = to_array(std::move(log.theta), n, 2);
-  out["theta_measured"] = to_array(std::move(log.theta_measured), n, 2);
-  out["theta_des"] = to_array(std::move(log.theta_des), n, 2);
-  out["velocity"] = to_array(std::move(log.velocity), n, 2);
-  out["tau"] = to_array(std::move(log.tau), n, 2);
-  out["estimate"] = to_array(std::move(log.estimate), n, 5);
-  out["true_params"] = to_array(std::move(log.true_params), n, 5);
-  out["gains"] = to_array(std::move(log.gains), n, 2);
-  out["v"] = to_array(std::move(log.v), n, 2);
-  out["raw_p1"] = to_array(std::move(log.raw_p1), n, 4);
-  out["raw_p2"] = to_array(std::move(log.raw_p2), n, 3);
-  out["fault"] = to_array(std::move(log.fault), n, 2);
-  out["fault_kind"] = to_array(std::move(log.fault_kind), n, 2);
-  out["statistic"] = to_array(std::move(log.statistic), n, 2);
-  out["h_hat"] = to_array(std::move(log.h_hat), n, 2);
-  out["residual"] = to_array(std::move(log.residual), n, 2);
-  out["residual_spread"] = to_array(std::move(log.residual_spread), n, 2);
-  out["tested_gain"] = to_array(std::move(log.tested_gain), n, 2);
-  out["mode"] = to_array(std::move(log.mode), n, 1);
-  out["reason"] = to_array(std::move(log.reason), n, 1);
+#define ANMPC_LOG_ARRAY(name, scalar, width) out[#name] = to_array(std::move(log.name), n, width);
+  ANMPC_LOG_COLUMNS(ANMPC_LOG_ARRAY)
+#undef ANMPC_LOG_ARRAY
   return out;
+}
+
+py::dict run(const SimulationSetup& given) {
+  SimulationSetup setup = given;
+  // Ctrl-C: the run polls for signals every few ms and stops early.
+  setup.interrupted = [] {
+    py::gil_scoped_acquire gil;
+    return PyErr_CheckSignals() != 0;
+  };
+  SimulationLog log;
+  {
+    py::gil_scoped_release release;
+    log = simulate(setup);  // refuses an invalid setup (ValueError) before any work
+  }
+  if (log.steps_run < setup.steps) throw py::error_already_set();
+  return log_arrays(std::move(log), setup.steps);
+}
+
+void expose_setup(py::module_& m) {
+  guarded_class<SimulationSetup>(m, "SimulationSetup",
+                                 "Everything one run needs, by name; anmpc.Scenario builds it.")
+      .def(py::init(&make_setup), py::kw_only(), py::arg("steps"), py::arg("dt"), py::arg("substeps"),
+           py::arg("plant_params"), py::arg("initial_estimate"), py::arg("controller"), py::arg("sensor"),
+           py::arg("desired"), py::arg("param_changes"), py::arg("faults"), py::arg("sensor_faults"),
+           py::arg("max_log_bytes"))
+      .def_readwrite("steps", &SimulationSetup::steps)
+      .def_readwrite("max_log_bytes", &SimulationSetup::max_log_bytes)
+      .def("validation_error", [](const SimulationSetup& s) { return validation_error(s); },
+           "The rules of a scenario, checked in the core: '' when valid, else 'field: rule'.")
+      .def("__reduce__", refuse_pickle("pickle the anmpc.Scenario it was built from"));
 }
 
 }  // namespace
@@ -204,30 +221,15 @@ void expose_simulator(py::module_& m) {
 
   m.attr("default_max_log_bytes") = default_max_log_bytes;
   m.attr("max_substeps") = max_substeps;
-  m.def("simulation_error", [](const py::args& args) { return validation_error(make_setup(args)); },
-        "The rules of a scenario, checked in the core: '' when valid, else 'field: rule'.\n"
-        "Takes simulate()'s arguments.");
-  m.def(
-      "simulate",
-      [](const py::args& args) {
-        SimulationSetup setup = make_setup(args);
-        require_valid(setup);
-        // Ctrl-C: the run polls for signals every few ms and stops early.
-        setup.interrupted = [] {
-          py::gil_scoped_acquire gil;
-          return PyErr_CheckSignals() != 0;
-        };
-        SimulationLog log;
-        {
-          py::gil_scoped_release release;
-          log = simulate(setup);
-        }
-        if (log.steps_run < setup.steps) throw py::error_already_set();
-        return log_arrays(std::move(log), setup.steps);
-      },
-      "simulate(steps, dt, substeps, plant_params, initial_estimate, controller, sensor, desired,\n"
-      "         param_changes, faults, sensor_faults, max_log_bytes) -> dict of arrays.\n"
-      "Low-level whole-run simulation; use anmpc.simulate(Scenario).");
+  expose_setup(m);
+  py::list columns;
+#define ANMPC_LOG_NAME(name, scalar, width) columns.append(py::make_tuple(#name, width));
+  ANMPC_LOG_COLUMNS(ANMPC_LOG_NAME)
+#undef ANMPC_LOG_NAME
+  m.attr("log_columns") = py::tuple(columns);
+  m.def("simulate", &run, py::arg("setup"),
+        "The whole run of a SimulationSetup -> dict of arrays (the GIL released).\n"
+        "Low-level; use anmpc.simulate(Scenario).");
 }
 
 }  // namespace anmpc::bindings

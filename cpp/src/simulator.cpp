@@ -65,19 +65,9 @@ void log_step(SimulationLog& log, std::int64_t k, const StepInfo& info) {
 
 void SimulationLog::resize(std::int64_t steps) {
   const auto n = static_cast<std::size_t>(steps);
-  for (auto* column : {&theta, &theta_measured, &theta_des, &velocity, &tau, &gains, &v, &statistic,
-                       &h_hat, &residual, &residual_spread, &tested_gain}) {
-    column->resize(2 * n);
-  }
-  t.resize(n);
-  estimate.resize(5 * n);
-  true_params.resize(5 * n);
-  raw_p1.resize(4 * n);
-  raw_p2.resize(3 * n);
-  fault.resize(2 * n);
-  fault_kind.resize(2 * n);
-  mode.resize(n);
-  reason.resize(n);
+#define ANMPC_LOG_RESIZE(name, scalar, width) name.resize(std::size_t{width} * n);
+  ANMPC_LOG_COLUMNS(ANMPC_LOG_RESIZE)
+#undef ANMPC_LOG_RESIZE
 }
 
 std::string validation_error(const SimulationSetup& s) {

@@ -2,11 +2,12 @@
 anmpc C++ core: arm model, plant, ANMPC controller and simulator
 """
 from __future__ import annotations
+import collections.abc
 import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SineSumTrajectory', 'StepInfo', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate', 'simulation_error']
+__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
 class ArmParams:
     """
     Lumped parameters of the two-link arm (docs/design.md §1); immutable.
@@ -921,6 +922,35 @@ class CoreEncoderConfig:
     @seed.setter
     def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
+class SimulationSetup:
+    """
+    Everything one run needs, by name; anmpc.Scenario builds it.
+    """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
+    def __init__(self, *, steps: typing.SupportsInt | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex, plant_params: ArmParams, initial_estimate: ArmParams, controller: CoreConfig, sensor: CoreEncoderConfig, desired: Trajectory, param_changes: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, ArmParams]], faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]], sensor_faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, str]], max_log_bytes: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __reduce__(self) -> typing.Any:
+        ...
+    def validation_error(self) -> str:
+        """
+        The rules of a scenario, checked in the core: '' when valid, else 'field: rule'.
+        """
+    @property
+    def max_log_bytes(self) -> int:
+        ...
+    @max_log_bytes.setter
+    def max_log_bytes(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def steps(self) -> int:
+        ...
+    @steps.setter
+    def steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 def coriolis(params: ArmParams, theta2: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
     ...
 def inverse_dynamics(params: ArmParams, theta2: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
@@ -949,17 +979,12 @@ def regressor_joint2(theta2: typing.SupportsFloat | typing.SupportsIndex, veloci
     """
     D2 of (17).
     """
-def simulate(*args) -> dict:
+def simulate(setup: SimulationSetup) -> dict:
     """
-    simulate(steps, dt, substeps, plant_params, initial_estimate, controller, sensor, desired,
-             param_changes, faults, sensor_faults, max_log_bytes) -> dict of arrays.
-    Low-level whole-run simulation; use anmpc.simulate(Scenario).
-    """
-def simulation_error(*args) -> str:
-    """
-    The rules of a scenario, checked in the core: '' when valid, else 'field: rule'.
-    Takes simulate()'s arguments.
+    The whole run of a SimulationSetup -> dict of arrays (the GIL released).
+    Low-level; use anmpc.simulate(Scenario).
     """
 __version__: str = '0.2.0'
 default_max_log_bytes: int = 4294967296
+log_columns: tuple = (('t', 1), ('theta', 2), ('theta_measured', 2), ('theta_des', 2), ('velocity', 2), ('tau', 2), ('estimate', 5), ('true_params', 5), ('gains', 2), ('v', 2), ('raw_p1', 4), ('raw_p2', 3), ('statistic', 2), ('h_hat', 2), ('residual', 2), ('residual_spread', 2), ('tested_gain', 2), ('fault', 2), ('fault_kind', 2), ('mode', 1), ('reason', 1))
 max_substeps: int = 10000

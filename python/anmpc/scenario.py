@@ -55,7 +55,7 @@ class Scenario:
     controller the exact angle, an `Encoder` what a real encoder would read.
     Events of one kind must be sorted by time, and two of one kind (same
     joint for faults) may not share a time; a joint's sensor faults may not
-    overlap. The rules are the core's (`_core.simulation_error`). `meta` is a plain dict of whatever the
+    overlap. The rules are the core's (`_core.SimulationSetup.validation_error`). `meta` is a plain dict of whatever the
     scenario's author wants carried along (`scenarios.random` puts its draws
     there); it takes no part in the run.
     """
@@ -99,7 +99,7 @@ class Scenario:
         object.__setattr__(self, "events", events)
         # Every other rule is the core's, checked where the run checks it; the
         # log size is left to simulate(), whose limit the caller may raise.
-        error = _core.simulation_error(*core_arguments(self, _steps(self.duration, self.dt), 2**63 - 1))
+        error = core_setup(self, _steps(self.duration, self.dt), 2**63 - 1).validation_error()
         if error:
             raise ValueError(error)
 
@@ -128,15 +128,16 @@ class Scenario:
             f.write(text)
 
 
-def core_arguments(scenario: Scenario, steps: int, max_log_bytes: int) -> tuple:
-    """What _core.simulate and _core.simulation_error take."""
+def core_setup(scenario: Scenario, steps: int, max_log_bytes: int) -> _core.SimulationSetup:
+    """The run as the core takes it (_core.simulate), every field by name."""
     changes = [(e.t, e.params) for e in scenario.events if isinstance(e, ParamChange)]
     faults = [(e.t, e.joint, e.gain) for e in scenario.events if isinstance(e, ActuatorFault)]
     sensors = [(e.t, e.duration, e.joint, e.kind) for e in scenario.events if isinstance(e, SensorFault)]
     # Out-of-range whole numbers reach the core clamped, to be refused there with its message.
     clamp = lambda n: max(-2**62, min(2**62, n))  # noqa: E731
-    return (steps, scenario.dt, clamp(scenario.substeps), scenario.plant_params,
-            scenario.initial_estimate, scenario.controller.to_core(),
-            (scenario.sensor or Encoder()).to_core(), scenario.desired,
-            changes, [(t, clamp(j), g) for t, j, g in faults],
-            [(t, d, clamp(j), k) for t, d, j, k in sensors], max_log_bytes)
+    return _core.SimulationSetup(
+        steps=steps, dt=scenario.dt, substeps=clamp(scenario.substeps), plant_params=scenario.plant_params,
+        initial_estimate=scenario.initial_estimate, controller=scenario.controller.to_core(),
+        sensor=(scenario.sensor or Encoder()).to_core(), desired=scenario.desired, param_changes=changes,
+        faults=[(t, clamp(j), g) for t, j, g in faults], sensor_faults=[(t, d, clamp(j), k) for t, d, j, k in sensors],
+        max_log_bytes=max_log_bytes)

@@ -8,7 +8,7 @@ from . import _core
 from .config import _as_int
 from .events import ActuatorFault
 from .results import SimResult
-from .scenario import Scenario, core_arguments
+from .scenario import Scenario, core_setup
 
 
 def simulate(scenario: Scenario, *, max_log_bytes: int = _core.default_max_log_bytes) -> SimResult:
@@ -21,7 +21,7 @@ def simulate(scenario: Scenario, *, max_log_bytes: int = _core.default_max_log_b
     if not isinstance(scenario, Scenario):
         raise ValueError("scenario: needs an anmpc.Scenario")
     max_log_bytes = _as_int("max_log_bytes", max_log_bytes)
-    arrays = _core.simulate(*core_arguments(scenario, scenario.steps, max(0, min(max_log_bytes, 2**63 - 1))))
+    arrays = _core.simulate(core_setup(scenario, scenario.steps, max(0, min(max_log_bytes, 2**63 - 1))))
     faults = [(e.t, e.joint, e.gain) for e in scenario.events if isinstance(e, ActuatorFault)]
     return SimResult(
         **arrays,

@@ -45,8 +45,6 @@ struct SensorFaultEvent {
 // RK4 substeps per period: enough for any period these arms run at; the bound
 // keeps one period from running for minutes.
 constexpr std::int64_t max_substeps = 10000;
-// What the log holds per control period: 42 doubles and 6 bytes.
-constexpr std::int64_t log_bytes_per_step = 42 * 8 + 6;
 // The log size refused unless the caller allows more (4 GiB: 12.6 M periods).
 constexpr std::int64_t default_max_log_bytes = std::int64_t{4} << 30;
 
@@ -68,14 +66,46 @@ struct SimulationSetup {
   std::function<bool()> interrupted;
 };
 
-// One row per control step; 2-vectors are stored row-major (k * 2 + i).
+// The log's columns, each declared once here: X(name, scalar, values per
+// row). SimulationLog's members, its sizes, its bytes per period and the
+// arrays Python receives are made from this list; the rows are filled in
+// simulator.cpp (log_step and the plant's columns). theta is the arm's true
+// angle, theta_measured what the controller was given (the encoder's reading,
+// then any sensor fault); raw_p1, raw_p2 are NaN where no estimate was made.
+#define ANMPC_LOG_COLUMNS(X)  \
+  X(t, Real, 1)               \
+  X(theta, Real, 2)           \
+  X(theta_measured, Real, 2)  \
+  X(theta_des, Real, 2)       \
+  X(velocity, Real, 2)        \
+  X(tau, Real, 2)             \
+  X(estimate, Real, 5)        \
+  X(true_params, Real, 5)     \
+  X(gains, Real, 2)           \
+  X(v, Real, 2)               \
+  X(raw_p1, Real, 4)          \
+  X(raw_p2, Real, 3)          \
+  X(statistic, Real, 2)       \
+  X(h_hat, Real, 2)           \
+  X(residual, Real, 2)        \
+  X(residual_spread, Real, 2) \
+  X(tested_gain, Real, 2)     \
+  X(fault, std::uint8_t, 2)   \
+  X(fault_kind, std::uint8_t, 2) \
+  X(mode, std::uint8_t, 1)    \
+  X(reason, std::uint8_t, 1)
+
+// What the log holds per control period, in bytes.
+constexpr std::int64_t log_bytes_per_step = 0
+#define ANMPC_LOG_BYTES(name, scalar, width) + std::int64_t{width} * std::int64_t{sizeof(scalar)}
+    ANMPC_LOG_COLUMNS(ANMPC_LOG_BYTES);
+#undef ANMPC_LOG_BYTES
+
+// One row per control step; a row's values are stored together (k * width + i).
 struct SimulationLog {
-  // theta is the arm's true angle; theta_measured what the controller was given
-  // (the encoder's reading, then any sensor fault).
-  LogColumn<Real> t, theta, theta_measured, theta_des, velocity, tau, estimate /*k*5*/, true_params /*k*5*/,
-      gains, v, raw_p1 /*k*4, NaN when skipped*/, raw_p2 /*k*3*/, statistic, h_hat, residual,
-      residual_spread, tested_gain;
-  LogColumn<std::uint8_t> fault, fault_kind, mode, reason;
+#define ANMPC_LOG_MEMBER(name, scalar, width) LogColumn<scalar> name;
+  ANMPC_LOG_COLUMNS(ANMPC_LOG_MEMBER)
+#undef ANMPC_LOG_MEMBER
   std::int64_t steps_run = 0;
 
   // Rows for `steps` periods; the entries of new rows hold no value until written.
