@@ -1,6 +1,7 @@
 """The shape of the code: the package's import graph has no cycle (imports
 inside functions count; those only for type checkers do not), no production
-C++ file includes a test header, and no Python function is over 80 lines."""
+C++ file includes a test header, and no function, Python or C++, is over 80
+lines."""
 
 import ast
 import pathlib
@@ -83,3 +84,40 @@ def test_no_python_function_is_over_80_lines():
                 if lines > 80:
                     long.append(f"{path.name}:{node.lineno} {node.name} ({lines} lines)")
     assert long == []
+
+
+# A C++ function's first line at namespace level: a return type and a name,
+# a parameter list, and the opening brace (or the list goes on below).
+CPP_FUNCTION = re.compile(r"^[A-Za-z_][\w:<>,*& ]*[\s*&]~?[\w:]+\(.*$")
+CPP_NOT_A_FUNCTION = ("namespace", "struct", "class", "enum", "using", "template", "ANMPC", "#", "return")
+
+
+def cpp_function_lengths(text):
+    """(first line, lines) of each function defined at namespace level, by
+    brace counting outside comments, strings and namespace braces."""
+    found, depth, start, opened = [], 0, None, False
+    for number, line in enumerate(text.splitlines(), 1):
+        code = re.sub(r'"([^"\\]|\\.)*"', '""', line.split("//")[0])
+        if code.lstrip().startswith("namespace") or re.match(r"^}\s*//\s*namespace", line.strip()):
+            continue
+        if depth == 0 and start is None and CPP_FUNCTION.match(code) and not code.startswith(CPP_NOT_A_FUNCTION):
+            start, opened = number, False
+        depth += code.count("{") - code.count("}")
+        opened = opened or (start is not None and depth > 0)
+        if start is not None and depth == 0 and (opened or code.rstrip().endswith(";")):
+            if opened:
+                found.append((start, number - start + 1))
+            start = None
+    return found
+
+
+def test_no_cpp_function_is_over_80_lines():
+    long = [f"{path.relative_to(ROOT)}:{start} ({lines} lines)"
+            for path in sorted((ROOT / "cpp").rglob("*.[ch]pp"))
+            for start, lines in cpp_function_lengths(path.read_text()) if lines > 80]
+    assert long == []
+
+
+def test_the_cpp_length_count_counts():
+    text = "namespace a {\nint f(int x) {\n" + "  x++;\n" * 85 + "  return x;\n}\n}  // namespace a\n"
+    assert cpp_function_lengths(text) == [(2, 88)]

@@ -66,3 +66,13 @@ def test_numpy_scalars_of_the_right_kind_are_accepted():
 def test_strings_sets_dicts_and_bools_are_refused(kwargs, field):
     with pytest.raises(ValueError, match=f"^{field}: "):
         anmpc.ControllerConfig(**kwargs)
+
+
+def test_the_fields_are_the_core_s_one_list_in_its_order():
+    """ControllerConfig's fields are ANMPC_CONFIG_FIELDS, the core's one list
+    of settings (which also makes CoreConfig's properties)."""
+    import dataclasses
+    assert tuple(f.name for f in dataclasses.fields(anmpc.ControllerConfig)) == anmpc._core.config_fields
+    core = anmpc._core.CoreConfig()
+    for name in anmpc._core.config_fields:
+        getattr(core, name)  # every listed setting is a property of the core config

@@ -47,9 +47,8 @@ Vec2 as_torque(const Eigen::VectorXd& tau) {
   return tau;
 }
 
-}  // namespace
-
-void expose_arm(py::module_& m) {
+// The lumped parameters.
+void expose_params(py::module_& m) {
   guarded_class<ArmParams>(m, "ArmParams",
                         "Lumped parameters of the two-link arm (docs/design.md §1); immutable.")
       .def(py::init(&make_params), py::arg("c1"), py::arg("c2"), py::arg("c3"), py::arg("mu1"),
@@ -88,7 +87,10 @@ void expose_arm(py::module_& m) {
         const auto& p = self.cast<const ArmParams&>();
         return py::make_tuple(py::type::of(self), py::make_tuple(p.c1, p.c2, p.c3, p.mu1, p.mu2));
       });
+}
 
+// The dynamics and the regressor rows as functions of the parameters.
+void expose_dynamics(py::module_& m) {
   m.def("mass_matrix", [](const ArmParams& p, double theta2) { return mass_matrix(p, ElbowAngle(theta2)); },
         py::arg("params"), py::arg("theta2"));
   m.def("coriolis",
@@ -112,7 +114,10 @@ void expose_arm(py::module_& m) {
           return regressor_joint2(ElbowAngle(theta2), velocity, acceleration);
         },
         py::arg("theta2"), py::arg("velocity"), py::arg("acceleration"), "D2 of (17).");
+}
 
+// The simulated arm.
+void expose_plant(py::module_& m) {
   guarded_class<Plant>(m, "Plant",
                     "The simulated arm: zero-order-hold torque, RK4 with `substeps` per period.")
       .def(py::init<const ArmParams&, double, int>(), py::arg("params"), py::arg("dt"),
@@ -139,6 +144,14 @@ void expose_arm(py::module_& m) {
            py::arg("state"), py::arg("tau"))
       .def("__reduce__", refuse_pickle("a Plant holds a running state; pickle its ArmParams, dt and "
                                        "substeps (or the Scenario) instead"));
+}
+
+}  // namespace
+
+void expose_arm(py::module_& m) {
+  expose_params(m);
+  expose_dynamics(m);
+  expose_plant(m);
 }
 
 }  // namespace anmpc::bindings

@@ -106,11 +106,9 @@ py::tuple momentum_rows(const Table& theta, const Table& velocity, const Table& 
   return py::make_tuple(out1, out2, out3);
 }
 
-}  // namespace
-
-void expose_controller(py::module_& m) {
-  // Statuses are enum.IntEnum (`result.mode == anmpc.Mode.ANMPC` compares as
-  // users expect, and the logs hold their values); choices are enum.Enum.
+// Statuses are enum.IntEnum (`result.mode == anmpc.Mode.ANMPC` compares as
+// users expect, and the logs hold their values); choices are enum.Enum.
+void expose_enums(py::module_& m) {
   expose_enum<Mode>(m, "Mode", mode_names, "enum.IntEnum",
                     "What the supervisor chose in the last step (docs/design.md §7).");
   expose_enum<StopReason>(m, "StopReason", stop_reason_names, "enum.IntEnum",
@@ -126,7 +124,10 @@ void expose_controller(py::module_& m) {
   expose_enum<Pairing>(m, "Pairing", pairing_names, "enum.Enum");
   expose_enum<OnFault>(m, "OnFault", on_fault_names, "enum.Enum");
   expose_enum<ModeMethod>(m, "ModeMethod", mode_method_names, "enum.Enum");
+}
 
+// The stages on their own, for tests and studies of the method.
+void expose_stages(py::module_& m) {
   m.def("momentum_rows", &momentum_rows, py::arg("theta"), py::arg("velocity"), py::arg("torque"),
         py::arg("dt"), py::arg("span") = 0.2, py::arg("block") = 0.01,
         "The momentum regressor's rows over sampled motion (for tests and studies of the method).");
@@ -176,147 +177,34 @@ void expose_controller(py::module_& m) {
       .def_property_readonly("rebuilds", [](const StandaloneModeFilter& f) { return f.filter.rebuilds(); },
                              "Grid method: rebuilds of the grid since the last reset.")
       .def("__reduce__", refuse_pickle("a mode filter holds its window of samples"));
+}
 
-  guarded_class<ControllerConfig>(m, "CoreConfig", "Plain C++ config; build it with anmpc.ControllerConfig.")
-      .def(py::init<>())
-      .def_readwrite("dt", &ControllerConfig::dt)
-      .def_readwrite("horizon", &ControllerConfig::horizon)
-      .def_readwrite("t_max", &ControllerConfig::t_max)
-      .def_readwrite("t_min", &ControllerConfig::t_min)
-      .def_readwrite("beta", &ControllerConfig::beta)
-      .def_readwrite("sigmoid", &ControllerConfig::sigmoid)
-      .def_readwrite("differentiation", &ControllerConfig::differentiation)
-      .def_readwrite("pairing", &ControllerConfig::pairing)
-      .def_readwrite("tau_min", &ControllerConfig::tau_min)
-      .def_readwrite("cond_max", &ControllerConfig::cond_max)
-      .def_property(
-          "window", [](const ControllerConfig& c) { return c.mode_filter.window; },
-          [](ControllerConfig& c, int v) { c.mode_filter.window = v; })
-      .def_property(
-          "min_fill", [](const ControllerConfig& c) { return c.mode_filter.min_fill; },
-          [](ControllerConfig& c, int v) { c.mode_filter.min_fill = v; })
-      .def_property(
-          "mode_trim", [](const ControllerConfig& c) { return c.mode_filter.trim; },
-          [](ControllerConfig& c, double v) { c.mode_filter.trim = v; })
-      .def_property(
-          "mode_bins", [](const ControllerConfig& c) { return c.mode_filter.bins; },
-          [](ControllerConfig& c, int v) { c.mode_filter.bins = v; })
-      .def_property(
-          "mode_levels", [](const ControllerConfig& c) { return c.mode_filter.levels; },
-          [](ControllerConfig& c, int v) { c.mode_filter.levels = v; })
-      .def_property(
-          "mode_stride", [](const ControllerConfig& c) { return c.mode_filter.stride; },
-          [](ControllerConfig& c, int v) { c.mode_filter.stride = v; })
-      .def_property(
-          "mode_method", [](const ControllerConfig& c) { return c.mode_filter.method; },
-          [](ControllerConfig& c, ModeMethod v) { c.mode_filter.method = v; })
-      .def_readwrite("v_threshold", &ControllerConfig::v_threshold)
-      .def_readwrite("confirm_steps", &ControllerConfig::confirm_steps)
-      .def_readwrite("on_fault", &ControllerConfig::on_fault)
-      .def_readwrite("trip_error", &ControllerConfig::trip_error)
-      .def_readwrite("trip_velocity", &ControllerConfig::trip_velocity)
-      .def_readwrite("excitation_amplitude", &ControllerConfig::excitation_amplitude)
-      .def_readwrite("excitation_frequency", &ControllerConfig::excitation_frequency)
-      .def_readwrite("excitation_duration", &ControllerConfig::excitation_duration)
-      .def_readwrite("tau_max", &ControllerConfig::tau_max)
-      .def_readwrite("hold_horizon", &ControllerConfig::hold_horizon)
-      .def_readwrite("estimator", &ControllerConfig::estimator)
-      .def_readwrite("detector", &ControllerConfig::detector)
-      .def_readwrite("on_partial", &ControllerConfig::on_partial)
-      .def_property(
-          "velocity_bandwidth", [](const ControllerConfig& c) { return double(c.momentum.velocity_bandwidth); },
-          [](ControllerConfig& c, double v) { c.momentum.velocity_bandwidth = v; })
-      .def_property(
-          "momentum_span", [](const ControllerConfig& c) { return double(c.momentum.span); },
-          [](ControllerConfig& c, double v) { c.momentum.span = v; })
-      .def_property(
-          "momentum_block", [](const ControllerConfig& c) { return double(c.momentum.block); },
-          [](ControllerConfig& c, double v) { c.momentum.block = v; })
-      .def_property(
-          "momentum_memory", [](const ControllerConfig& c) { return double(c.momentum.memory); },
-          [](ControllerConfig& c, double v) { c.momentum.memory = v; })
-      .def_property(
-          "momentum_min_pivot", [](const ControllerConfig& c) { return double(c.momentum.min_pivot); },
-          [](ControllerConfig& c, double v) { c.momentum.min_pivot = v; })
-      .def_property(
-          "momentum_min_speed", [](const ControllerConfig& c) { return double(c.momentum.min_speed); },
-          [](ControllerConfig& c, double v) { c.momentum.min_speed = v; })
-      .def_property(
-          "momentum_min_rows", [](const ControllerConfig& c) { return double(c.momentum.min_rows); },
-          [](ControllerConfig& c, double v) { c.momentum.min_rows = v; })
-      .def_property(
-          "change_window", [](const ControllerConfig& c) { return double(c.momentum.change_window); },
-          [](ControllerConfig& c, double v) { c.momentum.change_window = v; })
-      .def_property(
-          "change_threshold", [](const ControllerConfig& c) { return double(c.momentum.change_threshold); },
-          [](ControllerConfig& c, double v) { c.momentum.change_threshold = v; })
-      .def_property(
-          "max_relative_error", [](const ControllerConfig& c) { return double(c.momentum.max_relative_error); },
-          [](ControllerConfig& c, double v) { c.momentum.max_relative_error = v; })
-      .def_property(
-          "change_floor", [](const ControllerConfig& c) { return double(c.momentum.change_floor); },
-          [](ControllerConfig& c, double v) { c.momentum.change_floor = v; })
-      .def_property(
-          "change_ratio", [](const ControllerConfig& c) { return double(c.momentum.change_ratio); },
-          [](ControllerConfig& c, double v) { c.momentum.change_ratio = v; })
-      .def_property(
-          "change_history", [](const ControllerConfig& c) { return double(c.momentum.change_history); },
-          [](ControllerConfig& c, double v) { c.momentum.change_history = v; })
-      .def_property(
-          "ratio_agreement", [](const ControllerConfig& c) { return double(c.residual.ratio_agreement); },
-          [](ControllerConfig& c, double v) { c.residual.ratio_agreement = v; })
-      .def_property(
-          "refit_wait", [](const ControllerConfig& c) { return double(c.residual.refit_wait); },
-          [](ControllerConfig& c, double v) { c.residual.refit_wait = v; })
-      .def_property(
-          "model_error", [](const ControllerConfig& c) { return double(c.residual.model_error); },
-          [](ControllerConfig& c, double v) { c.residual.model_error = v; })
-      .def_property(
-          "noise_time", [](const ControllerConfig& c) { return double(c.residual.noise_time); },
-          [](ControllerConfig& c, double v) { c.residual.noise_time = v; })
-      .def_property(
-          "residual_bandwidth", [](const ControllerConfig& c) { return double(c.residual.bandwidth); },
-          [](ControllerConfig& c, double v) { c.residual.bandwidth = v; })
-      .def_property(
-          "residual_window", [](const ControllerConfig& c) { return double(c.residual.window); },
-          [](ControllerConfig& c, double v) { c.residual.window = v; })
-      .def_property(
-          "confirm_time", [](const ControllerConfig& c) { return double(c.residual.confirm_time); },
-          [](ControllerConfig& c, double v) { c.residual.confirm_time = v; })
-      .def_property(
-          "partial_threshold", [](const ControllerConfig& c) { return double(c.residual.partial_threshold); },
-          [](ControllerConfig& c, double v) { c.residual.partial_threshold = v; })
-      .def_property(
-          "total_threshold", [](const ControllerConfig& c) { return double(c.residual.total_threshold); },
-          [](ControllerConfig& c, double v) { c.residual.total_threshold = v; })
-      .def_property(
-          "residual_min_torque", [](const ControllerConfig& c) { return double(c.residual.min_torque); },
-          [](ControllerConfig& c, double v) { c.residual.min_torque = v; })
-      .def_property(
-          "residual_noise", [](const ControllerConfig& c) { return Vec2(c.residual.noise); },
-          [](ControllerConfig& c, const Vec2& v) { c.residual.noise = v; })
-      .def_property(
-          "residual_significance", [](const ControllerConfig& c) { return double(c.residual.significance); },
-          [](ControllerConfig& c, double v) { c.residual.significance = v; })
-      .def_property(
-          "residual_explained", [](const ControllerConfig& c) { return double(c.residual.explained); },
-          [](ControllerConfig& c, double v) { c.residual.explained = v; })
-      .def_property(
-          "residual_quiet", [](const ControllerConfig& c) { return double(c.residual.quiet); },
-          [](ControllerConfig& c, double v) { c.residual.quiet = v; })
-      .def_property(
-          "payload_margin", [](const ControllerConfig& c) { return double(c.residual.payload_margin); },
-          [](ControllerConfig& c, double v) { c.residual.payload_margin = v; })
-      .def_property(
-          "refine_time", [](const ControllerConfig& c) { return double(c.residual.refine_time); },
-          [](ControllerConfig& c, double v) { c.residual.refine_time = v; })
+// The plain config the Python dataclass fills, one property per setting.
+void expose_core_config(py::module_& m) {
+  auto config = guarded_class<ControllerConfig>(m, "CoreConfig",
+                                                "Plain C++ config; build it with anmpc.ControllerConfig.");
+  config.def(py::init<>());
+  py::list field_names;
+  // One property per setting, from the one list of them (ANMPC_CONFIG_FIELDS).
+#define ANMPC_CONFIG_PROPERTY(name, member)                                                   \
+  config.def_property(                                                                        \
+      #name, [](const ControllerConfig& c) { return c.member; },                              \
+      [](ControllerConfig& c, const std::decay_t<decltype(ControllerConfig{}.member)>& v) { c.member = v; }); \
+  field_names.append(#name);
+  ANMPC_CONFIG_FIELDS(ANMPC_CONFIG_PROPERTY)
+#undef ANMPC_CONFIG_PROPERTY
+  m.attr("config_fields") = py::tuple(field_names);
+  config
       .def("validation_error",
            [](const ControllerConfig& c) { return validation_error(c); },
            "Empty when valid, else 'field: rule (got value)'.")
       .def("__reduce__", refuse_pickle("pickle the anmpc.ControllerConfig it was built from"));
   m.def("momentum_chain_config", &momentum_chain_config,
         "The momentum chain's core config (anmpc.ControllerConfig.momentum_chain() makes the same).");
+}
 
+// A step's whole outcome, as a snapshot.
+void expose_step_info(py::module_& m) {
   guarded_class<StepInfo>(m, "StepInfo", "What one controller step decided and saw (a snapshot).")
       .def_readonly("mode", &StepInfo::mode)
       .def_readonly("reason", &StepInfo::reason)
@@ -345,7 +233,10 @@ void expose_controller(py::module_& m) {
         return py::make_tuple(i.fault_kind[0], i.fault_kind[1]);
       })
       .def("__reduce__", refuse_pickle("a StepInfo is read from a Controller; copy the fields you need"));
+}
 
+// The controller: the step, its lifecycle, and its outcome read field by field.
+void expose_controller_class(py::module_& m) {
   guarded_class<Controller>(m, "Controller", "The real-time ANMPC controller (docs/design.md §2-§8, §10).")
       .def(py::init<const ControllerConfig&, const ArmParams&>(), py::arg("config"),
            py::arg("initial_estimate"))
@@ -409,6 +300,16 @@ void expose_controller(py::module_& m) {
       })
       .def("__reduce__", refuse_pickle("a running controller holds its windows and filters; "
                                        "pickle its ControllerConfig and initial estimate instead"));
+}
+
+}  // namespace
+
+void expose_controller(py::module_& m) {
+  expose_enums(m);
+  expose_stages(m);
+  expose_core_config(m);
+  expose_step_info(m);
+  expose_controller_class(m);
 }
 
 }  // namespace anmpc::bindings

@@ -26,10 +26,9 @@ class Checker {
 bool finite_positive(Real x) noexcept { return std::isfinite(x) && x > 0.0; }
 bool positive_or_unbounded(Real x) noexcept { return x > 0.0 && !std::isnan(x); }
 
-}  // namespace
-
-Issue check(const ControllerConfig& c) noexcept {
-  Checker rules;
+// The rules by part of the config, in the order check() applies them (the
+// first rule broken is the one reported).
+void check_law(const ControllerConfig& c, Checker& rules) noexcept {
   rules.require(finite_positive(c.dt), "dt", "must be finite and > 0", c.dt);
   rules.require(c.horizon >= 1, "horizon", "must be >= 1", c.horizon);
   rules.require_pair(std::isfinite(c.t_min(0)) && c.t_min(0) >= 0.0,
@@ -44,6 +43,9 @@ Issue check(const ControllerConfig& c) noexcept {
                 "must be finite and >= 0", c.tau_min);
   rules.require(c.cond_max >= 1.0 && !std::isnan(c.cond_max), "cond_max", "must be >= 1",
                 c.cond_max);
+}
+
+void check_mode_filter(const ControllerConfig& c, Checker& rules) noexcept {
   const ModeFilterConfig& m = c.mode_filter;
   // The bound keeps a typo from allocating gigabytes (7 filters x 2 x window doubles).
   rules.require(m.window >= 1 && m.window <= 1000000, "window", "must be in [1, 1000000]",
@@ -75,6 +77,10 @@ Issue check(const ControllerConfig& c) noexcept {
                 m.window);
   rules.require(!grid || m.grid_cells() <= 65536, "mode_levels",
                 "must keep mode_bins ** mode_levels <= 65536 with mode_method='grid'", m.levels);
+}
+
+// The paper's detector, the supervisor and the torque's bounds.
+void check_supervision(const ControllerConfig& c, Checker& rules) noexcept {
   rules.require_pair(finite_positive(c.v_threshold(0)), finite_positive(c.v_threshold(1)),
                      "v_threshold", "must be finite and > 0", c.v_threshold);
   rules.require(c.confirm_steps >= 1, "confirm_steps", "must be >= 1", c.confirm_steps);
@@ -93,6 +99,10 @@ Issue check(const ControllerConfig& c) noexcept {
                      "tau_max", "must be > 0 (inf for none)", c.tau_max);
   rules.require(std::isfinite(c.hold_horizon) && c.hold_horizon >= 0.0, "hold_horizon",
                 "must be finite and >= 0", c.hold_horizon);
+}
+
+// The chain: estimator and detector go together.
+void check_chain(const ControllerConfig& c, Checker& rules) noexcept {
   const bool momentum_chain = c.estimator == Estimator::momentum;
   rules.require(momentum_chain == (c.detector == Detector::residual), "detector",
                 "'residual' goes with estimator='momentum', 'paper' with estimator='paper'",
@@ -100,6 +110,9 @@ Issue check(const ControllerConfig& c) noexcept {
   rules.require(!momentum_chain || c.differentiation == Differentiation::backward,
                 "differentiation", "the momentum chain estimates velocity itself: needs 'backward'",
                 static_cast<Real>(c.differentiation));
+}
+
+void check_momentum(const ControllerConfig& c, Checker& rules) noexcept {
 #if defined(ANMPC_STATIC_MOMENTUM_BLOCKS)
   // A build's block ring bounds only the chain that uses it.
   const bool ring_used = c.estimator == Estimator::momentum;
@@ -135,6 +148,9 @@ Issue check(const ControllerConfig& c) noexcept {
                 "must be finite and >= 1", mo.change_ratio);
   rules.require(finite_positive(mo.change_history), "change_history", "must be finite and > 0",
                 mo.change_history);
+}
+
+void check_residual(const ControllerConfig& c, Checker& rules) noexcept {
   const ResidualConfig& r = c.residual;
   rules.require(finite_positive(r.bandwidth), "residual_bandwidth", "must be finite and > 0",
                 r.bandwidth);
@@ -165,6 +181,18 @@ Issue check(const ControllerConfig& c) noexcept {
                 "must be finite and >= 0", r.refit_wait);
   rules.require(finite_positive(r.ratio_agreement), "ratio_agreement", "must be finite and > 0",
                 r.ratio_agreement);
+}
+
+}  // namespace
+
+Issue check(const ControllerConfig& c) noexcept {
+  Checker rules;
+  check_law(c, rules);
+  check_mode_filter(c, rules);
+  check_supervision(c, rules);
+  check_chain(c, rules);
+  check_momentum(c, rules);
+  check_residual(c, rules);
   return rules.issue();
 }
 

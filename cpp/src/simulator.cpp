@@ -61,6 +61,56 @@ void log_step(SimulationLog& log, std::int64_t k, const StepInfo& info) {
   log.reason[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(info.reason);
 }
 
+// The plant's events, applied as their periods come (each kind in time order).
+struct PlantEvents {
+  const SimulationSetup& s;
+  std::size_t next_change = 0;
+  std::size_t next_fault = 0;
+
+  void apply(std::int64_t k, Plant& plant) {
+    while (next_change < s.param_changes.size() && step_of(s.param_changes[next_change], s.dt) <= k) {
+      plant.set_params(s.param_changes[next_change++].params);
+    }
+    while (next_fault < s.faults.size() && step_of(s.faults[next_fault], s.dt) <= k) {
+      const ActuatorFaultEvent& f = s.faults[next_fault++];
+      Vec2 gains = plant.fault_gains();
+      gains(f.joint - 1) = f.gain;
+      plant.set_fault_gains(gains);
+    }
+  }
+};
+
+// The sensor faults: over its window a joint's reading is the angle it froze
+// at (stuck) or NaN (dropout).
+class SensorFaults {
+ public:
+  explicit SensorFaults(const SimulationSetup& s) : s_(s) {
+    for (const auto& f : s.sensor_faults) {
+      windows_.push_back({step_of(f, s.dt), first_step_at(f.time + f.duration, s.dt)});
+    }
+  }
+
+  Vec2 apply(std::int64_t k, Vec2 measured) {
+    for (std::size_t i = 0; i < windows_.size(); ++i) {
+      Window& w = windows_[i];
+      const int j = s_.sensor_faults[i].joint - 1;
+      if (k == w.begin) w.held = measured(j);
+      if (k < w.begin || k >= w.end) continue;
+      measured(j) = s_.sensor_faults[i].kind == SensorFault::stuck ? w.held : nan;
+    }
+    return measured;
+  }
+
+ private:
+  // A fault's first and one-past-last step, and the angle it froze at.
+  struct Window {
+    std::int64_t begin, end;
+    Real held = 0.0;
+  };
+  const SimulationSetup& s_;
+  std::vector<Window> windows_;
+};
+
 }  // namespace
 
 void SimulationLog::resize(std::int64_t steps) {
@@ -153,17 +203,8 @@ SimulationLog simulate(const SimulationSetup& s) {
 
   SimulationLog log;
   log.resize(s.steps);
-  std::size_t next_change = 0;
-  std::size_t next_fault = 0;
-  // Per sensor fault: its first and one-past-last step, and the angle it froze at.
-  struct ActiveSensorFault {
-    std::int64_t begin, end;
-    Real held = 0.0;
-  };
-  std::vector<ActiveSensorFault> sensor_windows;
-  for (const auto& f : s.sensor_faults) {
-    sensor_windows.push_back({step_of(f, s.dt), first_step_at(f.time + f.duration, s.dt)});
-  }
+  PlantEvents events{s};
+  SensorFaults sensor_faults(s);
   Vec2 last_tau = Vec2::Zero();
   const std::int64_t poll_every = std::max<std::int64_t>(1, 16384 / s.substeps);
   for (std::int64_t k = 0; k < s.steps; ++k) {
@@ -171,27 +212,11 @@ SimulationLog simulate(const SimulationSetup& s) {
       log.resize(k);
       return log;
     }
-    while (next_change < s.param_changes.size() &&
-           step_of(s.param_changes[next_change], s.dt) <= k) {
-      plant.set_params(s.param_changes[next_change++].params);
-    }
-    while (next_fault < s.faults.size() && step_of(s.faults[next_fault], s.dt) <= k) {
-      const ActuatorFaultEvent& f = s.faults[next_fault++];
-      Vec2 gains = plant.fault_gains();
-      gains(f.joint - 1) = f.gain;
-      plant.set_fault_gains(gains);
-    }
+    events.apply(k, plant);
     const Real t = static_cast<Real>(k) * s.dt;
     const Vec4& x = plant.state();
     const Vec2 theta = x.head<2>();
-    Vec2 measured = encoder.read(k, theta);
-    for (std::size_t i = 0; i < sensor_windows.size(); ++i) {
-      ActiveSensorFault& w = sensor_windows[i];
-      const int j = s.sensor_faults[i].joint - 1;
-      if (k == w.begin) w.held = measured(j);
-      if (k < w.begin || k >= w.end) continue;
-      measured(j) = s.sensor_faults[i].kind == SensorFault::stuck ? w.held : nan;
-    }
+    const Vec2 measured = sensor_faults.apply(k, encoder.read(k, theta));
     const Vec2 des = desired.at(t);
     const Vec2 ahead = desired.at(t + horizon_time);
     Vec2 tau;

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
+__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
 class ArmParams:
     """
     Lumped parameters of the two-link arm (docs/design.md §1); immutable.
@@ -310,7 +310,7 @@ class CoreConfig:
     def beta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @beta.setter
-    def beta(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def beta(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def change_floor(self) -> float:
@@ -346,13 +346,13 @@ class CoreConfig:
     def cond_max(self) -> float:
         ...
     @cond_max.setter
-    def cond_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def cond_max(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def confirm_steps(self) -> int:
         ...
     @confirm_steps.setter
-    def confirm_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def confirm_steps(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def confirm_time(self) -> float:
@@ -364,37 +364,37 @@ class CoreConfig:
     def dt(self) -> float:
         ...
     @dt.setter
-    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def dt(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def excitation_amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @excitation_amplitude.setter
-    def excitation_amplitude(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def excitation_amplitude(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def excitation_duration(self) -> float:
         ...
     @excitation_duration.setter
-    def excitation_duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def excitation_duration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def excitation_frequency(self) -> float:
         ...
     @excitation_frequency.setter
-    def excitation_frequency(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def excitation_frequency(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def hold_horizon(self) -> float:
         ...
     @hold_horizon.setter
-    def hold_horizon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def hold_horizon(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def horizon(self) -> int:
         ...
     @horizon.setter
-    def horizon(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def horizon(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def max_relative_error(self) -> float:
@@ -556,25 +556,25 @@ class CoreConfig:
     def t_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @t_max.setter
-    def t_max(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def t_max(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def t_min(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @t_min.setter
-    def t_min(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def t_min(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def tau_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @tau_max.setter
-    def tau_max(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def tau_max(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def tau_min(self) -> float:
         ...
     @tau_min.setter
-    def tau_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def tau_min(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def total_threshold(self) -> float:
@@ -586,19 +586,19 @@ class CoreConfig:
     def trip_error(self) -> float:
         ...
     @trip_error.setter
-    def trip_error(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def trip_error(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def trip_velocity(self) -> float:
         ...
     @trip_velocity.setter
-    def trip_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def trip_velocity(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def v_threshold(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @v_threshold.setter
-    def v_threshold(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def v_threshold(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def velocity_bandwidth(self) -> float:
@@ -985,6 +985,7 @@ def simulate(setup: SimulationSetup) -> dict:
     Low-level; use anmpc.simulate(Scenario).
     """
 __version__: str = '0.2.0'
+config_fields: tuple = ('dt', 'horizon', 't_max', 't_min', 'beta', 'sigmoid', 'differentiation', 'pairing', 'tau_min', 'cond_max', 'window', 'min_fill', 'mode_trim', 'mode_bins', 'mode_levels', 'mode_stride', 'mode_method', 'v_threshold', 'confirm_steps', 'on_fault', 'trip_error', 'trip_velocity', 'excitation_amplitude', 'excitation_frequency', 'excitation_duration', 'tau_max', 'hold_horizon', 'estimator', 'detector', 'on_partial', 'velocity_bandwidth', 'momentum_span', 'momentum_block', 'momentum_memory', 'momentum_min_pivot', 'max_relative_error', 'momentum_min_speed', 'momentum_min_rows', 'change_window', 'change_threshold', 'change_floor', 'change_ratio', 'change_history', 'residual_bandwidth', 'residual_window', 'confirm_time', 'partial_threshold', 'total_threshold', 'residual_min_torque', 'residual_noise', 'noise_time', 'model_error', 'residual_significance', 'residual_explained', 'residual_quiet', 'payload_margin', 'refine_time', 'refit_wait', 'ratio_agreement')
 default_max_log_bytes: int = 4294967296
 log_columns: tuple = (('t', 1), ('theta', 2), ('theta_measured', 2), ('theta_des', 2), ('velocity', 2), ('tau', 2), ('estimate', 5), ('true_params', 5), ('gains', 2), ('v', 2), ('raw_p1', 4), ('raw_p2', 3), ('statistic', 2), ('h_hat', 2), ('residual', 2), ('residual_spread', 2), ('tested_gain', 2), ('fault', 2), ('fault_kind', 2), ('mode', 1), ('reason', 1))
 max_substeps: int = 10000

@@ -73,6 +73,71 @@ struct ControllerConfig {
   Real horizon_time() const noexcept { return horizon * dt; }
 };
 
+// Every setting as Python, scenario files and validation messages name it,
+// with where it lives in ControllerConfig: X(name, member). Python's
+// ControllerConfig has these fields in this order (a test holds it to that),
+// and the bindings' properties are made from this list.
+#define ANMPC_CONFIG_FIELDS(X)                                  \
+  X(dt, dt)                                                     \
+  X(horizon, horizon)                                           \
+  X(t_max, t_max)                                               \
+  X(t_min, t_min)                                               \
+  X(beta, beta)                                                 \
+  X(sigmoid, sigmoid)                                           \
+  X(differentiation, differentiation)                           \
+  X(pairing, pairing)                                           \
+  X(tau_min, tau_min)                                           \
+  X(cond_max, cond_max)                                         \
+  X(window, mode_filter.window)                                 \
+  X(min_fill, mode_filter.min_fill)                             \
+  X(mode_trim, mode_filter.trim)                                \
+  X(mode_bins, mode_filter.bins)                                \
+  X(mode_levels, mode_filter.levels)                            \
+  X(mode_stride, mode_filter.stride)                            \
+  X(mode_method, mode_filter.method)                            \
+  X(v_threshold, v_threshold)                                   \
+  X(confirm_steps, confirm_steps)                               \
+  X(on_fault, on_fault)                                         \
+  X(trip_error, trip_error)                                     \
+  X(trip_velocity, trip_velocity)                               \
+  X(excitation_amplitude, excitation_amplitude)                 \
+  X(excitation_frequency, excitation_frequency)                 \
+  X(excitation_duration, excitation_duration)                   \
+  X(tau_max, tau_max)                                           \
+  X(hold_horizon, hold_horizon)                                 \
+  X(estimator, estimator)                                       \
+  X(detector, detector)                                         \
+  X(on_partial, on_partial)                                     \
+  X(velocity_bandwidth, momentum.velocity_bandwidth)            \
+  X(momentum_span, momentum.span)                               \
+  X(momentum_block, momentum.block)                             \
+  X(momentum_memory, momentum.memory)                           \
+  X(momentum_min_pivot, momentum.min_pivot)                     \
+  X(max_relative_error, momentum.max_relative_error)            \
+  X(momentum_min_speed, momentum.min_speed)                     \
+  X(momentum_min_rows, momentum.min_rows)                       \
+  X(change_window, momentum.change_window)                      \
+  X(change_threshold, momentum.change_threshold)                \
+  X(change_floor, momentum.change_floor)                        \
+  X(change_ratio, momentum.change_ratio)                        \
+  X(change_history, momentum.change_history)                    \
+  X(residual_bandwidth, residual.bandwidth)                     \
+  X(residual_window, residual.window)                           \
+  X(confirm_time, residual.confirm_time)                        \
+  X(partial_threshold, residual.partial_threshold)              \
+  X(total_threshold, residual.total_threshold)                  \
+  X(residual_min_torque, residual.min_torque)                   \
+  X(residual_noise, residual.noise)                             \
+  X(noise_time, residual.noise_time)                            \
+  X(model_error, residual.model_error)                          \
+  X(residual_significance, residual.significance)               \
+  X(residual_explained, residual.explained)                     \
+  X(residual_quiet, residual.quiet)                             \
+  X(payload_margin, residual.payload_margin)                    \
+  X(refine_time, residual.refine_time)                          \
+  X(refit_wait, residual.refit_wait)                            \
+  X(ratio_agreement, residual.ratio_agreement)
+
 // The momentum chain: the momentum estimator with the residual detector, for
 // real encoders, and a softer hold at standstill; every other setting at its
 // default. Python's ControllerConfig.momentum_chain() makes the same.
