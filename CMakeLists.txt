@@ -100,6 +100,7 @@ add_library(anmpc_core STATIC
   cpp/src/validation_messages.cpp
   cpp/src/trajectory.cpp
   cpp/src/encoder.cpp
+  cpp/src/physical_plant.cpp
   cpp/src/log_storage.cpp
   cpp/src/simulator.cpp)
 add_library(anmpc::core ALIAS anmpc_core)

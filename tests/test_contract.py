@@ -206,7 +206,8 @@ def test_core_refuses_what_python_did_not_check():
     ok = anmpc.Scenario(duration=1.0, events=[anmpc.SensorFault(0.1, 0.2, 1)])
     fields = dict(steps=ok.steps, dt=ok.dt, substeps=ok.substeps, plant_params=ok.plant_params,
                   initial_estimate=ok.initial_estimate, controller=ok.controller.to_core(),
-                  sensor=anmpc.Encoder().to_core(), desired=ok.desired, param_changes=[], faults=[],
+                  sensor=anmpc.Encoder().to_core(), effects=anmpc.PlantEffects().to_core(), desired=ok.desired,
+                  param_changes=[], faults=[],
                   sensor_faults=[(0.1, 0.2, 1, "stuck")], max_log_bytes=_core.default_max_log_bytes)
     assert _core.SimulationSetup(**fields).validation_error() == ""
     bad = _core.SimulationSetup(**dict(fields, sensor_faults=[(0.1, 0.2, 1, "stuck"), (0.2, 0.2, 1, "dropout")]))

@@ -25,6 +25,7 @@ def make_result(n=10000, faults=(), flags=None, tau=1.0, v=None):
     return anmpc.SimResult(
         t=t, theta=zeros2, theta_measured=zeros2, theta_des=zeros2, velocity=zeros2,
         tau=np.broadcast_to(np.asarray(tau, float), (n, 2)).copy() if np.ndim(tau) < 2 else tau,
+        tau_applied=np.zeros((n, 2)),
         estimate=nominal, true_params=nominal, gains=gains,
         v=np.zeros((n, 2)) if v is None else v, raw_p1=np.zeros((n, 4)), raw_p2=np.zeros((n, 3)),
         fault=fault, fault_kind=fault.astype(np.uint8) * 2, statistic=(np.zeros((n, 2)) if v is None else v) / np.array([1.0, 0.5]),

@@ -9,6 +9,7 @@
 #include <pybind11/stl.h>
 
 #include "anmpc/arm_model.hpp"
+#include "anmpc/physical_plant.hpp"
 #include "anmpc/plant.hpp"
 #include "anmpc/validation_messages.hpp"
 #include "expose.hpp"
@@ -116,29 +117,49 @@ void expose_dynamics(py::module_& m) {
         py::arg("theta2"), py::arg("velocity"), py::arg("acceleration"), "D2 of (17).");
 }
 
-// The simulated arm.
+// The effects of a real arm, as anmpc.PlantEffects fills them.
+void expose_plant_effects(py::module_& m) {
+  guarded_class<PlantEffects>(m, "CorePlantEffects", "Plain C++ plant effects; build them with anmpc.PlantEffects.")
+      .def(py::init<>())
+      .def_readwrite("coulomb", &PlantEffects::coulomb)
+      .def_readwrite("armature", &PlantEffects::armature)
+      .def_readwrite("gravity", &PlantEffects::gravity)
+      .def_readwrite("gravity_direction", &PlantEffects::gravity_direction)
+      .def_readwrite("actuator_lag", &PlantEffects::actuator_lag)
+      .def_readwrite("torque_delay", &PlantEffects::torque_delay)
+      .def_readwrite("torque_noise", &PlantEffects::torque_noise)
+      .def_readwrite("torque_limit", &PlantEffects::torque_limit)
+      .def_readwrite("seed", &PlantEffects::seed)
+      .def("validation_error", [](const PlantEffects& e) { return message(check(e)); },
+           "Empty when valid, else 'field: rule (got value)'.")
+      .def("__reduce__", refuse_pickle("pickle the anmpc.PlantEffects it was built from"));
+}
+
+// The simulated arm (PhysicalPlant: the ideal Plant when there is no effect).
 void expose_plant(py::module_& m) {
-  guarded_class<Plant>(m, "Plant",
-                    "The simulated arm: zero-order-hold torque, RK4 with `substeps` per period.")
-      .def(py::init<const ArmParams&, double, int>(), py::arg("params"), py::arg("dt"),
-           py::arg("substeps") = 4)
-      .def("reset", [](Plant& p, const Eigen::VectorXd& x) { p.reset(as_state(x)); },
-           py::arg("state"))
-      .def("step", [](Plant& p, const Eigen::VectorXd& tau) { return Vec4(p.step(as_torque(tau))); },
-           py::arg("tau"), "Advance one period; returns the new state.")
-      .def_property_readonly("state", [](const Plant& p) { return Vec4(p.state()); })
-      .def_property_readonly("time", &Plant::time)
-      .def_property_readonly("params", [](const Plant& p) { return ArmParams(p.params()); },
+  using P = PhysicalPlant;
+  guarded_class<P>(m, "Plant",
+                   "The simulated arm: zero-order-hold torque, RK4 with `substeps` per period, and a real\n"
+                   "arm's effects (none by default: the controller's own model).")
+      .def(py::init<const ArmParams&, double, int, const PlantEffects&>(), py::arg("params"), py::arg("dt"),
+           py::arg("substeps") = 4, py::arg("effects") = PlantEffects{})
+      .def("reset", [](P& p, const Eigen::VectorXd& x) { p.reset(as_state(x)); }, py::arg("state"))
+      .def("step", [](P& p, const Eigen::VectorXd& tau) { return Vec4(p.step(as_torque(tau))); },
+           py::arg("tau"), "Advance one period under the command tau; returns the new state.")
+      .def_property_readonly("state", [](const P& p) { return Vec4(p.state()); })
+      .def_property_readonly("time", &P::time)
+      .def_property_readonly("params", [](const P& p) { return ArmParams(p.params()); },
                              "The plant's parameters now (a copy).")
-      .def_property_readonly("fault_gains", [](const Plant& p) { return Vec2(p.fault_gains()); })
-      .def_property_readonly("dt", &Plant::dt)
-      .def_property_readonly("substeps", &Plant::substeps)
-      .def("set_params", &Plant::set_params, py::arg("params"))
-      .def("set_fault_gains",
-           [](Plant& p, double h1, double h2) { p.set_fault_gains(Vec2(h1, h2)); },
+      .def_property_readonly("fault_gains", [](const P& p) { return Vec2(p.fault_gains()); })
+      .def_property_readonly("applied_torque", [](const P& p) { return Vec2(p.applied_torque()); },
+                             "The torque the joints received over the last period, its mean.")
+      .def_property_readonly("dt", &P::dt)
+      .def_property_readonly("substeps", &P::substeps)
+      .def("set_params", &P::set_params, py::arg("params"))
+      .def("set_fault_gains", [](P& p, double h1, double h2) { p.set_fault_gains(Vec2(h1, h2)); },
            py::arg("h1"), py::arg("h2"))
       .def("acceleration",
-           [](const Plant& p, const Eigen::VectorXd& x, const Eigen::VectorXd& tau) {
+           [](const P& p, const Eigen::VectorXd& x, const Eigen::VectorXd& tau) {
              return p.acceleration(as_state(x), as_torque(tau));
            },
            py::arg("state"), py::arg("tau"))
@@ -151,6 +172,7 @@ void expose_plant(py::module_& m) {
 void expose_arm(py::module_& m) {
   expose_params(m);
   expose_dynamics(m);
+  expose_plant_effects(m);
   expose_plant(m);
 }
 

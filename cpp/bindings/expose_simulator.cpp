@@ -98,7 +98,8 @@ void set_events(SimulationSetup& setup, const ParamChanges& changes, const Fault
 
 SimulationSetup make_setup(std::int64_t steps, double dt, std::int64_t substeps, const ArmParams& plant_params,
                            const ArmParams& initial_estimate, const ControllerConfig& controller,
-                           const EncoderConfig& sensor, std::shared_ptr<Trajectory> desired,
+                           const EncoderConfig& sensor, const PlantEffects& effects,
+                           std::shared_ptr<Trajectory> desired,
                            const ParamChanges& param_changes, const Faults& faults,
                            const SensorFaults& sensor_faults, std::int64_t max_log_bytes) {
   SimulationSetup setup;
@@ -109,6 +110,7 @@ SimulationSetup make_setup(std::int64_t steps, double dt, std::int64_t substeps,
   setup.initial_estimate = initial_estimate;
   setup.controller = controller;
   setup.sensor = sensor;
+  setup.effects = effects;
   setup.desired = std::move(desired);
   setup.max_log_bytes = max_log_bytes;
   set_events(setup, param_changes, faults, sensor_faults);
@@ -145,7 +147,7 @@ void expose_setup(py::module_& m) {
                                  "Everything one run needs, by name; anmpc.Scenario builds it.")
       .def(py::init(&make_setup), py::kw_only(), py::arg("steps"), py::arg("dt"), py::arg("substeps"),
            py::arg("plant_params"), py::arg("initial_estimate"), py::arg("controller"), py::arg("sensor"),
-           py::arg("desired"), py::arg("param_changes"), py::arg("faults"), py::arg("sensor_faults"),
+           py::arg("effects"), py::arg("desired"), py::arg("param_changes"), py::arg("faults"), py::arg("sensor_faults"),
            py::arg("max_log_bytes"))
       .def_readwrite("steps", &SimulationSetup::steps)
       .def_readwrite("max_log_bytes", &SimulationSetup::max_log_bytes)

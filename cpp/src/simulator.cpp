@@ -67,7 +67,7 @@ struct PlantEvents {
   std::size_t next_change = 0;
   std::size_t next_fault = 0;
 
-  void apply(std::int64_t k, Plant& plant) {
+  void apply(std::int64_t k, PhysicalPlant& plant) {
     while (next_change < s.param_changes.size() && step_of(s.param_changes[next_change], s.dt) <= k) {
       plant.set_params(s.param_changes[next_change++].params);
     }
@@ -140,6 +140,8 @@ std::string validation_error(const SimulationSetup& s) {
     out << "controller." << e;
   } else if (const std::string e = validation_error(s.sensor); !e.empty()) {
     out << "sensor." << e;
+  } else if (const std::string e = message(check(s.effects)); !e.empty()) {
+    out << "effects." << e;
   } else if (const std::string e = validation_error(s.plant_params); !e.empty()) {
     out << "plant_params." << e;
   } else if (const std::string e = validation_error(s.initial_estimate); !e.empty()) {
@@ -190,7 +192,7 @@ std::string validation_error(const SimulationSetup& s) {
 SimulationLog simulate(const SimulationSetup& s) {
   if (const std::string error = validation_error(s); !error.empty()) throw std::invalid_argument(error);
 
-  Plant plant(s.plant_params, s.dt, static_cast<int>(s.substeps));
+  PhysicalPlant plant(s.plant_params, s.dt, static_cast<int>(s.substeps), s.effects);
   Encoder encoder(s.sensor);
   Controller controller(s.controller, s.initial_estimate);
   const Trajectory& desired = *s.desired;
@@ -238,6 +240,7 @@ SimulationLog simulate(const SimulationSetup& s) {
     log_step(log, k, controller.info());
 
     plant.step(tau);
+    store(log.tau_applied, k, plant.applied_torque());
     last_tau = tau;
     log.steps_run = k + 1;
   }

@@ -8,7 +8,6 @@ from ._core import (
     EstimateStatus,
     FaultKind,
     Mode,
-    Plant,
     SampledTrajectory,
     SineSumTrajectory,
     StepInfo,
@@ -24,6 +23,7 @@ from ._core import (
 from .animation import animate
 from .config import ControllerConfig
 from .controller import Controller
+from .plant import Plant, PlantEffects
 from .results import SimResult
 from .sensor import Encoder
 from .sweeps import sweep
@@ -45,6 +45,7 @@ __all__ = [
     "Mode",
     "ParamChange",
     "Plant",
+    "PlantEffects",
     "SampledTrajectory",
     "Scenario",
     "SensorFault",

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
+__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
 class ArmParams:
     """
     Lumped parameters of the two-link arm (docs/design.md §1); immutable.
@@ -61,16 +61,88 @@ class ArmParams:
     @property
     def mu2(self) -> float:
         ...
-class Plant:
+class CorePlantEffects:
     """
-    The simulated arm: zero-order-hold torque, RK4 with `substeps` per period.
+    Plain C++ plant effects; build them with anmpc.PlantEffects.
     """
     @staticmethod
     def __new__(type, *args, **kwargs):
         """
         Create and return a new object.  See help(type) for accurate signature.
         """
-    def __init__(self, params: ArmParams, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4) -> None:
+    def __init__(self) -> None:
+        ...
+    def __reduce__(self) -> typing.Any:
+        ...
+    def validation_error(self) -> str:
+        """
+        Empty when valid, else 'field: rule (got value)'.
+        """
+    @property
+    def actuator_lag(self) -> float:
+        ...
+    @actuator_lag.setter
+    def actuator_lag(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def armature(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @armature.setter
+    def armature(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def coulomb(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @coulomb.setter
+    def coulomb(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def gravity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @gravity.setter
+    def gravity(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def gravity_direction(self) -> float:
+        ...
+    @gravity_direction.setter
+    def gravity_direction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        ...
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def torque_delay(self) -> int:
+        ...
+    @torque_delay.setter
+    def torque_delay(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @torque_limit.setter
+    def torque_limit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def torque_noise(self) -> float:
+        ...
+    @torque_noise.setter
+    def torque_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Plant:
+    """
+    The simulated arm: zero-order-hold torque, RK4 with `substeps` per period, and a real
+    arm's effects (none by default: the controller's own model).
+    """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
+    def __init__(self, params: ArmParams, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4, effects: CorePlantEffects = ...) -> None:
         ...
     def __reduce__(self) -> typing.Any:
         ...
@@ -84,7 +156,12 @@ class Plant:
         ...
     def step(self, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
         """
-        Advance one period; returns the new state.
+        Advance one period under the command tau; returns the new state.
+        """
+    @property
+    def applied_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        The torque the joints received over the last period, its mean.
         """
     @property
     def dt(self) -> float:
@@ -931,7 +1008,7 @@ class SimulationSetup:
         """
         Create and return a new object.  See help(type) for accurate signature.
         """
-    def __init__(self, *, steps: typing.SupportsInt | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex, plant_params: ArmParams, initial_estimate: ArmParams, controller: CoreConfig, sensor: CoreEncoderConfig, desired: Trajectory, param_changes: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, ArmParams]], faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]], sensor_faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, str]], max_log_bytes: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def __init__(self, *, steps: typing.SupportsInt | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex, plant_params: ArmParams, initial_estimate: ArmParams, controller: CoreConfig, sensor: CoreEncoderConfig, effects: CorePlantEffects, desired: Trajectory, param_changes: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, ArmParams]], faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]], sensor_faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, str]], max_log_bytes: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     def __reduce__(self) -> typing.Any:
         ...
@@ -987,5 +1064,5 @@ def simulate(setup: SimulationSetup) -> dict:
 __version__: str = '0.2.0'
 config_fields: tuple = ('dt', 'horizon', 't_max', 't_min', 'beta', 'sigmoid', 'differentiation', 'pairing', 'tau_min', 'cond_max', 'window', 'min_fill', 'mode_trim', 'mode_bins', 'mode_levels', 'mode_stride', 'mode_method', 'v_threshold', 'confirm_steps', 'on_fault', 'trip_error', 'trip_velocity', 'excitation_amplitude', 'excitation_frequency', 'excitation_duration', 'tau_max', 'hold_horizon', 'estimator', 'detector', 'on_partial', 'velocity_bandwidth', 'momentum_span', 'momentum_block', 'momentum_memory', 'momentum_min_pivot', 'max_relative_error', 'momentum_min_speed', 'momentum_min_rows', 'change_window', 'change_threshold', 'change_floor', 'change_ratio', 'change_history', 'residual_bandwidth', 'residual_window', 'confirm_time', 'partial_threshold', 'total_threshold', 'residual_min_torque', 'residual_noise', 'noise_time', 'model_error', 'residual_significance', 'residual_explained', 'residual_quiet', 'payload_margin', 'refine_time', 'refit_wait', 'ratio_agreement')
 default_max_log_bytes: int = 4294967296
-log_columns: tuple = (('t', 1), ('theta', 2), ('theta_measured', 2), ('theta_des', 2), ('velocity', 2), ('tau', 2), ('estimate', 5), ('true_params', 5), ('gains', 2), ('v', 2), ('raw_p1', 4), ('raw_p2', 3), ('statistic', 2), ('h_hat', 2), ('residual', 2), ('residual_spread', 2), ('tested_gain', 2), ('fault', 2), ('fault_kind', 2), ('mode', 1), ('reason', 1))
+log_columns: tuple = (('t', 1), ('theta', 2), ('theta_measured', 2), ('theta_des', 2), ('velocity', 2), ('tau', 2), ('tau_applied', 2), ('estimate', 5), ('true_params', 5), ('gains', 2), ('v', 2), ('raw_p1', 4), ('raw_p2', 3), ('statistic', 2), ('h_hat', 2), ('residual', 2), ('residual_spread', 2), ('tested_gain', 2), ('fault', 2), ('fault_kind', 2), ('mode', 1), ('reason', 1))
 max_substeps: int = 10000

@@ -41,6 +41,8 @@ SERIES = (
     Series("theta_des", "theta_des", "rad", "desired angle"),
     Series("velocity", "velocity", "rad/s", "the controller's velocity estimate"),
     Series("tau", "tau", "N m", "commanded torque"),
+    Series("tau_applied", "tau_applied", "N m",
+           "the torque the joints received, its mean over the period (after delay, noise, limit, fault, lag)"),
     Series("gains", "gain", "1", "true actuator gain h (1 healthy, 0 failed)"),
     Series("v", "v", "1", "the paper's detector statistic V_i (22), (23)"),
     Series("statistic", "statistic", "1", "the detector's statistic in units of its threshold (flag above 1)"),

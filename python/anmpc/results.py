@@ -40,6 +40,7 @@ class SimResult:
     theta_des: np.ndarray
     velocity: np.ndarray
     tau: np.ndarray
+    tau_applied: np.ndarray
     estimate: np.ndarray
     true_params: np.ndarray
     gains: np.ndarray

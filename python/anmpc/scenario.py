@@ -10,6 +10,7 @@ from typing import Any, Mapping, Optional, Sequence
 from . import _core, scenario_file
 from .config import ControllerConfig, _as_int, _is_number
 from .events import ActuatorFault, Event, ParamChange, SensorFault
+from .plant import PlantEffects
 from .sensor import Encoder
 
 ArmParams = _core.ArmParams
@@ -52,12 +53,14 @@ class Scenario:
     """A closed-loop run: plant, controller, desired trajectory and timed events.
 
     `controller=None` means ControllerConfig(dt=dt); `sensor=None` gives the
-    controller the exact angle, an `Encoder` what a real encoder would read.
+    controller the exact angle, an `Encoder` what a real encoder would read;
+    `effects=None` is the ideal arm (the controller's own model), a
+    `PlantEffects` a real arm's friction, rotor inertia, gravity and actuator.
     Events of one kind must be sorted by time, and two of one kind (same
     joint for faults) may not share a time; a joint's sensor faults may not
-    overlap. The rules are the core's (`_core.SimulationSetup.validation_error`). `meta` is a plain dict of whatever the
-    scenario's author wants carried along (`scenarios.random` puts its draws
-    there); it takes no part in the run.
+    overlap. The rules are the core's (`_core.SimulationSetup.validation_error`).
+    `meta` is a plain dict of whatever the scenario's author wants carried
+    along (`scenarios.random` puts its draws there); it takes no part in the run.
     """
 
     duration: float
@@ -69,6 +72,7 @@ class Scenario:
     desired: _core.Trajectory = dataclasses.field(default_factory=CosineTrajectory)
     events: Sequence[Event] = ()
     sensor: Optional[Encoder] = None
+    effects: Optional[PlantEffects] = None
     meta: Mapping[str, Any] = dataclasses.field(default_factory=dict, hash=False)
 
     def __post_init__(self) -> None:
@@ -88,6 +92,8 @@ class Scenario:
         _check_desired(self.desired)
         if self.sensor is not None and not isinstance(self.sensor, Encoder):
             raise ValueError("sensor: needs an anmpc.Encoder or None")
+        if self.effects is not None and not isinstance(self.effects, PlantEffects):
+            raise ValueError("effects: needs an anmpc.PlantEffects or None")
         if not isinstance(self.meta, Mapping):
             raise ValueError("meta: needs a dict")
         object.__setattr__(self, "meta", dict(self.meta))
@@ -138,6 +144,7 @@ def core_setup(scenario: Scenario, steps: int, max_log_bytes: int) -> _core.Simu
     return _core.SimulationSetup(
         steps=steps, dt=scenario.dt, substeps=clamp(scenario.substeps), plant_params=scenario.plant_params,
         initial_estimate=scenario.initial_estimate, controller=scenario.controller.to_core(),
-        sensor=(scenario.sensor or Encoder()).to_core(), desired=scenario.desired, param_changes=changes,
+        sensor=(scenario.sensor or Encoder()).to_core(), effects=(scenario.effects or PlantEffects()).to_core(),
+        desired=scenario.desired, param_changes=changes,
         faults=[(t, clamp(j), g) for t, j, g in faults], sensor_faults=[(t, d, clamp(j), k) for t, d, j, k in sensors],
         max_log_bytes=max_log_bytes)

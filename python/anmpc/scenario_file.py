@@ -23,6 +23,7 @@ import numpy as np
 from . import _core
 from .config import ControllerConfig
 from .events import ActuatorFault, ParamChange, SensorFault
+from .plant import PlantEffects
 from .sensor import Encoder
 
 PARAM_KEYS = ("c1", "c2", "c3", "mu1", "mu2")
@@ -38,7 +39,9 @@ EVENTS = {"param_change": ParamChange, "actuator_fault": ActuatorFault, "sensor_
 # Named parameter sets a file may give instead of a table.
 NAMED_PARAMS = {"nominal": _core.ArmParams.nominal, "payload": _core.ArmParams.payload}
 SCENARIO_KEYS = ("duration", "dt", "substeps", "plant_params", "initial_estimate", "desired",
-                 "controller", "sensor", "events", "meta")
+                 "controller", "sensor", "effects", "events", "meta")
+# The scenario's optional parts that are a dataclass each, a table of its fields.
+OPTIONAL_TABLES = {"sensor": Encoder, "effects": PlantEffects}
 
 
 # ---------------------------------------------------------------- to a dict
@@ -85,8 +88,9 @@ def to_dict(scenario) -> Dict[str, Any]:
         "desired": trajectory_to_dict(scenario.desired),
         "controller": _plain(dataclasses.asdict(scenario.controller)),
     }
-    if scenario.sensor is not None:
-        out["sensor"] = _plain(dataclasses.asdict(scenario.sensor))
+    for key in OPTIONAL_TABLES:
+        if getattr(scenario, key) is not None:
+            out[key] = _plain(dataclasses.asdict(getattr(scenario, key)))
     if scenario.events:
         out["events"] = [event_to_dict(e) for e in scenario.events]
     if scenario.meta:
@@ -173,10 +177,11 @@ def scenario_arguments(data: Mapping[str, Any]) -> Dict[str, Any]:
     _known(controller, [f.name for f in dataclasses.fields(ControllerConfig)], "controller")
     controller.setdefault("dt", kwargs.get("dt", ControllerConfig.dt))
     kwargs["controller"] = _build("controller", ControllerConfig, **controller)
-    if "sensor" in data:
-        sensor = _table(data["sensor"], "sensor")
-        _known(sensor, [f.name for f in dataclasses.fields(Encoder)], "sensor")
-        kwargs["sensor"] = _build("sensor", Encoder, **sensor)
+    for key, cls in OPTIONAL_TABLES.items():
+        if key in data:
+            table = _table(data[key], key)
+            _known(table, [f.name for f in dataclasses.fields(cls)], key)
+            kwargs[key] = _build(key, cls, **table)
     events = data.get("events", [])
     if not isinstance(events, list):
         raise ValueError(f"events: needs an array of tables, got {events!r}")

@@ -12,6 +12,7 @@
 #include "anmpc/controller.hpp"
 #include "anmpc/encoder.hpp"
 #include "anmpc/log_storage.hpp"
+#include "anmpc/physical_plant.hpp"
 #include "anmpc/plant.hpp"
 #include "anmpc/precision.hpp"
 #include "anmpc/trajectory.hpp"
@@ -56,6 +57,7 @@ struct SimulationSetup {
   ArmParams initial_estimate = ArmParams::nominal();
   ControllerConfig controller{};
   EncoderConfig sensor{};  // the default reads the exact angle
+  PlantEffects effects{};  // the default is the ideal plant, bit for bit
   std::shared_ptr<const Trajectory> desired;
   std::vector<ParamChangeEvent> param_changes;  // sorted by time
   std::vector<ActuatorFaultEvent> faults;       // sorted by time
@@ -79,6 +81,7 @@ struct SimulationSetup {
   X(theta_des, Real, 2)       \
   X(velocity, Real, 2)        \
   X(tau, Real, 2)             \
+  X(tau_applied, Real, 2)     \
   X(estimate, Real, 5)        \
   X(true_params, Real, 5)     \
   X(gains, Real, 2)           \

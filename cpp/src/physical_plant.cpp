@@ -1,0 +1,180 @@
+#include "anmpc/physical_plant.hpp"
+
+#include <cmath>
+
+#include "anmpc/encoder.hpp"
+
+ANMPC_NAMESPACE_BEGIN
+
+namespace {
+
+constexpr std::uint64_t plant_stream = std::uint64_t{1} << 63;  // the noise counters' top bit
+
+Issue pair_issue(const Vec2& x, bool (*ok)(Real), const char* field, const char* rule) noexcept {
+  for (int i = 0; i < 2; ++i) {
+    if (!ok(x(i))) return Issue{field, rule, x(i)};
+  }
+  return Issue{};
+}
+
+bool finite_non_negative(Real x) noexcept { return std::isfinite(x) && x >= 0.0; }
+bool finite(Real x) noexcept { return std::isfinite(x); }
+bool positive_or_unbounded(Real x) noexcept { return x > 0.0 && !std::isnan(x); }
+
+Real sign(Real x) noexcept { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+
+}  // namespace
+
+bool PlantEffects::none() const noexcept {
+  return coulomb.isZero(0.0) && armature.isZero(0.0) && gravity.isZero(0.0) && actuator_lag == 0.0 &&
+         torque_delay == 0 && torque_noise == 0.0 && torque_limit(0) == unbounded && torque_limit(1) == unbounded;
+}
+
+Issue check(const PlantEffects& e) noexcept {
+  for (const Issue& issue : {
+           pair_issue(e.coulomb, finite_non_negative, "coulomb", "must be finite and >= 0"),
+           pair_issue(e.armature, finite_non_negative, "armature", "must be finite and >= 0"),
+           pair_issue(e.gravity, finite, "gravity", "must be finite"),
+           finite(e.gravity_direction) ? Issue{} : Issue{"gravity_direction", "must be finite", e.gravity_direction},
+           finite_non_negative(e.actuator_lag) ? Issue{}
+                                               : Issue{"actuator_lag", "must be finite and >= 0", e.actuator_lag},
+           e.torque_delay >= 0 && e.torque_delay <= PlantEffects::max_torque_delay
+               ? Issue{}
+               : Issue{"torque_delay", "must be in [0, 64] periods", Real(e.torque_delay)},
+           finite_non_negative(e.torque_noise) ? Issue{}
+                                               : Issue{"torque_noise", "must be finite and >= 0", e.torque_noise},
+           pair_issue(e.torque_limit, positive_or_unbounded, "torque_limit", "must be > 0 (inf for none)"),
+       }) {
+    if (issue) return issue;
+  }
+  return Issue{};
+}
+
+PhysicalPlant::PhysicalPlant(const ArmParams& params, Real dt, int substeps, const PlantEffects& effects)
+    : ideal_(params, dt, substeps), effects_(refused(check(effects)) ? PlantEffects{} : effects) {}
+
+void PhysicalPlant::reset(const Vec4& state, Real time) {
+  ideal_.reset(state, time);
+  state_ = ideal_.state();
+  delivered_.setZero();
+  applied_.setZero();
+  commands_.fill(Vec2::Zero());
+  // A joint at rest starts held by its friction, until a torque breaks it away.
+  for (int j = 0; j < 2; ++j) stuck_[static_cast<std::size_t>(j)] = effects_.coulomb(j) > 0.0 && state_(2 + j) == 0.0;
+  start_time_ = time;
+  period_ = 0;
+}
+
+const Vec4& PhysicalPlant::step(const Vec2& tau) noexcept {
+  if (effects_.none()) {
+    applied_ = ideal_.fault_gains().cwiseProduct(tau);
+    return ideal_.step(tau);
+  }
+  const Vec2 input = actuator_input(tau);
+  const Real h = ideal_.dt() / ideal_.substeps();
+  applied_sum_.setZero();
+  for (int i = 0; i < ideal_.substeps(); ++i) substep(h, input);
+  applied_ = effects_.actuator_lag > 0.0 ? Vec2(applied_sum_ / ideal_.dt()) : input;
+  ++period_;
+  return state_;
+}
+
+Vec2 PhysicalPlant::actuator_input(const Vec2& tau) noexcept {
+  Vec2 command = tau;
+  if (const int d = effects_.torque_delay; d > 0) {
+    const auto slots = static_cast<std::int64_t>(d + 1);
+    commands_[static_cast<std::size_t>(period_ % slots)] = tau;
+    command = commands_[static_cast<std::size_t>((period_ + 1) % slots)];  // the command of period k - d
+  }
+  if (effects_.torque_noise > 0.0) {
+    command += effects_.torque_noise * standard_normal_pair(effects_.seed, static_cast<std::uint64_t>(period_) | plant_stream);
+  }
+  command = command.cwiseMax(-effects_.torque_limit).cwiseMin(effects_.torque_limit);
+  return ideal_.fault_gains().cwiseProduct(command);
+}
+
+PhysicalPlant::Stage PhysicalPlant::stage(const Vec2& position, const Vec2& velocity,
+                                          const Vec2& delivered) const noexcept {
+  const ArmParams& c = ideal_.params();
+  const ElbowAngle elbow(position(1));
+  Mat2 m = mass_matrix(c, elbow);
+  m(0, 0) += effects_.armature(0);
+  m(1, 1) += effects_.armature(1);
+  // Gravity's in-plane pull along gravity_direction: tau_g = -dV/dtheta.
+  const Real phi = effects_.gravity_direction;
+  const Real outer = effects_.gravity(1) * std::sin(position(0) + position(1) - phi);
+  const Vec2 gravity(-effects_.gravity(0) * std::sin(position(0) - phi) - outer, -outer);
+  Vec2 rhs = delivered - coriolis(c, elbow, velocity) - friction(c, velocity) + gravity;
+  // Sliding friction opposes the motion (or, at the instant a joint breaks
+  // away, the torque that moves it); a stuck joint's friction is whatever
+  // holds it, and its acceleration zero.
+  for (int j = 0; j < 2; ++j) {
+    if (!stuck_[static_cast<std::size_t>(j)]) {
+      rhs(j) -= effects_.coulomb(j) * sign(velocity(j) != 0.0 ? velocity(j) : rhs(j));
+    }
+  }
+  Stage s{Vec2::Zero(), Vec2::Zero()};
+  if (!stuck_[0] && !stuck_[1]) {
+    const Real det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+    s.acceleration = Vec2(m(1, 1) * rhs(0) - m(0, 1) * rhs(1), m(0, 0) * rhs(1) - m(1, 0) * rhs(0)) / det;
+  } else if (stuck_[0] != stuck_[1]) {
+    const int free = stuck_[0] ? 1 : 0;
+    const int held = 1 - free;
+    s.acceleration(free) = rhs(free) / m(free, free);
+    s.hold(held) = rhs(held) - m(held, free) * s.acceleration(free);
+  } else {
+    s.hold = rhs;
+  }
+  return s;
+}
+
+void PhysicalPlant::unstick_what_slips(const Vec2& delivered) noexcept {
+  // Twice: a joint that breaks away changes what holds the other.
+  for (int pass = 0; pass < 2; ++pass) {
+    const Stage s = stage(state_.head<2>(), state_.tail<2>(), delivered);
+    for (int j = 0; j < 2; ++j) {
+      if (stuck_[static_cast<std::size_t>(j)] && std::fabs(s.hold(j)) > effects_.coulomb(j)) {
+        stuck_[static_cast<std::size_t>(j)] = false;
+      }
+    }
+  }
+}
+
+void PhysicalPlant::substep(Real h, const Vec2& input) noexcept {
+  const Real lag = effects_.actuator_lag;
+  const auto rate = [&](const Vec2& d) { return lag > 0.0 ? Vec2((input - d) / lag) : Vec2::Zero(); };
+  const Vec2 d1 = lag > 0.0 ? delivered_ : input;
+  unstick_what_slips(d1);
+  const Vec2 p = state_.head<2>();
+  const Vec2 v1 = state_.tail<2>();
+  // Classical RK4 on (position, velocity, delivered torque).
+  const Vec2 a1 = stage(p, v1, d1).acceleration, r1 = rate(d1);
+  const Vec2 v2 = v1 + 0.5 * h * a1, d2 = lag > 0.0 ? Vec2(d1 + 0.5 * h * r1) : input;
+  const Vec2 a2 = stage(p + 0.5 * h * v1, v2, d2).acceleration, r2 = rate(d2);
+  const Vec2 v3 = v1 + 0.5 * h * a2, d3 = lag > 0.0 ? Vec2(d1 + 0.5 * h * r2) : input;
+  const Vec2 a3 = stage(p + 0.5 * h * v2, v3, d3).acceleration, r3 = rate(d3);
+  const Vec2 v4 = v1 + h * a3, d4 = lag > 0.0 ? Vec2(d1 + h * r3) : input;
+  const Vec2 a4 = stage(p + h * v3, v4, d4).acceleration, r4 = rate(d4);
+  state_.head<2>() = p + (h / 6.0) * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
+  Vec2 v = v1 + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+  applied_sum_ += (h / 6.0) * (d1 + 2.0 * d2 + 2.0 * d3 + d4);
+  delivered_ = lag > 0.0 ? Vec2(d1 + (h / 6.0) * (r1 + 2.0 * r2 + 2.0 * r3 + r4)) : input;
+  // A sliding joint whose velocity passed through zero comes to rest there,
+  // held by friction until the torque on it exceeds its friction again.
+  for (int j = 0; j < 2; ++j) {
+    if (effects_.coulomb(j) > 0.0 && v1(j) != 0.0 && v1(j) * v(j) <= 0.0) {
+      v(j) = 0.0;
+      stuck_[static_cast<std::size_t>(j)] = true;
+    }
+  }
+  state_.tail<2>() = v;
+}
+
+Vec2 PhysicalPlant::acceleration(const Vec4& state, const Vec2& tau) const noexcept {
+  if (effects_.none()) return ideal_.acceleration(state, tau);
+  const Vec2 delivered = ideal_.fault_gains().cwiseProduct(
+      tau.cwiseMax(-effects_.torque_limit).cwiseMin(effects_.torque_limit));
+  return stage(state.head<2>(), state.tail<2>(), delivered).acceleration;
+}
+
+ANMPC_NAMESPACE_END
