@@ -10,7 +10,8 @@
 //       two N, which cancels the recording and set-up)
 //
 // Components: loop (one closed-loop period: trajectory, controller, plant),
-// controller, plant, differentiator, reference, law, estimator1, estimator2,
+// controller, plant (and physical_plant, physical_plant_effects: the plant
+// with no effect and with all of them), differentiator, reference, law, estimator1, estimator2,
 // mode_filter, detector, supervisor; and the momentum chain's controller_momentum
 // and loop_momentum, on a stream recorded from its own closed loop. --window
 // sets the mode filters' N, --stride their mode_stride, --mode-method their
@@ -30,6 +31,7 @@
 #include <vector>
 
 #include "anmpc/paper_loop.hpp"
+#include "anmpc/physical_plant.hpp"
 #include "anmpc/control_law.hpp"
 
 namespace {
@@ -174,6 +176,34 @@ Component controller_component(const Recording& r, const ControllerConfig& confi
   };
 }
 
+// One plant period from the recorded stream; each call restarts from the
+// recorded state (an open-loop replay would drift).
+template <class P, class... Effects>
+Component plant_component(const Recording& r, Effects... effects) {
+  return [&r, effects...] {
+    auto p = std::make_shared<P>(ArmParams::nominal(), 1e-3, 4, effects...);
+    return std::function<void(long)>([&r, p](long i) {
+      const std::size_t k = r.at(i);
+      if (!(r.params[k] == p->params())) p->set_params(r.params[k]);
+      p->reset(r.state[k]);
+      do_not_optimize(p->step(r.torque[k]));
+    });
+  };
+}
+
+// A real arm's effects, all on (the top of scenarios' realistic ranges).
+PlantEffects every_effect() {
+  PlantEffects e;
+  e.coulomb = Vec2(0.2, 0.2);
+  e.armature = Vec2(0.02, 0.02);
+  e.gravity = Vec2(0.12, 0.03);
+  e.gravity_direction = 0.5;
+  e.actuator_lag = 0.003;
+  e.torque_delay = 1;
+  e.torque_noise = 0.02;
+  return e;
+}
+
 // Each entry builds fresh state and returns the per-call function over the recording.
 std::vector<std::pair<std::string, Component>> components(const Recording& r, const ControllerConfig& config,
                                                           const Recording& momentum) {
@@ -183,16 +213,9 @@ std::vector<std::pair<std::string, Component>> components(const Recording& r, co
       {"controller", controller_component(r, config, "controller")},
       {"loop_momentum", loop_component(momentum_chain_config(), "loop_momentum")},
       {"controller_momentum", controller_component(momentum, momentum_chain_config(), "controller_momentum")},
-      {"plant", [&r] {
-         // Each call restarts from the recorded state: an open-loop replay would drift.
-         auto p = std::make_shared<Plant>(ArmParams::nominal(), 1e-3, 4);
-         return [&r, p](long i) {
-           const std::size_t k = r.at(i);
-           if (!(r.params[k] == p->params())) p->set_params(r.params[k]);
-           p->reset(r.state[k]);
-           do_not_optimize(p->step(r.torque[k]));
-         };
-       }},
+      {"plant", plant_component<Plant>(r)},
+      {"physical_plant", plant_component<PhysicalPlant>(r)},
+      {"physical_plant_effects", plant_component<PhysicalPlant>(r, every_effect())},
       {"differentiator", [&r] {
          auto d = std::make_shared<BackwardDifferentiator>(1e-3);
          return [&r, d](long i) { do_not_optimize(d->update(r.inputs[r.at(i)].theta)); };

@@ -1,5 +1,6 @@
 #include "anmpc/physical_plant.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "anmpc/encoder.hpp"
@@ -51,14 +52,17 @@ Issue check(const PlantEffects& e) noexcept {
 }
 
 PhysicalPlant::PhysicalPlant(const ArmParams& params, Real dt, int substeps, const PlantEffects& effects)
-    : ideal_(params, dt, substeps), effects_(refused(check(effects)) ? PlantEffects{} : effects) {}
+    : ideal_(params, dt, substeps),
+      effects_(refused(check(effects)) ? PlantEffects{} : effects),
+      ideal_only_(effects_.none()),
+      has_gravity_(!effects_.gravity.isZero(0.0)) {}
 
 void PhysicalPlant::reset(const Vec4& state, Real time) {
   ideal_.reset(state, time);
   state_ = ideal_.state();
   delivered_.setZero();
   applied_.setZero();
-  commands_.fill(Vec2::Zero());
+  std::fill_n(commands_.begin(), effects_.torque_delay + 1, Vec2::Zero());
   // A joint at rest starts held by its friction, until a torque breaks it away.
   for (int j = 0; j < 2; ++j) stuck_[static_cast<std::size_t>(j)] = effects_.coulomb(j) > 0.0 && state_(2 + j) == 0.0;
   start_time_ = time;
@@ -66,7 +70,7 @@ void PhysicalPlant::reset(const Vec4& state, Real time) {
 }
 
 const Vec4& PhysicalPlant::step(const Vec2& tau) noexcept {
-  if (effects_.none()) {
+  if (ideal_only_) {
     applied_ = ideal_.fault_gains().cwiseProduct(tau);
     return ideal_.step(tau);
   }
@@ -100,11 +104,13 @@ PhysicalPlant::Stage PhysicalPlant::stage(const Vec2& position, const Vec2& velo
   Mat2 m = mass_matrix(c, elbow);
   m(0, 0) += effects_.armature(0);
   m(1, 1) += effects_.armature(1);
-  // Gravity's in-plane pull along gravity_direction: tau_g = -dV/dtheta.
-  const Real phi = effects_.gravity_direction;
-  const Real outer = effects_.gravity(1) * std::sin(position(0) + position(1) - phi);
-  const Vec2 gravity(-effects_.gravity(0) * std::sin(position(0) - phi) - outer, -outer);
-  Vec2 rhs = delivered - coriolis(c, elbow, velocity) - friction(c, velocity) + gravity;
+  Vec2 rhs = delivered - coriolis(c, elbow, velocity) - friction(c, velocity);
+  if (has_gravity_) {
+    // Gravity's in-plane pull along gravity_direction: tau_g = -dV/dtheta.
+    const Real phi = effects_.gravity_direction;
+    const Real outer = effects_.gravity(1) * std::sin(position(0) + position(1) - phi);
+    rhs += Vec2(-effects_.gravity(0) * std::sin(position(0) - phi) - outer, -outer);
+  }
   // Sliding friction opposes the motion (or, at the instant a joint breaks
   // away, the torque that moves it); a stuck joint's friction is whatever
   // holds it, and its acceleration zero.
@@ -130,7 +136,7 @@ PhysicalPlant::Stage PhysicalPlant::stage(const Vec2& position, const Vec2& velo
 
 void PhysicalPlant::unstick_what_slips(const Vec2& delivered) noexcept {
   // Twice: a joint that breaks away changes what holds the other.
-  for (int pass = 0; pass < 2; ++pass) {
+  for (int pass = 0; pass < 2 && (stuck_[0] || stuck_[1]); ++pass) {
     const Stage s = stage(state_.head<2>(), state_.tail<2>(), delivered);
     for (int j = 0; j < 2; ++j) {
       if (stuck_[static_cast<std::size_t>(j)] && std::fabs(s.hold(j)) > effects_.coulomb(j)) {
@@ -171,7 +177,7 @@ void PhysicalPlant::substep(Real h, const Vec2& input) noexcept {
 }
 
 Vec2 PhysicalPlant::acceleration(const Vec4& state, const Vec2& tau) const noexcept {
-  if (effects_.none()) return ideal_.acceleration(state, tau);
+  if (ideal_only_) return ideal_.acceleration(state, tau);
   const Vec2 delivered = ideal_.fault_gains().cwiseProduct(
       tau.cwiseMax(-effects_.torque_limit).cwiseMin(effects_.torque_limit));
   return stage(state.head<2>(), state.tail<2>(), delivered).acceleration;

@@ -53,9 +53,9 @@ class PhysicalPlant {
   // the actuator), in the plant's state now (its stiction included).
   Vec2 acceleration(const Vec4& state, const Vec2& delivered) const noexcept;
 
-  const Vec4& state() const noexcept { return effects_.none() ? ideal_.state() : state_; }
+  const Vec4& state() const noexcept { return ideal_only_ ? ideal_.state() : state_; }
   Real time() const noexcept {
-    return effects_.none() ? ideal_.time() : start_time_ + static_cast<Real>(period_) * ideal_.dt();
+    return ideal_only_ ? ideal_.time() : start_time_ + static_cast<Real>(period_) * ideal_.dt();
   }
   const ArmParams& params() const noexcept { return ideal_.params(); }
   const Vec2& fault_gains() const noexcept { return ideal_.fault_gains(); }
@@ -79,6 +79,8 @@ class PhysicalPlant {
 
   Plant ideal_;  // the parameters and gains; and the whole plant when there is no effect
   PlantEffects effects_;
+  bool ideal_only_;  // effects_.none(), decided once
+  bool has_gravity_;
   Vec4 state_ = Vec4::Zero();
   Vec2 delivered_ = Vec2::Zero();  // the lag's state: the torque at the joints now
   Vec2 applied_ = Vec2::Zero();
