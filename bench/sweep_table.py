@@ -1,12 +1,17 @@
 """The fault-detection table over random scenarios, per sensor (README, "Sweeps").
 
-    python bench/sweep_table.py --runs 1000 --out bench/out/sweeps [--chain momentum] [--controller '{"window": 100}'] [--first-seed 1000]
+    python bench/sweep_table.py --runs 1000 --out bench/out/sweeps [--chain momentum] [--controller '{"window": 100}']
+        [--first-seed 1000] [--initial-error 0.3] [--sensor "2^16 counts/rev" ...]
 
 For each sensor (ideal, 2^16 and 2^12 counts/rev, sigma = 1e-6 rad of noise) it
 sweeps seeds first-seed..first-seed+runs-1 of scenarios.random(family="mixed",
 fault="any"), writes each sweep's files into OUT/<sensor>/ and prints one
 Markdown table. The README's tables are of seeds 0-999, on which the defaults
 were tuned: judge a change of the method on others too (--first-seed 1000).
+--initial-error E starts every controller from a model off by up to E per
+parameter (scenarios.random's initial_error), and the last column reads how
+far from the truth the law's estimate ended (median over runs of each run's
+median relative error in its healthy phases, from 2 s after each change).
 """
 
 import argparse
@@ -38,17 +43,20 @@ def main():
     parser.add_argument("--chain", choices=["paper", "momentum"], default="paper")
     parser.add_argument("--controller", default="{}", help="more ControllerConfig fields, as JSON")
     parser.add_argument("--first-seed", type=int, default=0, help="the first scenario seed")
+    parser.add_argument("--initial-error", type=float, default=0.0,
+                        help="the controller's initial model off by up to this, per parameter")
+    parser.add_argument("--sensor", action="append", choices=list(SENSORS), help="these sensors only")
     args = parser.parse_args()
     chain = anmpc.config.MOMENTUM_CHAIN if args.chain == "momentum" else {}
     config = anmpc.ControllerConfig(**{**chain, **json.loads(args.controller)})
     print("| sensor | false alarms | isolation errors | missed (faulted runs) | missed, h <= 0.7 "
           "| total delay median / p95 [ms] | partial delay median / p95 [ms] "
           "| torque at rest, median RMS j1 / j2 [N m] | tracking RMS before the fault, median / p95 [rad] "
-          "| abs(h_hat - h) 1 s after the flag, median / p95 |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
-    for name, sensor in SENSORS.items():
-        runs = [anmpc.scenarios.random(seed, controller=config,
-                                       sensor=anmpc.Encoder(seed=seed, **sensor))
+          "| abs(h_hat - h) 1 s after the flag, median / p95 | law's estimate error c1 / c2 / c3 / mu1 / mu2 [%] |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for name in args.sensor or SENSORS:
+        runs = [anmpc.scenarios.random(seed, controller=config, initial_error=args.initial_error,
+                                       sensor=anmpc.Encoder(seed=seed, **SENSORS[name]))
                 for seed in range(args.first_seed, args.first_seed + args.runs)]
         table = sweeps.sweep(runs, progress=False)
         folder = args.out / name.replace(" ", "_").replace("/", "_").replace("^", "")
@@ -73,7 +81,13 @@ def main():
               f"| {_cell(delays['partial'][0])} / {_cell(delays['partial'][1])} "
               f"| {_cell(rest['joint1'], 1)} / {_cell(rest['joint2'], 1)} "
               f"| {rms.median():.2g} / {rms.quantile(0.95):.2g} "
-              f"| {_cell(size_error.median(), 1)} / {_cell(size_error.quantile(0.95), 1)} |", flush=True)
+              f"| {_cell(size_error.median(), 1)} / {_cell(size_error.quantile(0.95), 1)} "
+              f"| {_estimate_errors(ok)} |", flush=True)
+
+
+def _estimate_errors(ok) -> str:
+    """Median over runs of the law's absolute relative estimate error, per parameter, in %."""
+    return " / ".join(f"{100 * ok[f'est_err_{p}'].abs().median():.1f}" for p in ("c1", "c2", "c3", "mu1", "mu2"))
 
 
 if __name__ == "__main__":

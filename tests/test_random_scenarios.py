@@ -112,3 +112,23 @@ def test_random_rejects(kwargs, field):
 def test_short_runs_without_a_fault_are_allowed():
     s = scenarios.random(3, fault="none", duration=2.0)
     assert s.meta["fault"] == "none" and anmpc.simulate(s).t.shape == (2000,)
+
+
+def test_an_initial_error_draws_a_wrong_but_physical_model_and_nothing_else():
+    exact = anmpc.scenarios.random(11)
+    assert exact.initial_estimate == anmpc.ArmParams.nominal() and exact.meta["initial_error"] == 0.0
+    nominal = anmpc.ArmParams.nominal().to_array()
+    for seed in range(40):
+        wrong = anmpc.scenarios.random(seed, initial_error=0.3)
+        ratio = wrong.initial_estimate.to_array() / nominal
+        assert np.all(np.abs(ratio - 1.0) <= 0.3) and np.abs(ratio - 1.0).max() > 0.01
+        c1, c2, c3, mu1, mu2 = wrong.initial_estimate.to_array()
+        assert min(c1, c2, mu1, mu2) > 0 and c1 * c2 - c2**2 - c3**2 > 0  # M positive definite for every theta2
+        same = anmpc.scenarios.random(seed)
+        assert wrong.events == same.events  # the scenario's own draws are those of e = 0
+        assert {k: v for k, v in wrong.meta.items() if not k.startswith("initial")} == \
+               {k: v for k, v in same.meta.items() if not k.startswith("initial")}
+        assert [wrong.meta[f"initial_{p}"] for p in ("c1", "c2", "c3", "mu1", "mu2")] == \
+               list(wrong.initial_estimate.to_array())
+    with pytest.raises(ValueError, match="^initial_error: "):
+        anmpc.scenarios.random(0, initial_error=1.5)

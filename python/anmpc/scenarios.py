@@ -8,7 +8,8 @@ from typing import Optional, Tuple
 import numpy as np
 
 from . import _core
-from .config import ControllerConfig, _as_int
+from .config import ControllerConfig, _as_int, _is_number
+from .metrics import PARAM_NAMES
 from .scenario import ActuatorFault, ParamChange, Scenario
 from .sensor import Encoder
 
@@ -121,6 +122,7 @@ def random(
     sensor: Optional[Encoder] = None,
     duration: float = 30.0,
     controller: Optional[ControllerConfig] = None,
+    initial_error: float = 0.0,
 ) -> Scenario:
     """A random scenario, a pure function of its arguments; `scenario.meta`
     records what was drawn.
@@ -132,7 +134,11 @@ def random(
     Payload, equally likely: none, the paper's, or a point mass of 0.2-1.5 kg
     on link 2, on over a random interval. fault: "none", "total" (h = 0),
     "partial" (h in [0.1, 0.9]) or "any" (one of them, equally likely), on a
-    random joint at a random time in [5, duration - 2] s.
+    random joint at a random time in [5, duration - 2] s. initial_error: the
+    controller starts from the nominal parameters each scaled by a factor
+    uniform in [1 - e, 1 + e], redrawn until the set is physical (an
+    adaptive controller judged from a model that is not the truth); drawn
+    from a stream of its own, so the other draws are those of e = 0.
     """
     seed = _as_int("seed", seed)
     if seed < 0:
@@ -142,14 +148,19 @@ def random(
     earliest, margin = FAULT_WINDOW
     if fault != "none" and not duration - margin > earliest:
         raise ValueError(f"duration: a fault needs duration > {earliest + margin} s (got {duration})")
+    if not (_is_number(initial_error) and 0.0 <= initial_error <= 0.9):
+        raise ValueError(f"initial_error: must be in [0, 0.9] (got {initial_error!r})")
     config = controller if controller is not None else ControllerConfig()
+    initial = _initial_estimate(seed, float(initial_error))
     rng = np.random.default_rng(seed)
     if family == "mixed":
         family = FAMILIES[rng.integers(len(FAMILIES))]
     desired = _TRAJECTORIES[family](rng, duration)
     meta = dict(seed=seed, family=family, payload="none", payload_mass=0.0, payload_position=0.0,
                 payload_start=None, payload_end=None,
-                fault="none", fault_joint=0, fault_time=None, fault_gain=1.0)
+                fault="none", fault_joint=0, fault_time=None, fault_gain=1.0,
+                initial_error=float(initial_error),
+                **{f"initial_{name}": float(v) for name, v in zip(PARAM_NAMES, initial.to_array())})
 
     events = []
     payload = PAYLOAD_KINDS[rng.integers(len(PAYLOAD_KINDS))]
@@ -174,4 +185,16 @@ def random(
         meta.update(fault=kind, fault_joint=joint, fault_time=fault_time, fault_gain=gain)
     events.sort(key=lambda e: e.t)
     return Scenario(duration=duration, dt=config.dt, controller=config, desired=desired,
-                    events=tuple(events), sensor=sensor, meta=meta)
+                    events=tuple(events), sensor=sensor, initial_estimate=initial, meta=meta)
+
+
+def _initial_estimate(seed: int, error: float) -> ArmParams:
+    """The nominal parameters, each scaled by U[1 - error, 1 + error], physical."""
+    if error == 0.0:
+        return ArmParams.nominal()
+    rng = np.random.default_rng([seed, 0x1E57])  # a stream apart from the scenario's draws
+    nominal = ArmParams.nominal().to_array()
+    while True:
+        c1, c2, c3, mu1, mu2 = nominal * rng.uniform(1.0 - error, 1.0 + error, 5)
+        if c1 * c2 - c2 * c2 - c3 * c3 > 0.0:
+            return ArmParams(c1, c2, c3, mu1, mu2)
