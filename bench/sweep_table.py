@@ -1,7 +1,7 @@
 """The fault-detection table over random scenarios, per sensor (README, "Sweeps").
 
     python bench/sweep_table.py --runs 1000 --out bench/out/sweeps [--chain momentum] [--controller '{"window": 100}']
-        [--first-seed 1000] [--initial-error 0.3] [--sensor "2^16 counts/rev" ...]
+        [--first-seed 1000] [--initial-error 0.3] [--effects realistic] [--sensor "2^16 counts/rev" ...]
 
 For each sensor (ideal, 2^16 and 2^12 counts/rev, sigma = 1e-6 rad of noise) it
 sweeps seeds first-seed..first-seed+runs-1 of scenarios.random(family="mixed",
@@ -46,6 +46,8 @@ def main():
     parser.add_argument("--initial-error", type=float, default=0.0,
                         help="the controller's initial model off by up to this, per parameter")
     parser.add_argument("--sensor", action="append", choices=list(SENSORS), help="these sensors only")
+    parser.add_argument("--effects", choices=anmpc.scenarios.EFFECTS, default="none",
+                        help="the arm: ideal, or a real arm's effects drawn per run")
     args = parser.parse_args()
     chain = anmpc.config.MOMENTUM_CHAIN if args.chain == "momentum" else {}
     config = anmpc.ControllerConfig(**{**chain, **json.loads(args.controller)})
@@ -55,7 +57,7 @@ def main():
           "| abs(h_hat - h) 1 s after the flag, median / p95 | law's estimate error c1 / c2 / c3 / mu1 / mu2 [%] |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for name in args.sensor or SENSORS:
-        runs = [anmpc.scenarios.random(seed, controller=config, initial_error=args.initial_error,
+        runs = [anmpc.scenarios.random(seed, controller=config, initial_error=args.initial_error, effects=args.effects,
                                        sensor=anmpc.Encoder(seed=seed, **SENSORS[name]))
                 for seed in range(args.first_seed, args.first_seed + args.runs)]
         table = sweeps.sweep(runs, progress=False)

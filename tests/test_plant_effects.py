@@ -89,8 +89,20 @@ def test_the_arm_with_effects_follows_mujoco_open_loop(case):
     tau = torques(2000) * (4.0 if model.get("gravity") else 1.0)  # against gravity, more torque
     ours, _ = run_plant(effects, tau)
     theirs = run_mujoco(tau, **model)
-    assert np.abs(ours[:, :2] - theirs[:, :2]).max() <= 1e-9
+    # MuJoCo integrates the filter actuator by RK4, the plant solves the lag
+    # exactly: with a lag, the gap is RK4's error at h / lag = 1/8.
+    assert np.abs(ours[:, :2] - theirs[:, :2]).max() <= (1e-8 if model.get("lag") else 1e-9)
     assert np.abs(ours[:, :2] - ours[0, :2]).max() > 0.05  # the arm moved
+
+
+def test_a_lag_shorter_than_the_substep_is_stable():
+    """An explicit step on the lag diverges for lag < h / 2.8 (here h / 3; it
+    did, to NaN in a realistic sweep): solved exactly, the arm moves nearly as
+    with no lag (an 83 us lag shifts 2 s of motion by a few 1e-4 rad)."""
+    tau = torques(2000)
+    lagged, _ = run_plant(anmpc.PlantEffects(actuator_lag=DT / SUBSTEPS / 3), tau)
+    instant, _ = run_plant(None, tau)
+    assert np.abs(lagged[:, :2] - instant[:, :2]).max() < 1e-3
 
 
 def test_the_physical_path_without_an_effect_is_the_ideal_plant():
@@ -219,9 +231,7 @@ def test_a_scenario_with_effects_runs_logs_what_the_arm_received_and_round_trips
     for row in u:
         expected.append(row + (d0 - row) * lag / DT * (1 - decay))
         d0 = row + (d0 - row) * decay
-    # RK4's error at h / lag = 1/4: a few 1e-5 of a command's jump (the first periods'), else round-off.
-    error = np.abs(result.tau_applied - np.array(expected))
-    assert error.max() < 5e-5 and np.median(error) < 1e-9
+    np.testing.assert_allclose(result.tau_applied, np.array(expected), rtol=0, atol=1e-12)
     scenario.to_toml(tmp_path / "s.toml")
     again = anmpc.Scenario.from_toml(tmp_path / "s.toml")
     assert again.effects == effects and again.to_dict() == scenario.to_dict()

@@ -132,3 +132,20 @@ def test_an_initial_error_draws_a_wrong_but_physical_model_and_nothing_else():
                list(wrong.initial_estimate.to_array())
     with pytest.raises(ValueError, match="^initial_error: "):
         anmpc.scenarios.random(0, initial_error=1.5)
+
+
+def test_realistic_effects_are_drawn_in_their_ranges_and_recorded():
+    for seed in range(30):
+        real = anmpc.scenarios.random(seed, effects="realistic")
+        e = real.effects
+        assert all(0.0 <= c <= 0.2 for c in e.coulomb) and all(0.0 <= a <= 0.02 for a in e.armature)
+        assert 0.0 <= e.actuator_lag <= 0.003 and e.torque_delay in (0, 1) and 0.0 <= e.torque_noise <= 0.02
+        most = 9.81 * math.sin(math.radians(3.0)) * (0.990 * 0.0404 + 0.687 * 0.243)
+        assert 0.0 <= e.gravity[0] <= most
+        assert real.meta["effects"] == "realistic" and real.meta["effect_torque_delay"] == e.torque_delay
+        assert real.meta["effect_coulomb_j2"] == e.coulomb[1]
+        ideal = anmpc.scenarios.random(seed)
+        assert ideal.effects is None and real.events == ideal.events  # a stream apart
+        assert anmpc.scenarios.random(seed, effects="realistic").effects == e  # a pure function
+    with pytest.raises(ValueError, match="^effects: "):
+        anmpc.scenarios.random(0, effects="rough")

@@ -106,11 +106,15 @@ def test_core_imports_without_the_sweep_extra():
 def test_cli_sweep_writes_its_files(tmp_path):
     out = tmp_path / "sweep"
     done = subprocess.run([sys.executable, "-m", "anmpc", "sweep", "--runs", "4", "--duration", "8",
-                           "--counts-per-rev", "65536", "--no-progress", "--out", str(out)],
+                           "--counts-per-rev", "65536", "--effects", "realistic", "--no-progress",
+                           "--out", str(out)],
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     table = pd.read_parquet(out / "runs.parquet")
     assert list(table["seed"]) == [0, 1, 2, 3]
+    assert list(table["effects"]) == ["realistic"] * 4  # the rows carry the drawn effects
+    assert list(table["effect_coulomb_j1"]) == [anmpc.scenarios.random(s, effects="realistic").effects.coulomb[0]
+                                                for s in range(4)]
     summary = json.loads((out / "summary.json").read_text())  # strict JSON: no NaN
     assert summary["runs"] == 4
     for name in ("delay_histogram.png", "roc.png", "false_alarms_by_family.png"):

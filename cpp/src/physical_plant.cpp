@@ -147,24 +147,29 @@ void PhysicalPlant::unstick_what_slips(const Vec2& delivered) noexcept {
 }
 
 void PhysicalPlant::substep(Real h, const Vec2& input) noexcept {
+  // The lag is linear under the held input, so it is solved exactly, d(s) =
+  // u + (d0 - u) e^(-s / lag), at RK4's stage times: an explicit step would
+  // be unstable for a lag under about h / 2.8, and a real actuator's can be.
   const Real lag = effects_.actuator_lag;
-  const auto rate = [&](const Vec2& d) { return lag > 0.0 ? Vec2((input - d) / lag) : Vec2::Zero(); };
-  const Vec2 d1 = lag > 0.0 ? delivered_ : input;
+  const Vec2 gap = lag > 0.0 ? Vec2(delivered_ - input) : Vec2::Zero();
+  const Real half = lag > 0.0 ? std::exp(-0.5 * h / lag) : 0.0;
+  const Vec2 d1 = input + gap, d2 = input + half * gap, d4 = input + half * half * gap;
   unstick_what_slips(d1);
   const Vec2 p = state_.head<2>();
   const Vec2 v1 = state_.tail<2>();
-  // Classical RK4 on (position, velocity, delivered torque).
-  const Vec2 a1 = stage(p, v1, d1).acceleration, r1 = rate(d1);
-  const Vec2 v2 = v1 + 0.5 * h * a1, d2 = lag > 0.0 ? Vec2(d1 + 0.5 * h * r1) : input;
-  const Vec2 a2 = stage(p + 0.5 * h * v1, v2, d2).acceleration, r2 = rate(d2);
-  const Vec2 v3 = v1 + 0.5 * h * a2, d3 = lag > 0.0 ? Vec2(d1 + 0.5 * h * r2) : input;
-  const Vec2 a3 = stage(p + 0.5 * h * v2, v3, d3).acceleration, r3 = rate(d3);
-  const Vec2 v4 = v1 + h * a3, d4 = lag > 0.0 ? Vec2(d1 + h * r3) : input;
-  const Vec2 a4 = stage(p + h * v3, v4, d4).acceleration, r4 = rate(d4);
+  // Classical RK4 on (position, velocity).
+  const Vec2 a1 = stage(p, v1, d1).acceleration;
+  const Vec2 v2 = v1 + 0.5 * h * a1;
+  const Vec2 a2 = stage(p + 0.5 * h * v1, v2, d2).acceleration;
+  const Vec2 v3 = v1 + 0.5 * h * a2;
+  const Vec2 a3 = stage(p + 0.5 * h * v2, v3, d2).acceleration;
+  const Vec2 v4 = v1 + h * a3;
+  const Vec2 a4 = stage(p + h * v3, v4, d4).acceleration;
   state_.head<2>() = p + (h / 6.0) * (v1 + 2.0 * v2 + 2.0 * v3 + v4);
   Vec2 v = v1 + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
-  applied_sum_ += (h / 6.0) * (d1 + 2.0 * d2 + 2.0 * d3 + d4);
-  delivered_ = lag > 0.0 ? Vec2(d1 + (h / 6.0) * (r1 + 2.0 * r2 + 2.0 * r3 + r4)) : input;
+  // The substep's mean delivered torque, exactly: u + (d0 - u) (lag / h) (1 - e^(-h / lag)).
+  applied_sum_ += h * input + (lag > 0.0 ? Vec2(gap * (lag * -std::expm1(-h / lag))) : Vec2::Zero());
+  delivered_ = d4;
   // A sliding joint whose velocity passed through zero comes to rest there,
   // held by friction until the torque on it exceeds its friction again.
   for (int j = 0; j < 2; ++j) {

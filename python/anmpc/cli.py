@@ -100,6 +100,8 @@ def _parser() -> Tuple[_Parser, Dict[str, _Parser]]:
                        help="encoder resolution (default: not quantized)")
     sweep.add_argument("--noise-std", type=float, default=0.0, help="angle noise, rad")
     sweep.add_argument("--delay", type=_non_negative_int, default=0, help="measurement delay, periods")
+    sweep.add_argument("--effects", default="none", choices=scenarios.EFFECTS,
+                       help="the arm: ideal, or a real arm's effects drawn per run")
     sweep.add_argument("--scheduler", default=None,
                        help="address of a Dask scheduler (default: this machine's cores)")
     sweep.add_argument("--out", required=True, type=pathlib.Path, help="output directory")
@@ -147,7 +149,7 @@ def _sweep(args) -> int:
         controller = ControllerConfig.momentum_chain() if args.chain == "momentum" else ControllerConfig()
         scenario_list = [
             scenarios.random(args.seed + i, family=args.family, fault=args.fault, duration=args.duration,
-                             controller=controller,
+                             controller=controller, effects=args.effects,
                              sensor=Encoder(counts_per_rev=args.counts_per_rev, noise_std=args.noise_std,
                                             delay_periods=args.delay, seed=args.seed + i))
             for i in range(args.runs)]

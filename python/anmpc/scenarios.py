@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from typing import Optional, Tuple
+from typing import Optional, Tuple, Union
 
 import numpy as np
 
@@ -11,6 +11,7 @@ from . import _core
 from .config import ControllerConfig, _as_int, _is_number
 from .metrics import PARAM_NAMES
 from .scenario import ActuatorFault, ParamChange, Scenario
+from .plant import PlantEffects
 from .sensor import Encoder
 
 ArmParams = _core.ArmParams
@@ -123,6 +124,7 @@ def random(
     duration: float = 30.0,
     controller: Optional[ControllerConfig] = None,
     initial_error: float = 0.0,
+    effects: Union[str, PlantEffects] = "none",
 ) -> Scenario:
     """A random scenario, a pure function of its arguments; `scenario.meta`
     records what was drawn.
@@ -139,6 +141,12 @@ def random(
     uniform in [1 - e, 1 + e], redrawn until the set is physical (an
     adaptive controller judged from a model that is not the truth); drawn
     from a stream of its own, so the other draws are those of e = 0.
+    effects: "none" (the ideal arm), a PlantEffects, or "realistic": drawn per
+    run (a stream of its own too) Coulomb friction 0-0.2 N m and rotor
+    inertia 0-0.02 kg m^2 per joint, a base tilted 0-3 degrees in a uniform
+    direction (Table II's masses: a payload's weight is not in it), an
+    actuator lag of 0-3 ms, a delay of 0 or 1 period and torque noise of
+    0-0.02 N m; the draws in meta (effect_*).
     """
     seed = _as_int("seed", seed)
     if seed < 0:
@@ -152,6 +160,7 @@ def random(
         raise ValueError(f"initial_error: must be in [0, 0.9] (got {initial_error!r})")
     config = controller if controller is not None else ControllerConfig()
     initial = _initial_estimate(seed, float(initial_error))
+    plant_effects = _plant_effects(seed, effects)
     rng = np.random.default_rng(seed)
     if family == "mixed":
         family = FAMILIES[rng.integers(len(FAMILIES))]
@@ -159,7 +168,8 @@ def random(
     meta = dict(seed=seed, family=family, payload="none", payload_mass=0.0, payload_position=0.0,
                 payload_start=None, payload_end=None,
                 fault="none", fault_joint=0, fault_time=None, fault_gain=1.0,
-                initial_error=float(initial_error),
+                initial_error=float(initial_error), effects=effects if isinstance(effects, str) else "given",
+                **{f"effect_{k}": v for k, v in _effect_draws(plant_effects).items()},
                 **{f"initial_{name}": float(v) for name, v in zip(PARAM_NAMES, initial.to_array())})
 
     events = []
@@ -185,7 +195,8 @@ def random(
         meta.update(fault=kind, fault_joint=joint, fault_time=fault_time, fault_gain=gain)
     events.sort(key=lambda e: e.t)
     return Scenario(duration=duration, dt=config.dt, controller=config, desired=desired,
-                    events=tuple(events), sensor=sensor, initial_estimate=initial, meta=meta)
+                    events=tuple(events), sensor=sensor, initial_estimate=initial,
+                    effects=None if plant_effects == PlantEffects() else plant_effects, meta=meta)
 
 
 def _initial_estimate(seed: int, error: float) -> ArmParams:
@@ -198,3 +209,31 @@ def _initial_estimate(seed: int, error: float) -> ArmParams:
         c1, c2, c3, mu1, mu2 = nominal * rng.uniform(1.0 - error, 1.0 + error, 5)
         if c1 * c2 - c2 * c2 - c3 * c3 > 0.0:
             return ArmParams(c1, c2, c3, mu1, mu2)
+
+
+EFFECTS = ("none", "realistic")
+
+
+def _plant_effects(seed: int, effects) -> PlantEffects:
+    """The run's plant effects: given, none, or drawn from realistic ranges."""
+    if isinstance(effects, PlantEffects):
+        return effects
+    _choice("effects", effects, EFFECTS)
+    if effects == "none":
+        return PlantEffects()
+    rng = np.random.default_rng([seed, 0xEFFEC7])  # a stream apart from the scenario's draws
+    coulomb, armature = rng.uniform(0.0, 0.2, 2), rng.uniform(0.0, 0.02, 2)
+    tilt, direction = np.radians(rng.uniform(0.0, 3.0)), rng.uniform(-np.pi, np.pi)
+    return PlantEffects.tilted(tilt, direction, coulomb=tuple(coulomb), armature=tuple(armature),
+                               actuator_lag=rng.uniform(0.0, 0.003), torque_delay=int(rng.integers(0, 2)),
+                               torque_noise=rng.uniform(0.0, 0.02), seed=seed)
+
+
+def _effect_draws(effects: PlantEffects) -> dict:
+    """The effects as flat meta entries (a sweep row's columns)."""
+    draws = {}
+    for name in ("coulomb", "armature", "gravity"):
+        draws.update({f"{name}_j{j}": float(v) for j, v in enumerate(getattr(effects, name), 1)})
+    draws.update(gravity_direction=effects.gravity_direction, actuator_lag=effects.actuator_lag,
+                 torque_delay=effects.torque_delay, torque_noise=effects.torque_noise)
+    return draws
