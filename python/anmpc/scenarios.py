@@ -172,20 +172,7 @@ def random(
                 **{f"effect_{k}": v for k, v in _effect_draws(plant_effects).items()},
                 **{f"initial_{name}": float(v) for name, v in zip(PARAM_NAMES, initial.to_array())})
 
-    events = []
-    payload = PAYLOAD_KINDS[rng.integers(len(PAYLOAD_KINDS))]
-    start = rng.uniform(0.05, 0.8) * duration
-    end = min(start + rng.uniform(2.0, 10.0), duration)
-    mass, position = rng.uniform(0.2, 1.5), rng.uniform(0.1, TABLE_II["l2"])
-    if payload != "none":
-        held = ArmParams.payload() if payload == "paper" else with_point_mass(mass, position)
-        events.append(ParamChange(start, held))
-        if end < duration:
-            events.append(ParamChange(end, ArmParams.nominal()))
-        meta.update(payload=payload, payload_start=start, payload_end=end)
-        if payload == "point_mass":
-            meta.update(payload_mass=mass, payload_position=position)
-
+    events = _payload_events(rng, duration, meta)
     kind = FAULT_KINDS[rng.integers(len(FAULT_KINDS))] if fault == "any" else fault
     joint = int(rng.integers(1, 3))
     fault_time = rng.uniform(earliest, duration - margin) if duration - margin > earliest else np.nan
@@ -237,3 +224,22 @@ def _effect_draws(effects: PlantEffects) -> dict:
     draws.update(gravity_direction=effects.gravity_direction, actuator_lag=effects.actuator_lag,
                  torque_delay=effects.torque_delay, torque_noise=effects.torque_noise)
     return draws
+
+
+def _payload_events(rng, duration: float, meta: dict) -> list:
+    """The payload's draws (always made, so the fault's draws after them do
+    not depend on whether there is one) and its events; meta records them."""
+    events = []
+    payload = PAYLOAD_KINDS[rng.integers(len(PAYLOAD_KINDS))]
+    start = rng.uniform(0.05, 0.8) * duration
+    end = min(start + rng.uniform(2.0, 10.0), duration)
+    mass, position = rng.uniform(0.2, 1.5), rng.uniform(0.1, TABLE_II["l2"])
+    if payload != "none":
+        held = ArmParams.payload() if payload == "paper" else with_point_mass(mass, position)
+        events.append(ParamChange(start, held))
+        if end < duration:
+            events.append(ParamChange(end, ArmParams.nominal()))
+        meta.update(payload=payload, payload_start=start, payload_end=end)
+        if payload == "point_mass":
+            meta.update(payload_mass=mass, payload_position=position)
+    return events
