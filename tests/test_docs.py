@@ -143,5 +143,6 @@ def test_site_builds_with_warnings_as_errors(tmp_path):
                           cwd=ROOT, capture_output=True, text=True, env=dict(os.environ, NO_MKDOCS_2_WARNING="1"))
     assert done.returncode == 0, done.stderr[-4000:]
     api = (tmp_path / "site" / "api" / "index.html").read_text()
-    for name in ("ControllerConfig", "ArmParams", "simulate", "momentum_chain", "from_physical"):
+    for name in ("ControllerConfig", "ArmParams", "simulate", "momentum_chain", "from_physical", "PlantEffects",
+                 "tilted", "configure"):
         assert name in api, name
