@@ -86,9 +86,6 @@ using SensorFaults = std::vector<std::tuple<double, double, int, std::string>>;
 // The events as Python writes them: (t, params), (t, joint, gain), (t, duration, joint, kind).
 void set_events(SimulationSetup& setup, const ParamChanges& changes, const Faults& faults,
                 const SensorFaults& sensor_faults) {
-  setup.param_changes.clear();
-  setup.faults.clear();
-  setup.sensor_faults.clear();
   for (const auto& [t, p] : changes) setup.param_changes.push_back({t, p});
   for (const auto& [t, joint, gain] : faults) setup.faults.push_back({t, joint, gain});
   for (const auto& [t, duration, joint, kind] : sensor_faults) {

@@ -7,22 +7,6 @@ ANMPC_NAMESPACE_BEGIN
 
 namespace {
 
-class Checker {
- public:
-  // Records the first failed rule only.
-  void require(bool ok, const char* field, const char* rule, Real got) noexcept {
-    if (!ok && !issue_) issue_ = Issue{field, rule, got};
-  }
-  void require_pair(bool ok0, bool ok1, const char* field, const char* rule, const Vec2& got) noexcept {
-    require(ok0, field, rule, got(0));
-    require(ok1, field, rule, got(1));
-  }
-  const Issue& issue() const noexcept { return issue_; }
-
- private:
-  Issue issue_;
-};
-
 bool finite_positive(Real x) noexcept { return std::isfinite(x) && x > 0.0; }
 bool positive_or_unbounded(Real x) noexcept { return x > 0.0 && !std::isnan(x); }
 

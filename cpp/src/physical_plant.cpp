@@ -11,15 +11,7 @@ namespace {
 
 constexpr std::uint64_t plant_stream = std::uint64_t{1} << 63;  // the noise counters' top bit
 
-Issue pair_issue(const Vec2& x, bool (*ok)(Real), const char* field, const char* rule) noexcept {
-  for (int i = 0; i < 2; ++i) {
-    if (!ok(x(i))) return Issue{field, rule, x(i)};
-  }
-  return Issue{};
-}
-
 bool finite_non_negative(Real x) noexcept { return std::isfinite(x) && x >= 0.0; }
-bool finite(Real x) noexcept { return std::isfinite(x); }
 bool positive_or_unbounded(Real x) noexcept { return x > 0.0 && !std::isnan(x); }
 
 Real sign(Real x) noexcept { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
@@ -32,23 +24,21 @@ bool PlantEffects::none() const noexcept {
 }
 
 Issue check(const PlantEffects& e) noexcept {
-  for (const Issue& issue : {
-           pair_issue(e.coulomb, finite_non_negative, "coulomb", "must be finite and >= 0"),
-           pair_issue(e.armature, finite_non_negative, "armature", "must be finite and >= 0"),
-           pair_issue(e.gravity, finite, "gravity", "must be finite"),
-           finite(e.gravity_direction) ? Issue{} : Issue{"gravity_direction", "must be finite", e.gravity_direction},
-           finite_non_negative(e.actuator_lag) ? Issue{}
-                                               : Issue{"actuator_lag", "must be finite and >= 0", e.actuator_lag},
-           e.torque_delay >= 0 && e.torque_delay <= PlantEffects::max_torque_delay
-               ? Issue{}
-               : Issue{"torque_delay", "must be in [0, 64] periods", Real(e.torque_delay)},
-           finite_non_negative(e.torque_noise) ? Issue{}
-                                               : Issue{"torque_noise", "must be finite and >= 0", e.torque_noise},
-           pair_issue(e.torque_limit, positive_or_unbounded, "torque_limit", "must be > 0 (inf for none)"),
-       }) {
-    if (issue) return issue;
-  }
-  return Issue{};
+  Checker rules;
+  rules.require_pair(finite_non_negative(e.coulomb(0)), finite_non_negative(e.coulomb(1)), "coulomb",
+                     "must be finite and >= 0", e.coulomb);
+  rules.require_pair(finite_non_negative(e.armature(0)), finite_non_negative(e.armature(1)), "armature",
+                     "must be finite and >= 0", e.armature);
+  rules.require_pair(std::isfinite(e.gravity(0)), std::isfinite(e.gravity(1)), "gravity", "must be finite",
+                     e.gravity);
+  rules.require(std::isfinite(e.gravity_direction), "gravity_direction", "must be finite", e.gravity_direction);
+  rules.require(finite_non_negative(e.actuator_lag), "actuator_lag", "must be finite and >= 0", e.actuator_lag);
+  rules.require(e.torque_delay >= 0 && e.torque_delay <= PlantEffects::max_torque_delay, "torque_delay",
+                "must be in [0, 64] periods", Real(e.torque_delay));
+  rules.require(finite_non_negative(e.torque_noise), "torque_noise", "must be finite and >= 0", e.torque_noise);
+  rules.require_pair(positive_or_unbounded(e.torque_limit(0)), positive_or_unbounded(e.torque_limit(1)),
+                     "torque_limit", "must be > 0 (inf for none)", e.torque_limit);
+  return rules.issue();
 }
 
 PhysicalPlant::PhysicalPlant(const ArmParams& params, Real dt, int substeps, const PlantEffects& effects)

@@ -82,14 +82,13 @@ class Controller {
   // direct. Not std::visit: it may throw (abort, without exceptions) on a
   // valueless variant, which a chain that never throws cannot leave.
   template <class F>
-  decltype(auto) with_chain(F&& f) noexcept {
-    if (PaperChain* paper = std::get_if<PaperChain>(&chain_)) return f(*paper);
-    return f(*std::get_if<MomentumChain>(&chain_));
-  }
+  decltype(auto) with_chain(F&& f) noexcept { return dispatch(chain_, f); }
   template <class F>
-  decltype(auto) with_chain(F&& f) const noexcept {
-    if (const PaperChain* paper = std::get_if<PaperChain>(&chain_)) return f(*paper);
-    return f(*std::get_if<MomentumChain>(&chain_));
+  decltype(auto) with_chain(F&& f) const noexcept { return dispatch(chain_, f); }
+  template <class V, class F>
+  static decltype(auto) dispatch(V& chain, F& f) noexcept {
+    if (auto* paper = std::get_if<PaperChain>(&chain)) return f(*paper);
+    return f(*std::get_if<MomentumChain>(&chain));
   }
   // The step after the input checks and the measurement, for either chain;
   // what every chain shares is out of the template, compiled once.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "anmpc/precision.hpp"
+#include "anmpc/types.hpp"
 
 ANMPC_NAMESPACE_BEGIN
 
@@ -13,6 +14,23 @@ struct Issue {
   Real got = 0.0;
 
   explicit operator bool() const noexcept { return field != nullptr; }
+};
+
+// A config's rules checked in order; the first one broken is the Issue.
+class Checker {
+ public:
+  // Records the first failed rule only.
+  void require(bool ok, const char* field, const char* rule, Real got) noexcept {
+    if (!ok && !issue_) issue_ = Issue{field, rule, got};
+  }
+  void require_pair(bool ok0, bool ok1, const char* field, const char* rule, const Vec2& got) noexcept {
+    require(ok0, field, rule, got(0));
+    require(ok1, field, rule, got(1));
+  }
+  const Issue& issue() const noexcept { return issue_; }
+
+ private:
+  Issue issue_;
 };
 
 // Where a call's argument is refused: host builds (with exceptions) throw
