@@ -238,3 +238,36 @@ def test_a_scenario_with_effects_runs_logs_what_the_arm_received_and_round_trips
     np.testing.assert_array_equal(anmpc.simulate(again).tau, result.tau)
     ideal = anmpc.simulate(anmpc.scenarios.paper(duration=3.0, fault_time=None))
     np.testing.assert_array_equal(ideal.tau_applied, ideal.tau)
+
+
+def test_a_drawn_tilt_carries_a_point_mass_payload_s_weight_while_it_is_held():
+    # Some seed's run holds a point mass; the plant's gravity with it is the
+    # tilt's on the arm whose link 2 holds the mass (its combined mass and
+    # centre of mass, as with_point_mass combines them), and back after.
+    for seed in range(200):
+        scenario = anmpc.scenarios.random(seed, effects="realistic")
+        if scenario.meta["payload"] == "point_mass" and scenario.meta["payload_end"] < scenario.duration:
+            break
+    meta, t = scenario.meta, TABLE_II
+    mass, position = meta["payload_mass"], meta["payload_position"]
+    pull = scenario.effects.gravity[1] / (t["m2"] * t["lc2"])
+    m2 = t["m2"] + mass
+    holding = anmpc.PlantEffects.tilted(math.asin(pull / 9.81), 0.0, m2=m2,
+                                        lc2=(t["m2"] * t["lc2"] + mass * position) / m2)
+    grip, release = [e for e in scenario.events if isinstance(e, anmpc.ParamChange)]
+    # rel 1e-9: the mass is recovered from differences of the lumped parameters.
+    assert grip.gravity == pytest.approx(holding.gravity, rel=1e-9)
+    assert release.gravity == pytest.approx(scenario.effects.gravity, rel=1e-12)
+    none = anmpc.scenarios.random(seed, effects="none")
+    assert all(e.gravity is None for e in none.events if isinstance(e, anmpc.ParamChange))
+
+
+def test_gravity_set_by_an_event_is_the_plant_s_gravity_from_then_on():
+    # An ideal plant given gravity by an event at t = 0 runs as one built with it.
+    gravity = (0.12, 0.03)
+    base = anmpc.scenarios.paper(duration=1.0, fault_time=None, payload_interval=None)
+    built = dataclasses.replace(base, effects=anmpc.PlantEffects(gravity=gravity))
+    by_event = dataclasses.replace(base, events=(anmpc.ParamChange(0.0, anmpc.ArmParams.nominal(), gravity),))
+    np.testing.assert_array_equal(anmpc.simulate(by_event).theta, anmpc.simulate(built).theta)
+    with pytest.raises(ValueError, match=r"^events: ParamChange.gravity must be finite"):
+        anmpc.ParamChange(0.0, anmpc.ArmParams.nominal(), (math.nan, 0.0))

@@ -1,5 +1,6 @@
 """scenarios.random: a pure function of its arguments, drawing within the stated ranges."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -145,7 +146,10 @@ def test_realistic_effects_are_drawn_in_their_ranges_and_recorded():
         assert real.meta["effects"] == "realistic" and real.meta["effect_torque_delay"] == e.torque_delay
         assert real.meta["effect_coulomb_j2"] == e.coulomb[1]
         ideal = anmpc.scenarios.random(seed)
-        assert ideal.effects is None and real.events == ideal.events  # a stream apart
+        # A stream apart: the same events, a payload's weight in the plant's gravity aside.
+        without_weight = [dataclasses.replace(e, gravity=None) if isinstance(e, anmpc.ParamChange) else e
+                          for e in real.events]
+        assert ideal.effects is None and tuple(without_weight) == ideal.events
         assert anmpc.scenarios.random(seed, effects="realistic").effects == e  # a pure function
     with pytest.raises(ValueError, match="^effects: "):
         anmpc.scenarios.random(0, effects="rough")

@@ -1,6 +1,7 @@
 // Trajectories and the whole-run simulator (the GIL is released while it runs).
 #include <iterator>
 #include <memory>
+#include <optional>
 
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
@@ -79,14 +80,16 @@ SensorFault sensor_fault_kind(const std::string& kind) {
   throw std::invalid_argument("events: SensorFault.kind must be 'stuck' or 'dropout' (got '" + kind + "')");
 }
 
-using ParamChanges = std::vector<std::pair<double, ArmParams>>;
+using ParamChanges = std::vector<std::tuple<double, ArmParams, std::optional<Vec2>>>;
 using Faults = std::vector<std::tuple<double, int, double>>;
 using SensorFaults = std::vector<std::tuple<double, double, int, std::string>>;
 
-// The events as Python writes them: (t, params), (t, joint, gain), (t, duration, joint, kind).
+// The events as Python writes them: (t, params, gravity or None), (t, joint, gain), (t, duration, joint, kind).
 void set_events(SimulationSetup& setup, const ParamChanges& changes, const Faults& faults,
                 const SensorFaults& sensor_faults) {
-  for (const auto& [t, p] : changes) setup.param_changes.push_back({t, p});
+  for (const auto& [t, p, gravity] : changes) {
+    setup.param_changes.push_back({t, p, gravity.has_value(), gravity.value_or(Vec2::Zero())});
+  }
   for (const auto& [t, joint, gain] : faults) setup.faults.push_back({t, joint, gain});
   for (const auto& [t, duration, joint, kind] : sensor_faults) {
     setup.sensor_faults.push_back({t, duration, joint, sensor_fault_kind(kind)});

@@ -69,7 +69,9 @@ struct PlantEvents {
 
   void apply(std::int64_t k, PhysicalPlant& plant) {
     while (next_change < s.param_changes.size() && step_of(s.param_changes[next_change], s.dt) <= k) {
-      plant.set_params(s.param_changes[next_change++].params);
+      const ParamChangeEvent& change = s.param_changes[next_change++];
+      plant.set_params(change.params);
+      if (change.sets_gravity) plant.set_gravity(change.gravity);
     }
     while (next_fault < s.faults.size() && step_of(s.faults[next_fault], s.dt) <= k) {
       const ActuatorFaultEvent& f = s.faults[next_fault++];
@@ -158,6 +160,7 @@ std::string validation_error(const SimulationSetup& s) {
     if (!in_run(e.time)) out << "events: time must be in [0, duration=" << duration << ") (got " << e.time << ")";
     else if (e.time <= last_change) out << "events: must be sorted by time, without two of a kind at once (ParamChange at t=" << e.time << ")";
     else if (const std::string err = validation_error(e.params); !err.empty()) out << "events: ParamChange.params." << err;
+    else if (e.sets_gravity && !e.gravity.allFinite()) out << "events: ParamChange.gravity: must be finite";
     if (out.tellp() > 0) return out.str();
     last_change = e.time;
   }

@@ -11,7 +11,7 @@ import numpy as np
 
 from . import extras
 from .result_table import MODE_NAMES
-from .scenarios import TABLE_II
+from .plant import TABLE_II
 
 if TYPE_CHECKING:  # pragma: no cover
     from .results import SimResult

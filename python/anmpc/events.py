@@ -5,10 +5,11 @@ rules across events (times, order, overlaps) are the core's."""
 from __future__ import annotations
 
 import dataclasses
-from typing import Union
+import math
+from typing import Optional, Tuple, Union
 
 from . import _core
-from .config import _as_int, _is_number
+from .config import _as_int, _as_pair, _is_number
 
 ArmParams = _core.ArmParams
 
@@ -21,15 +22,23 @@ def _as_time(owner: str, name: str, value) -> float:
 
 @dataclasses.dataclass(frozen=True)
 class ParamChange:
-    """The plant's parameters become `params` at time `t` (a period boundary)."""
+    """The plant's parameters become `params` at time `t` (a period boundary);
+    with `gravity` (G1, G2) [N m], so does the plant's gravity of its tilted
+    base (a payload's weight: PlantEffects.gravity_direction stays)."""
 
     t: float
     params: ArmParams
+    gravity: Optional[Tuple[float, float]] = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "t", _as_time("ParamChange", "t", self.t))
         if not isinstance(self.params, ArmParams):
             raise ValueError("events: ParamChange.params must be an ArmParams")
+        if self.gravity is not None:
+            gravity = _as_pair("events: ParamChange.gravity", self.gravity)
+            if not all(math.isfinite(g) for g in gravity):
+                raise ValueError(f"events: ParamChange.gravity must be finite, got {gravity}")
+            object.__setattr__(self, "gravity", gravity)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -6,16 +6,17 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Optional, Tuple, Union
+from typing import Optional, Union
 
 from . import _core
-from .config import _as_int, _as_pair, _is_number
+from .config import Pair, _as_int, _as_pair, _is_number
 
-Pair = Tuple[float, float]
 G = 9.81  # m/s^2
 
-# Table II, the paper's arm: what PlantEffects.tilted takes by default.
-_TABLE_II = dict(m1=0.990, m2=0.687, l1=0.243, lc1=0.0404, lc2=0.0911)
+# The arm of Table II as physical quantities: what PlantEffects.tilted takes
+# by default, and the arm the random payloads are added to.
+TABLE_II = dict(m1=0.990, m2=0.687, l1=0.243, l2=0.266, lc1=0.0404, lc2=0.0911,
+                I1=0.0116, I2=0.0116, mu1=0.0390, mu2=0.0350)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -71,8 +72,8 @@ class PlantEffects:
             raise ValueError(error)
 
     @classmethod
-    def tilted(cls, angle: float, direction: float, *, m1: float = _TABLE_II["m1"], m2: float = _TABLE_II["m2"],
-               l1: float = _TABLE_II["l1"], lc1: float = _TABLE_II["lc1"], lc2: float = _TABLE_II["lc2"],
+    def tilted(cls, angle: float, direction: float, *, m1: float = TABLE_II["m1"], m2: float = TABLE_II["m2"],
+               l1: float = TABLE_II["l1"], lc1: float = TABLE_II["lc1"], lc2: float = TABLE_II["lc2"],
                **effects) -> "PlantEffects":
         """Gravity of a base tilted by `angle` [rad], pulling in the plane
         along `direction` [rad from the x axis]: G1 = g sin(angle) (m1 lc1 +

@@ -136,7 +136,7 @@ class Scenario:
 
 def core_setup(scenario: Scenario, steps: int, max_log_bytes: int) -> _core.SimulationSetup:
     """The run as the core takes it (_core.simulate), every field by name."""
-    changes = [(e.t, e.params) for e in scenario.events if isinstance(e, ParamChange)]
+    changes = [(e.t, e.params, e.gravity) for e in scenario.events if isinstance(e, ParamChange)]
     faults = [(e.t, e.joint, e.gain) for e in scenario.events if isinstance(e, ActuatorFault)]
     sensors = [(e.t, e.duration, e.joint, e.kind) for e in scenario.events if isinstance(e, SensorFault)]
     # Out-of-range whole numbers reach the core clamped, to be refused there with its message.

@@ -8,10 +8,10 @@ from typing import Optional, Tuple, Union
 import numpy as np
 
 from . import _core
-from .config import ControllerConfig, _as_int, _is_number
+from .config import ControllerConfig, Pair, _as_int, _is_number
 from .metrics import PARAM_NAMES
 from .scenario import ActuatorFault, ParamChange, Scenario
-from .plant import PlantEffects
+from .plant import G, TABLE_II, PlantEffects
 from .sensor import Encoder
 
 ArmParams = _core.ArmParams
@@ -58,10 +58,6 @@ def paper(
     )
 
 
-# The arm of Table II as physical quantities: the random payloads are point
-# masses added to its second link.
-TABLE_II = dict(m1=0.990, m2=0.687, l1=0.243, l2=0.266, lc1=0.0404, lc2=0.0911,
-                I1=0.0116, I2=0.0116, mu1=0.0390, mu2=0.0350)
 
 FAMILIES = ("cosine", "sines", "point_to_point")
 FAULT_KINDS = ("none", "total", "partial")
@@ -144,7 +140,7 @@ def random(
     effects: "none" (the ideal arm), a PlantEffects, or "realistic": drawn per
     run (a stream of its own too) Coulomb friction 0-0.2 N m and rotor
     inertia 0-0.02 kg m^2 per joint, a base tilted 0-3 degrees in a uniform
-    direction (Table II's masses: a payload's weight is not in it), an
+    direction (Table II's masses, and a payload's weight while it is held), an
     actuator lag of 0-3 ms, a delay of 0 or 1 period and torque noise of
     0-0.02 N m; the draws in meta (effect_*).
     """
@@ -160,7 +156,7 @@ def random(
         raise ValueError(f"initial_error: must be in [0, 0.9] (got {initial_error!r})")
     config = controller if controller is not None else ControllerConfig()
     initial = _initial_estimate(seed, float(initial_error))
-    plant_effects = _plant_effects(seed, effects)
+    plant_effects, pull = _plant_effects(seed, effects)
     rng = np.random.default_rng(seed)
     if family == "mixed":
         family = FAMILIES[rng.integers(len(FAMILIES))]
@@ -172,7 +168,7 @@ def random(
                 **{f"effect_{k}": v for k, v in _effect_draws(plant_effects).items()},
                 **{f"initial_{name}": float(v) for name, v in zip(PARAM_NAMES, initial.to_array())})
 
-    events = _payload_events(rng, duration, meta)
+    events = _payload_events(rng, duration, meta, lambda m, r: _payload_gravity(plant_effects, pull, m, r))
     kind = FAULT_KINDS[rng.integers(len(FAULT_KINDS))] if fault == "any" else fault
     joint = int(rng.integers(1, 3))
     fault_time = rng.uniform(earliest, duration - margin) if duration - margin > earliest else np.nan
@@ -201,19 +197,39 @@ def _initial_estimate(seed: int, error: float) -> ArmParams:
 EFFECTS = ("none", "realistic")
 
 
-def _plant_effects(seed: int, effects) -> PlantEffects:
-    """The run's plant effects: given, none, or drawn from realistic ranges."""
+def _plant_effects(seed: int, effects) -> Tuple[PlantEffects, float]:
+    """The run's plant effects (given, none, or drawn from realistic ranges)
+    and the drawn tilt's in-plane pull g sin(tilt) [m/s^2] (0 unless drawn)."""
     if isinstance(effects, PlantEffects):
-        return effects
+        return effects, 0.0
     _choice("effects", effects, EFFECTS)
     if effects == "none":
-        return PlantEffects()
+        return PlantEffects(), 0.0
     rng = np.random.default_rng([seed, 0xEFFEC7])  # a stream apart from the scenario's draws
     coulomb, armature = rng.uniform(0.0, 0.2, 2), rng.uniform(0.0, 0.02, 2)
     tilt, direction = np.radians(rng.uniform(0.0, 3.0)), rng.uniform(-np.pi, np.pi)
-    return PlantEffects.tilted(tilt, direction, coulomb=tuple(coulomb), armature=tuple(armature),
-                               actuator_lag=rng.uniform(0.0, 0.003), torque_delay=int(rng.integers(0, 2)),
-                               torque_noise=rng.uniform(0.0, 0.02), seed=seed)
+    drawn = PlantEffects.tilted(tilt, direction, coulomb=tuple(coulomb), armature=tuple(armature),
+                                actuator_lag=rng.uniform(0.0, 0.003), torque_delay=int(rng.integers(0, 2)),
+                                torque_noise=rng.uniform(0.0, 0.02), seed=seed)
+    return drawn, G * np.sin(tilt)
+
+
+def _payload_gravity(effects: PlantEffects, pull: float, mass: float, position: float) -> Optional[Pair]:
+    """The plant's gravity while link 2 holds a point mass `mass` [kg] at
+    `position` [m] from joint 2: the tilt's, plus the mass's weight; None
+    when no tilt was drawn."""
+    if pull == 0.0:
+        return None
+    g1, g2 = effects.gravity
+    return (g1 + pull * mass * TABLE_II["l1"], g2 + pull * mass * position)
+
+
+def _paper_payload_as_point_mass() -> Pair:
+    """The point mass (m, r) on link 2 that turns the paper's nominal arm into
+    its payload arm: dc2 = m r^2 and dc3 = m l1 r (0.923 kg at 0.148 m)."""
+    change = ArmParams.payload().to_array() - ArmParams.nominal().to_array()
+    position = TABLE_II["l1"] * change[1] / change[2]
+    return change[2] / (TABLE_II["l1"] * position), position
 
 
 def _effect_draws(effects: PlantEffects) -> dict:
@@ -226,9 +242,10 @@ def _effect_draws(effects: PlantEffects) -> dict:
     return draws
 
 
-def _payload_events(rng, duration: float, meta: dict) -> list:
+def _payload_events(rng, duration: float, meta: dict, gravity_holding) -> list:
     """The payload's draws (always made, so the fault's draws after them do
-    not depend on whether there is one) and its events; meta records them."""
+    not depend on whether there is one) and its events, the plant's gravity
+    `gravity_holding(mass, position)` with it; meta records them."""
     events = []
     payload = PAYLOAD_KINDS[rng.integers(len(PAYLOAD_KINDS))]
     start = rng.uniform(0.05, 0.8) * duration
@@ -236,9 +253,10 @@ def _payload_events(rng, duration: float, meta: dict) -> list:
     mass, position = rng.uniform(0.2, 1.5), rng.uniform(0.1, TABLE_II["l2"])
     if payload != "none":
         held = ArmParams.payload() if payload == "paper" else with_point_mass(mass, position)
-        events.append(ParamChange(start, held))
+        point = _paper_payload_as_point_mass() if payload == "paper" else (mass, position)
+        events.append(ParamChange(start, held, gravity_holding(*point)))
         if end < duration:
-            events.append(ParamChange(end, ArmParams.nominal()))
+            events.append(ParamChange(end, ArmParams.nominal(), gravity_holding(0.0, 0.0)))
         meta.update(payload=payload, payload_start=start, payload_end=end)
         if payload == "point_mass":
             meta.update(payload_mass=mass, payload_position=position)

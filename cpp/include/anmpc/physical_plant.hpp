@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -48,6 +49,9 @@ class PhysicalPlant {
   const Vec4& step(const Vec2& tau) noexcept;
   void set_params(const ArmParams& params) { ideal_.set_params(params); }
   void set_fault_gains(const Vec2& gains) { ideal_.set_fault_gains(gains); }
+  // The gravity (G1, G2) of effects().gravity_direction from now on (a
+  // payload's weight); an ideal plant leaves Plant's path for good.
+  void set_gravity(const Vec2& gravity) noexcept;
 
   // The joints' acceleration with the torque `delivered` at the joints (after
   // the actuator), in the plant's state now (its stiction included).
@@ -71,16 +75,39 @@ class PhysicalPlant {
     Vec2 acceleration;
     Vec2 hold;  // the torque friction must supply to keep a stuck joint at rest
   };
-  Stage stage(const Vec2& position, const Vec2& velocity, const Vec2& delivered) const noexcept;
+  struct Pose {
+    ElbowAngle elbow;  // theta2
+    ElbowAngle base;   // theta1 - gravity_direction
+  };
+  // The trig of positions near `origin`, from that of origin itself.
+  struct Trig {
+    ElbowShift elbow, base;
+    Vec2 origin;
+    Real direction;
+    Pose at(const Vec2& position) const noexcept {
+      const Vec2 shift = position - origin;
+      return Pose{near(elbow, shift(1), position(1)), near(base, shift(0), position(0) - direction)};
+    }
+    static ElbowAngle near(const ElbowShift& from, Real delta, Real absolute) noexcept {
+      return std::fabs(delta) <= ElbowShift::max_shift ? from.at(delta) : ElbowAngle(absolute);
+    }
+  };
+  struct LagFactors {
+    Real half, whole, mean;
+  };
+  static LagFactors lag_over(Real lag, Real h) noexcept;
+  Trig trig_from(const Vec2& position) const noexcept;
+  Stage stage(const Pose& pose, const Vec2& velocity, const Vec2& delivered) const noexcept;
   // The command as the actuator takes it this period: delayed, noisy, limited, times h.
   Vec2 actuator_input(const Vec2& tau) noexcept;
-  void unstick_what_slips(const Vec2& delivered) noexcept;
-  void substep(Real h, const Vec2& input) noexcept;
+  void unstick_what_slips(const Pose& pose, const Vec2& delivered) noexcept;
+  void substep(Real h, const Vec2& input, const Trig& trig) noexcept;
 
   Plant ideal_;  // the parameters and gains; and the whole plant when there is no effect
   PlantEffects effects_;
   bool ideal_only_;  // effects_.none(), decided once
   bool has_gravity_;
+  LagFactors lag_;
   Vec4 state_ = Vec4::Zero();
   Vec2 delivered_ = Vec2::Zero();  // the lag's state: the torque at the joints now
   Vec2 applied_ = Vec2::Zero();

@@ -23,6 +23,10 @@ ANMPC_NAMESPACE_BEGIN
 struct ParamChangeEvent {
   Real time;
   ArmParams params;
+  // A payload's weight on a tilted base: the plant's gravity (G1, G2) [N m]
+  // becomes `gravity` too, when set.
+  bool sets_gravity = false;
+  Vec2 gravity = Vec2::Zero();
 };
 struct ActuatorFaultEvent {
   Real time;
