@@ -51,40 +51,53 @@ def main():
     args = parser.parse_args()
     chain = anmpc.config.MOMENTUM_CHAIN if args.chain == "momentum" else {}
     config = anmpc.ControllerConfig(**{**chain, **json.loads(args.controller)})
-    print("| sensor | false alarms | isolation errors | missed (faulted runs) | missed, h <= 0.7 "
-          "| total delay median / p95 [ms] | partial delay median / p95 [ms] "
-          "| torque at rest, median RMS j1 / j2 [N m] | tracking RMS before the fault, median / p95 [rad] "
-          "| abs(h_hat - h) 1 s after the flag, median / p95 | law's estimate error c1 / c2 / c3 / mu1 / mu2 [%] |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print(HEADER.replace("| label |", "| sensor |"))
+    print(RULE)
     for name in args.sensor or SENSORS:
         runs = [anmpc.scenarios.random(seed, controller=config, initial_error=args.initial_error, effects=args.effects,
                                        sensor=anmpc.Encoder(seed=seed, **SENSORS[name]))
                 for seed in range(args.first_seed, args.first_seed + args.runs)]
         table = sweeps.sweep(runs, progress=False)
-        folder = args.out / name.replace(" ", "_").replace("/", "_").replace("^", "")
-        sweeps.write(table, folder)
-        s = sweeps.summary(table)
-        ok = table[table["error"] == ""]
-        faulted = ok[ok["fault"] != "none"]
-        delays = {}
-        for kind in ("total", "partial"):
-            rows = faulted[faulted["fault"] == kind]
-            values = rows["j1_delay"].where(rows["fault_joint"] == 1, rows["j2_delay"]).dropna()
-            delays[kind] = (values.median(), values.quantile(0.95)) if len(values) else (None, None)
-        rest = s["rest_torque_rms_median"]
-        low_h = faulted[faulted["fault_gain"] <= 0.7]
-        missed_low = int((low_h["j1_missed"] | low_h["j2_missed"]).sum())
-        rms = ok[["rms_error_j1", "rms_error_j2"]].max(axis=1)
-        sized = faulted["j1_h_hat"].where(faulted["fault_joint"] == 1, faulted["j2_h_hat"])
-        size_error = (sized - faulted["fault_gain"]).abs().dropna()
-        print(f"| {name} | {s['false_alarms']} / {s['runs']} ({100 * s['false_alarm_rate']:.1f} %) "
-              f"| {s['isolation_errors']} | {s['missed']} / {s['faulted_runs']} | {missed_low} / {len(low_h)} "
-              f"| {_cell(delays['total'][0])} / {_cell(delays['total'][1])} "
-              f"| {_cell(delays['partial'][0])} / {_cell(delays['partial'][1])} "
-              f"| {_cell(rest['joint1'], 1)} / {_cell(rest['joint2'], 1)} "
-              f"| {rms.median():.2g} / {rms.quantile(0.95):.2g} "
-              f"| {_cell(size_error.median(), 1)} / {_cell(size_error.quantile(0.95), 1)} "
-              f"| {_estimate_errors(ok)} |", flush=True)
+        sweeps.write(table, args.out / folder_name(name))
+        print(row(name, table), flush=True)
+
+
+def folder_name(label: str) -> str:
+    return label.replace(" ", "_").replace("/", "_").replace("^", "")
+
+
+HEADER = ("| label | false alarms | isolation errors | missed (faulted runs) | missed, h <= 0.7 "
+          "| total delay median / p95 [ms] | partial delay median / p95 [ms] "
+          "| torque at rest, median RMS j1 / j2 [N m] | tracking RMS before the fault, median / p95 [rad] "
+          "| abs(h_hat - h) 1 s after the flag, median / p95 | law's estimate error c1 / c2 / c3 / mu1 / mu2 [%] "
+          "| lost the path (> 0.5 rad) / stopped for it |")
+RULE = "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+
+
+def row(label: str, table) -> str:
+    """One Markdown row of a sweep's table (the columns of HEADER)."""
+    s = sweeps.summary(table)
+    ok = table[table["error"] == ""]
+    faulted = ok[ok["fault"] != "none"]
+    delays = {}
+    for kind in ("total", "partial"):
+        rows = faulted[faulted["fault"] == kind]
+        values = rows["j1_delay"].where(rows["fault_joint"] == 1, rows["j2_delay"]).dropna()
+        delays[kind] = (values.median(), values.quantile(0.95)) if len(values) else (None, None)
+    rest = s["rest_torque_rms_median"]
+    low_h = faulted[faulted["fault_gain"] <= 0.7]
+    missed_low = int((low_h["j1_missed"] | low_h["j2_missed"]).sum())
+    rms = ok[["rms_error_j1", "rms_error_j2"]].max(axis=1)
+    sized = faulted["j1_h_hat"].where(faulted["fault_joint"] == 1, faulted["j2_h_hat"])
+    size_error = (sized - faulted["fault_gain"]).abs().dropna()
+    return (f"| {label} | {s['false_alarms']} / {s['runs']} ({100 * s['false_alarm_rate']:.1f} %) "
+            f"| {s['isolation_errors']} | {s['missed']} / {s['faulted_runs']} | {missed_low} / {len(low_h)} "
+            f"| {_cell(delays['total'][0])} / {_cell(delays['total'][1])} "
+            f"| {_cell(delays['partial'][0])} / {_cell(delays['partial'][1])} "
+            f"| {_cell(rest['joint1'], 1)} / {_cell(rest['joint2'], 1)} "
+            f"| {rms.median():.2g} / {rms.quantile(0.95):.2g} "
+            f"| {_cell(size_error.median(), 1)} / {_cell(size_error.quantile(0.95), 1)} "
+            f"| {_estimate_errors(ok)} | {s['lost_path']} / {s['stopped_lost']} |")
 
 
 def _estimate_errors(ok) -> str:

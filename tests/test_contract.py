@@ -162,7 +162,7 @@ def test_step_info_matches_what_simulate_logs():
 def test_statuses_are_int_enums_named_in_the_core():
     result = anmpc.simulate(anmpc.Scenario(duration=0.05))
     assert (result.mode == anmpc.Mode.ANMPC).all() and (result.reason == anmpc.StopReason.none).all()
-    assert list(anmpc.StopReason.__members__)[-3:] == ["wrong_step", "invalid_config", "inactive"]
+    assert list(anmpc.StopReason.__members__)[-4:] == ["wrong_step", "invalid_config", "inactive", "tracking_lost"]
     assert anmpc.result_table.REASON_NAMES == tuple(anmpc.StopReason.__members__)
     assert [int(m) for m in anmpc.EstimateStatus] == list(range(len(anmpc.EstimateStatus)))
 

@@ -68,3 +68,25 @@ def test_a_refused_config_names_its_field_and_keeps_the_old_one():
     assert not controller.active and controller.config.horizon == 10
     with pytest.raises(ValueError, match="^config: "):
         controller.configure("momentum")
+
+
+def test_lost_tracking_stops_the_momentum_chain_and_excites_the_paper_chain():
+    # An arm that stays at 0 while the path steps to 1 rad at 0.5 s trips
+    # both (trip_error 0.5 rad): the paper's chain excites, the real-sensor
+    # preset stops with its reason and leaves the torque off from then on.
+    results = {}
+    for name, config in (("paper", anmpc.ControllerConfig()), ("momentum", anmpc.ControllerConfig.momentum_chain())):
+        controller = anmpc.Controller(config)
+        modes, reasons, torques = [], [], []
+        for k in range(800):
+            t = k * config.dt
+            desired = (1.0 if t >= 0.5 else 0.0, 0.0)
+            tau = controller.update(t, (0.0, 0.0), desired, desired)
+            modes.append(controller.mode.name), reasons.append(controller.reason.name), torques.append(tau)
+        results[name] = (modes, reasons, np.array(torques))
+    modes, reasons, _ = results["paper"]
+    assert "EXCITATION" in modes and "SAFE_STOP" not in modes
+    modes, reasons, torques = results["momentum"]
+    first = modes.index("SAFE_STOP")
+    assert 500 <= first and reasons[first] == "tracking_lost" and "EXCITATION" not in modes
+    assert np.all(torques[first:] == 0.0)

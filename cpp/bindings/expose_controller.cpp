@@ -121,6 +121,7 @@ void expose_enums(py::module_& m) {
   expose_enum<Estimator>(m, "Estimator", estimator_names, "enum.Enum");
   expose_enum<Detector>(m, "Detector", detector_names, "enum.Enum");
   expose_enum<OnPartial>(m, "OnPartial", on_partial_names, "enum.Enum");
+  expose_enum<OnLostTracking>(m, "OnLostTracking", on_lost_tracking_names, "enum.Enum");
   expose_enum<Pairing>(m, "Pairing", pairing_names, "enum.Enum");
   expose_enum<OnFault>(m, "OnFault", on_fault_names, "enum.Enum");
   expose_enum<ModeMethod>(m, "ModeMethod", mode_method_names, "enum.Enum");

@@ -185,6 +185,7 @@ ControllerConfig momentum_chain_config() noexcept {
   config.estimator = Estimator::momentum;
   config.detector = Detector::residual;
   config.hold_horizon = 0.15;  // s
+  config.on_lost_tracking = OnLostTracking::stop;
   return config;
 }
 

@@ -6,6 +6,14 @@ ANMPC_NAMESPACE_BEGIN
 
 namespace {
 
+// Joint 1's row describes a whole arm (c1, c2, c3 and mu1): physical when that
+// arm is, whatever mu2. Joint 2's row (c2, c3, mu2) fits some physical arm
+// whenever c2 > 0 and mu2 >= 0 (any c3 with a large enough c1).
+bool physical_row1(const Vec4& p1) noexcept { return ArmParams{p1(0), p1(1), p1(2), p1(3), 0.0}.is_physical(); }
+bool physical_row2(const Vec3& p2) noexcept {
+  return std::isfinite(p2(1)) && ArmParams{1.0, p2(0), 0.0, 0.0, p2(2)}.is_physical();
+}
+
 Vec4 joint1_from_point_mass(const ArmParams& p, const Vec3& p2) noexcept {
   // P1 pins its parameters down more slowly than P2. Until it has, joint 1's
   // model follows P2 as if the change were a point mass m at s on link 2: it
@@ -66,12 +74,20 @@ void MomentumChain::estimate(const ChainStep& step, StepInfo& info) noexcept {
   info.status_p2 = momentum_.status_p2();
   if (info.status_p1 == EstimateStatus::ok) info.raw_p1 = momentum_.p1();
   if (info.status_p2 == EstimateStatus::ok) info.raw_p2 = momentum_.p2();
-  // A flagged joint's row no longer describes the arm alone: keep its last fit.
-  if (info.status_p1 == EstimateStatus::ok && !info.fault[0]) fitted_p1_ = info.raw_p1;
-  if (info.status_p2 == EstimateStatus::ok && !info.fault[1]) fitted_p2_ = info.raw_p2;
-  refitted_[0] = refitted_[0] || info.status_p1 == EstimateStatus::ok;
-  refitted_[1] = refitted_[1] || info.status_p2 == EstimateStatus::ok;
-  if (refitted_[1] && !refitted_[0] && !info.fault[0]) fitted_p1_ = joint1_from_point_mass(step.initial_estimate, fitted_p2_);
+  // A flagged joint's row no longer describes the arm alone: keep its last
+  // fit. So is a fit that describes no physical arm (an unmodelled effect
+  // absorbed, as gravity's hold torque during rests): the residual and the
+  // law never see it, and the chain keeps the last physical one.
+  const bool take_p1 = info.status_p1 == EstimateStatus::ok && physical_row1(info.raw_p1);
+  const bool take_p2 = info.status_p2 == EstimateStatus::ok && physical_row2(info.raw_p2);
+  if (take_p1 && !info.fault[0]) fitted_p1_ = info.raw_p1;
+  if (take_p2 && !info.fault[1]) fitted_p2_ = info.raw_p2;
+  refitted_[0] = refitted_[0] || take_p1;
+  refitted_[1] = refitted_[1] || take_p2;
+  if (refitted_[1] && !refitted_[0] && !info.fault[0]) {
+    const Vec4 follower = joint1_from_point_mass(step.initial_estimate, fitted_p2_);
+    if (physical_row1(follower)) fitted_p1_ = follower;
+  }
   if (refitted_[0] && refitted_[1]) refit_wait_ = 0;
   if (refit_wait_ > 0) --refit_wait_;
 }
@@ -84,8 +100,9 @@ void MomentumChain::detect(const ChainStep& step, const Vec4&, const Vec3&, Step
     // A fit that has absorbed its joint's fault holds c / h: scaled back by
     // h it is the arm's model again, for the residual and the law.
     const int flagged = residual_.compare_fits(fitted_p1_.segment<2>(1), fitted_p2_.head<2>());
-    if (flagged == 0) fitted_p1_ *= residual_.h_hat()(0);
-    if (flagged == 1) fitted_p2_ *= residual_.h_hat()(1);
+    // (A gain of zero would scale it to no arm at all: then it stays.)
+    if (flagged == 0 && residual_.h_hat()(0) > 0.0) fitted_p1_ *= residual_.h_hat()(0);
+    if (flagged == 1 && residual_.h_hat()(1) > 0.0) fitted_p2_ *= residual_.h_hat()(1);
   }
   record_verdict(info);
 }

@@ -10,7 +10,8 @@ Supervisor::Supervisor(const ControllerConfig& c) noexcept
       duration_(c.excitation_duration),
       estimates_needed_(c.mode_filter.min_fill),
       amplitude_(c.excitation_amplitude),
-      frequency_(c.excitation_frequency) {}
+      frequency_(c.excitation_frequency),
+      stop_when_lost_(c.on_lost_tracking == OnLostTracking::stop) {}
 
 void Supervisor::reset() noexcept {
   mode_ = Mode::anmpc;
@@ -57,8 +58,8 @@ Mode Supervisor::update(Real t, const Vec2& error, const Vec2& velocity, bool fa
     return mode_;
   }
   if (!lost) trip_armed_ = true;
-  if (lost && fault_flagged) {
-    stop(StopReason::actuator_fault);
+  if (lost && (fault_flagged || stop_when_lost_)) {
+    stop(fault_flagged ? StopReason::actuator_fault : StopReason::tracking_lost);
     return mode_;
   }
   if (lost && trip_armed_) {

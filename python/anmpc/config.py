@@ -23,6 +23,7 @@ _CORE_ENUMS = {
     "estimator": _core.Estimator,
     "detector": _core.Detector,
     "on_partial": _core.OnPartial,
+    "on_lost_tracking": _core.OnLostTracking,
     "mode_method": _core.ModeMethod,
 }
 _CHOICES = {name: tuple(enum.__members__) for name, enum in _CORE_ENUMS.items()}
@@ -92,6 +93,7 @@ class ControllerConfig:
     excitation_amplitude: Pair = tuple(_CORE.excitation_amplitude)  # type: ignore[assignment]
     excitation_frequency: float = _CORE.excitation_frequency
     excitation_duration: float = _CORE.excitation_duration
+    on_lost_tracking: str = _CORE.on_lost_tracking.name
     tau_max: Union[None, float, Pair] = None  # the core's (inf, inf)
 
     # The estimation and detection chain: ("paper", "paper") or ("momentum",

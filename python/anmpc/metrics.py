@@ -24,11 +24,14 @@ from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 
+from . import _core
+
 PARAM_NAMES = ("c1", "c2", "c3", "mu1", "mu2")
 DRIVEN_TORQUE = 0.1  # N m
 REST_SETTLE = 0.1  # s
 ESTIMATE_SETTLE = 2.0  # s after each change of the true parameters
 SIZE_DELAY = 1.0  # s after a flag at which the fault size is read
+LOST_PATH = 0.5  # rad: a healthy run further from its path than this has lost the arm
 # Thresholds, as multiples of the configured one, at which the ROC is sampled.
 ROC_SCALES = tuple(float(s) for s in np.geomspace(0.25, 4.0, 9))
 
@@ -122,6 +125,10 @@ def run_row(result, *, settle: float = ESTIMATE_SETTLE) -> Dict[str, float]:
     error = result.error
     for i in (0, 1):
         row[f"rms_error_j{i + 1}"] = float(np.sqrt(np.mean(error[healthy, i] ** 2))) if healthy.any() else math.nan
+    # Lost the path: how far from it the arm got before any fault and flag,
+    # and whether the controller stopped for it (on_lost_tracking = stop).
+    row["max_error_healthy"] = float(np.abs(error[healthy]).max()) if healthy.any() else math.nan
+    row["stopped_lost"] = bool((result.reason == _core.StopReason.tracking_lost).any())
     if faults:
         joint, (failed_at, _gain) = min(faults.items(), key=lambda item: item[1][0])
         until = flags[joint] if flags[joint] is not None else math.inf

@@ -20,7 +20,7 @@ from typing import Any, Dict, Iterable, List, Optional
 import numpy as np
 
 from . import extras
-from .metrics import roc, run_row
+from .metrics import LOST_PATH, roc, run_row
 from .scenario import Scenario
 from .simulation import simulate
 from .sweep_figures import sweep_figures
@@ -123,6 +123,10 @@ def summary(table) -> Dict[str, Any]:
         "rest_torque_rms_median": {f"joint{j}": _finite_median(ok[f"rest_torque_rms_j{j}"]) for j in (1, 2)},
         "rest_torque_rms_p95": {f"joint{j}": _finite_quantile(ok[f"rest_torque_rms_j{j}"], 95) for j in (1, 2)},
         "rms_error_median": {f"joint{j}": _finite_median(ok[f"rms_error_j{j}"]) for j in (1, 2)},
+        # Runs that lost the path before any fault or flag (over 0.5 rad), and
+        # those the controller stopped for it.
+        "lost_path": int((ok["max_error_healthy"] > LOST_PATH).sum()),
+        "stopped_lost": int(ok["stopped_lost"].sum()),
         "delay": {},
         "delay_raw": {},
     }

@@ -31,6 +31,12 @@ constexpr const char* detector_names[] = {"paper", "residual"};
 // What a partial fault (residual detector) leads to.
 enum class OnPartial { compensate, stop };
 constexpr const char* on_partial_names[] = {"compensate", "stop"};
+// What lost tracking (trip_error, trip_velocity) does: the paper's excitation
+// fallback, (19) and (20), or a safe stop (reason tracking_lost), which an arm
+// whose model lacks what drives it off the path needs: excitation then only
+// drives it further, at full amplitude, for as long as it runs.
+enum class OnLostTracking { excite, stop };
+constexpr const char* on_lost_tracking_names[] = {"excite", "stop"};
 
 struct ControllerConfig {
   static constexpr Real unbounded = std::numeric_limits<Real>::infinity();
@@ -57,6 +63,7 @@ struct ControllerConfig {
   Vec2 excitation_amplitude{10.0, 6.0};
   Real excitation_frequency = 5.0;  // rad/s: tau_i = -A_i sin(w t)
   Real excitation_duration = 1.0;   // s
+  OnLostTracking on_lost_tracking = OnLostTracking::excite;
 
   Vec2 tau_max{unbounded, unbounded};  // per-joint saturation; unbounded = none
 
@@ -103,6 +110,7 @@ struct ControllerConfig {
   X(excitation_amplitude, excitation_amplitude)                 \
   X(excitation_frequency, excitation_frequency)                 \
   X(excitation_duration, excitation_duration)                   \
+  X(on_lost_tracking, on_lost_tracking)                         \
   X(tau_max, tau_max)                                           \
   X(hold_horizon, hold_horizon)                                 \
   X(estimator, estimator)                                       \

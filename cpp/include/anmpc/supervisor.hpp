@@ -25,11 +25,12 @@ enum class StopReason : std::uint8_t {
   wrong_step,  // step() on a config with exact differentiation, or step_exact() on a backward one
   invalid_config,  // built from an invalid config or estimate (builds without exceptions)
   inactive,        // configured but not (or no longer) activated: Controller::activate starts it
+  tracking_lost,   // the error passed trip_error (or trip_velocity), with on_lost_tracking = stop
 };
 constexpr const char* stop_reason_names[] = {
     "none", "actuator_fault", "non_finite_measurement", "angle_out_of_range",
     "non_finite_desired", "time_not_advancing", "non_finite_torque", "wrong_step",
-    "invalid_config", "inactive"};
+    "invalid_config", "inactive", "tracking_lost"};
 
 class Supervisor {
  public:
@@ -67,6 +68,7 @@ class Supervisor {
   int estimates_needed_;
   Vec2 amplitude_;
   Real frequency_;
+  bool stop_when_lost_;
 
   Mode mode_ = Mode::anmpc;
   StopReason reason_ = StopReason::none;
