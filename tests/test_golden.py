@@ -26,35 +26,55 @@ FIELDS = ("tau", "estimate", "statistic", "v", "raw_p1", "raw_p2", "h_hat", "res
           "fault_kind", "mode", "reason", "theta")
 
 
-def _runs():
-    momentum = anmpc.ControllerConfig.momentum_chain()
+def _momentum_runs(prefix: str, momentum: anmpc.ControllerConfig) -> dict:
     encoder = anmpc.Encoder(counts_per_rev=2**16, seed=3)
     runs = {
-        "paper": lambda: anmpc.scenarios.paper(),
-        "paper_fault_joint1": lambda: anmpc.scenarios.paper(fault_joint=1, fault_time=15.0, duration=20.0),
-        "paper_no_fault": lambda: anmpc.scenarios.paper(fault_time=None, duration=20.0),
-        "momentum_paper": lambda: anmpc.scenarios.paper(controller=momentum),
-        "momentum_paper_encoder": lambda: dataclasses.replace(
+        f"{prefix}_paper": lambda: anmpc.scenarios.paper(controller=momentum),
+        f"{prefix}_paper_encoder": lambda: dataclasses.replace(
             anmpc.scenarios.paper(controller=momentum, duration=27.0), sensor=encoder),
     }
     for seed in range(5):
-        runs[f"random_{seed}"] = (lambda s=seed: anmpc.scenarios.random(s, duration=15.0))
-        runs[f"momentum_random_{seed}"] = (lambda s=seed: anmpc.scenarios.random(
+        runs[f"{prefix}_random_{seed}"] = (lambda s=seed: anmpc.scenarios.random(
             s, duration=15.0, controller=momentum,
             sensor=anmpc.Encoder(counts_per_rev=2**16, seed=s)))
     return runs
 
 
+def _runs():
+    runs = {
+        "paper": lambda: anmpc.scenarios.paper(),
+        "paper_fault_joint1": lambda: anmpc.scenarios.paper(fault_joint=1, fault_time=15.0, duration=20.0),
+        "paper_no_fault": lambda: anmpc.scenarios.paper(fault_time=None, duration=20.0),
+    }
+    for seed in range(5):
+        runs[f"random_{seed}"] = (lambda s=seed: anmpc.scenarios.random(s, duration=15.0))
+    runs.update(_momentum_runs("momentum", anmpc.ControllerConfig.momentum_chain()))
+    # Without the fits' prior (2026-12-18), the momentum chain runs as it did
+    # before it, bit for bit: these are the preset's hashes of then.
+    runs.update(_momentum_runs("momentum_no_prior", anmpc.ControllerConfig.momentum_chain(momentum_prior=0.0)))
+    return runs
+
+
 RUNS = _runs()
 
+# 2026-12-18: the momentum_* runs moved with the real-sensor preset's fits'
+# prior (momentum_prior = 0.2, a method change: docs/momentum.md); without it
+# (momentum_no_prior_*) the chain holds its hashes of before.
 GOLDEN = {
-    "momentum_paper": "1047df385da667a6320012a0a0325e82643216087c3a656bafd839b8549a39f9",
-    "momentum_paper_encoder": "77bd1892594f8d18bbbb47626e3d9f399e6876f82b5d22ba2ca8fd6068971a04",
-    "momentum_random_0": "3d671122e673b4d00e4b37c256260dc4d1d389d8c68c5708e03c99b2a9ed0af0",
-    "momentum_random_1": "6bff6c7a44570a34b10def4b639a4235ed70d9a3f5e9a1e57feee172e7022e94",
-    "momentum_random_2": "6bdc5c3395a0fb26399cecf689399579236c94b3d8fdfb372c210089128ed650",
-    "momentum_random_3": "40aa78b6a8c22e866259e2550d9b2b437291513c559ebe48bcd28b0c05b0f303",
-    "momentum_random_4": "40621e3062900d93d2f077ec1c739c92730c7a8c0a899e6102c490da606fa166",
+    "momentum_paper": "d1d64a9c0d97855abc55ea1fd469c674d9dd1b9f90cf266cafe43da43e74c6e4",
+    "momentum_paper_encoder": "22eb8498ee3e3a0c4649575fa567e704bfdbd0ea114087e4a5feed3e8e00e152",
+    "momentum_random_0": "d62772c0cbf8d4163d25df2103fd76dee565d27dfee51d8e9dd4db886f976036",
+    "momentum_random_1": "9c6c7d0a1c1a7d539d200db1f58c0bc36975e36440536605164db8d5eab66dbd",
+    "momentum_random_2": "ad8dda47dff2da4afb0f89fb622938c65056de37965bfd83bbd56ba8b8420441",
+    "momentum_random_3": "46e056e6a973f595e3fb817233e0c61eeff589e1c953b6e509d6b4a663a8284e",
+    "momentum_random_4": "bdff6c0eb6e877f43c300b4c806fa5f7aecbefe6fcf525a5e24804de2b9b3ce3",
+    "momentum_no_prior_paper": "1047df385da667a6320012a0a0325e82643216087c3a656bafd839b8549a39f9",
+    "momentum_no_prior_paper_encoder": "77bd1892594f8d18bbbb47626e3d9f399e6876f82b5d22ba2ca8fd6068971a04",
+    "momentum_no_prior_random_0": "3d671122e673b4d00e4b37c256260dc4d1d389d8c68c5708e03c99b2a9ed0af0",
+    "momentum_no_prior_random_1": "6bff6c7a44570a34b10def4b639a4235ed70d9a3f5e9a1e57feee172e7022e94",
+    "momentum_no_prior_random_2": "6bdc5c3395a0fb26399cecf689399579236c94b3d8fdfb372c210089128ed650",
+    "momentum_no_prior_random_3": "40aa78b6a8c22e866259e2550d9b2b437291513c559ebe48bcd28b0c05b0f303",
+    "momentum_no_prior_random_4": "40621e3062900d93d2f077ec1c739c92730c7a8c0a899e6102c490da606fa166",
     "paper": "d350a0c68e2a3ddf7b630489ae06883573b540365df1449579e324c519c9b4b3",
     "paper_fault_joint1": "562ecdd9bb139eaf1d12a67b3fdab7e41f59c59eb8aad970f35a07948a5abda4",
     "paper_no_fault": "c4015381e1db8e2440d59826405cddac6cb2e81aeea244159fc6745172e791fc",

@@ -93,3 +93,19 @@ def test_run_row_roc_columns_follow_the_statistic():
         else:
             crossing = 5.1 + scale / 8 * (n - 5100) * DT
             assert delay == pytest.approx(crossing - 5.0, abs=2 * DT)
+
+
+@pytest.mark.parametrize("on_lost_tracking", ["stop", "excite"])
+def test_a_healthy_run_that_loses_its_path_is_counted_and_stopped_or_excited(on_lost_tracking):
+    # A base tilted 3 degrees whose gravity the momentum chain does not model:
+    # this seed's point-to-point run drifts off its path at 13.5 s.
+    config = anmpc.ControllerConfig.momentum_chain(on_lost_tracking=on_lost_tracking)
+    effects = anmpc.PlantEffects.tilted(math.radians(3.0), -2.1)
+    scenario = anmpc.scenarios.random(3, controller=config, effects=effects, fault="none",
+                                      sensor=anmpc.Encoder(seed=3, counts_per_rev=2**16))
+    result = anmpc.simulate(scenario)
+    row = metrics.run_row(result)
+    assert row["max_error_healthy"] > metrics.LOST_PATH
+    assert row["max_error_healthy"] == pytest.approx(np.abs(result.theta - result.theta_des).max())
+    assert row["stopped_lost"] == (on_lost_tracking == "stop")
+    assert ((result.mode == anmpc.Mode.EXCITATION).any()) == (on_lost_tracking == "excite")

@@ -250,8 +250,11 @@ def test_seeded_sweep_rates():
 @pytest.mark.parametrize("sensor", [None, anmpc.Encoder(counts_per_rev=2**16)], ids=["ideal", "2^16"])
 def test_structural_test_finds_a_fault_the_fits_absorbed(sensor):
     """With the fast residual test switched off, a 50 % fault on joint 2 is
-    still found once P2 has absorbed it: P2's (c2, c3) are 2x joint 1's."""
-    config = CHAIN.replace(residual_significance=1e9)
+    still found once P2 has absorbed it: P2's (c2, c3) are 2x joint 1's.
+    Without the fits' prior: it holds P2 near the initial estimate, so the
+    fit absorbs the fault only in part and this backup does not flag it
+    within 5 s (the price of adapting from a wrong model; docs/momentum.md)."""
+    config = CHAIN.replace(residual_significance=1e9, momentum_prior=0.0)
     r = run(scenario_kwargs=dict(fault_time=None, payload_interval=None, duration=12.0), sensor=sensor,
             config=config, events=(anmpc.ActuatorFault(5.0, 2, 0.5),))
     flag = r.fault_time(2)
@@ -260,3 +263,21 @@ def test_structural_test_finds_a_fault_the_fits_absorbed(sensor):
     assert abs(r.h_hat[k, 1] - 0.5) <= 0.06
     assert r.fault_kind[-1, 1] == int(_core.FaultKind.partial)
     assert np.sqrt(np.mean(r.error[r.t > flag + 1.0] ** 2, axis=0)).max() < 1e-3
+
+
+def test_the_fits_prior_adapts_c1_and_mu1_from_a_wrong_model():
+    # From each parameter off by up to 30 % (2^16 counts/rev, healthy runs):
+    # without the prior P1's gate vetoes the fit while one parameter is
+    # poorly excited, and c1 and mu1 stay at their initial error; with it
+    # the well excited directions adapt (over 1,000 runs 11.4 -> 3.6 % and
+    # 11.2 -> 5.1 %, docs/momentum.md; these 20: 11.9 -> 4.2 % and 14.6 -> 11.9 %).
+    errors = {}
+    for prior in (0.0, CHAIN.momentum_prior):
+        config = CHAIN.replace(momentum_prior=prior)
+        rows = [anmpc.metrics.run_row(anmpc.simulate(anmpc.scenarios.random(
+            seed, controller=config, initial_error=0.3, fault="none",
+            sensor=anmpc.Encoder(counts_per_rev=2**16, seed=seed)))) for seed in range(20)]
+        errors[prior] = [np.median([abs(r[f"est_err_{p}"]) for r in rows]) for p in ("c1", "mu1")]
+    without, with_prior = errors[0.0], errors[CHAIN.momentum_prior]
+    assert CHAIN.momentum_prior == 0.2
+    assert with_prior[0] < 0.6 * without[0] and with_prior[1] < without[1], errors

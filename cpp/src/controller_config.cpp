@@ -132,6 +132,8 @@ void check_momentum(const ControllerConfig& c, Checker& rules) noexcept {
                 "must be finite and >= 1", mo.change_ratio);
   rules.require(finite_positive(mo.change_history), "change_history", "must be finite and > 0",
                 mo.change_history);
+  rules.require(std::isfinite(mo.prior) && mo.prior >= 0.0, "momentum_prior", "must be finite and >= 0",
+                mo.prior);
 }
 
 void check_residual(const ControllerConfig& c, Checker& rules) noexcept {
@@ -186,6 +188,10 @@ ControllerConfig momentum_chain_config() noexcept {
   config.detector = Detector::residual;
   config.hold_horizon = 0.15;  // s
   config.on_lost_tracking = OnLostTracking::stop;
+  // The initial estimate as the fits' prior, 20 % per parameter: about the
+  // spread of a model known to +-30 % (uniform: 17 %). Judged on seeds
+  // 20000-20999 after a choice on 0-199 and 10000-10999 (docs/momentum.md).
+  config.momentum.prior = 0.2;
   return config;
 }
 

@@ -38,7 +38,9 @@ MomentumChain::MomentumChain(const ControllerConfig& config, const ArmParams& p)
       momentum_(config.dt, config.momentum),
       residual_(config.dt, link1_length, config.residual),
       fitted_p1_(p.c1, p.c2, p.c3, p.mu1),
-      fitted_p2_(p.c2, p.c3, p.mu2) {}
+      fitted_p2_(p.c2, p.c3, p.mu2) {
+  momentum_.set_prior(fitted_p1_, fitted_p2_);
+}
 
 void MomentumChain::reset(const ArmParams& p) noexcept {
   velocity_filter_.reset();
@@ -46,6 +48,7 @@ void MomentumChain::reset(const ArmParams& p) noexcept {
   momentum_.reset();
   residual_.reset();
   restart_fits(p);
+  momentum_.set_prior(fitted_p1_, fitted_p2_);
   refit_wait_ = 0;
   refitted_[0] = refitted_[1] = true;
 }

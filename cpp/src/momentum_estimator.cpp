@@ -96,6 +96,7 @@ MomentumEstimator::MomentumEstimator(Real dt, const MomentumConfig& c) noexcept
       change_floor_(c.change_floor * c.span),
       history_decay_(std::exp(-dt / c.change_history)),
       change_ratio_(c.change_ratio),
+      prior_(c.prior),
       skip_rows_(at_least_one((c.span + c.block) / dt)) {}
 
 void MomentumEstimator::reset() noexcept {
@@ -103,6 +104,13 @@ void MomentumEstimator::reset() noexcept {
   restart();
   skipping_ = 0;
   fit2_turn_ = true;
+}
+
+void MomentumEstimator::set_prior(const Vec4& p1, const Vec3& p2) noexcept {
+  if (prior_ > 0.0) {
+    fit1_.set_prior(p1, prior_);
+    fit2_.set_prior(p2, prior_);
+  }
 }
 
 void MomentumEstimator::restart() noexcept {

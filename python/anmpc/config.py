@@ -116,6 +116,7 @@ class ControllerConfig:
     change_floor: float = _CORE.change_floor
     change_ratio: float = _CORE.change_ratio
     change_history: float = _CORE.change_history
+    momentum_prior: float = _CORE.momentum_prior
     residual_bandwidth: float = _CORE.residual_bandwidth
     residual_window: float = _CORE.residual_window
     confirm_time: float = _CORE.confirm_time

@@ -128,7 +128,7 @@ def run_row(result, *, settle: float = ESTIMATE_SETTLE) -> Dict[str, float]:
     # Lost the path: how far from it the arm got before any fault and flag,
     # and whether the controller stopped for it (on_lost_tracking = stop).
     row["max_error_healthy"] = float(np.abs(error[healthy]).max()) if healthy.any() else math.nan
-    row["stopped_lost"] = bool((result.reason == _core.StopReason.tracking_lost).any())
+    row["stopped_lost"] = bool((result.reason[healthy] == _core.StopReason.tracking_lost).any())
     if faults:
         joint, (failed_at, _gain) = min(faults.items(), key=lambda item: item[1][0])
         until = flags[joint] if flags[joint] is not None else math.inf

@@ -61,6 +61,10 @@ struct MomentumConfig {
   Real change_ratio = 10.0;         // and how many times its usual (slow) mean square it must be
   Real change_history = 2.0;        // s, time constant of that usual level
   Real change_floor = 0.05;         // N m: a row's torque integral counts as at least this times its span
+  // Relative standard deviation of the initial estimate as a prior of the
+  // fits, until the first change of the arm; 0: no prior (every parameter
+  // must be pinned down by the rows alone, or the fit is not taken).
+  Real prior = 0.0;
 };
 
 // Samples per block, and blocks per interval, as the rows count them: each
@@ -93,6 +97,19 @@ class ForgettingLeastSquares {
     target_energy_ = 0.0;
     row_energy_ = 0.0;
     weight_ = 0.0;
+    prior_sd_.setZero();
+    variance_ = -1.0;
+  }
+
+  // A Gaussian prior on the parameters: mean `mean`, standard deviation
+  // `relative` |mean| (a zero mean's as if it were 1e-3); `relative` 0 takes
+  // it away. Kept until reset(): unlike the rows it is not forgotten (a
+  // prior forgotten with the rows left the fits ungated and unregularised
+  // as it faded: 21 % false alarms in 1,000 runs where it gave 0.8 %).
+  void set_prior(const Vector& mean, Real relative) noexcept {
+    prior_mean_ = mean;
+    prior_sd_ = relative * mean.cwiseAbs().cwiseMax(Real(1e-3));
+    variance_ = -1.0;
   }
 
   Real weight() const noexcept { return weight_; }
@@ -117,30 +134,45 @@ class ForgettingLeastSquares {
   // every parameter's standard error (from the fit's own residual) is within
   // max_relative_error of its value: rows that pin down only a combination
   // of the parameters, as one straight point-to-point move does, give none.
-  EstimateStatus solve(Vector& estimate) const noexcept {
+  //
+  // With a prior, the solution is its posterior mean: the rows' residual
+  // variance (that of the last solution, or at the prior's mean at first)
+  // weighs the prior against the rows, a parameter the rows do not pin
+  // down stays near the prior's mean instead of vetoing the rest, and no
+  // parameter's spread is gated (the prior bounds it).
+  EstimateStatus solve(Vector& estimate) noexcept {
     if (!all_finite(information_) || !all_finite(moment_)) return EstimateStatus::non_finite;
+    const bool with_prior = prior_sd_(0) > 0.0;
+    Matrix information = information_;
+    Vector moment = moment_;
+    if (with_prior) {
+      if (!(variance_ >= 0.0)) variance_ = residual_variance(prior_mean_);
+      const Vector precision = (variance_ * prior_sd_.array().square().inverse()).matrix();
+      information.diagonal() += precision;
+      moment += precision.cwiseProduct(prior_mean_);
+    }
     Vector scale;
     for (int i = 0; i < N; ++i) {
-      if (!(information_(i, i) > 0.0)) return EstimateStatus::filling;
-      scale(i) = 1.0 / std::sqrt(information_(i, i));
+      if (!(information(i, i) > 0.0)) return EstimateStatus::filling;
+      scale(i) = 1.0 / std::sqrt(information(i, i));
     }
     // Cholesky of the scaled (unit-diagonal) matrix; its pivots lie in (0, 1]
     // and the smallest measures how nearly dependent the columns are.
     Matrix l;  // only its lower triangle is written and read
     for (int j = 0; j < N; ++j) {
-      Real pivot = information_(j, j) * scale(j) * scale(j);
+      Real pivot = information(j, j) * scale(j) * scale(j);
       for (int k = 0; k < j; ++k) pivot -= l(j, k) * l(j, k);
       if (!(pivot > min_pivot_)) return EstimateStatus::ill_conditioned;
       l(j, j) = std::sqrt(pivot);
       for (int i = j + 1; i < N; ++i) {
-        Real v = information_(i, j) * scale(i) * scale(j);
+        Real v = information(i, j) * scale(i) * scale(j);
         for (int k = 0; k < j; ++k) v -= l(i, k) * l(j, k);
         l(i, j) = v / l(j, j);
       }
     }
     Vector y;
     for (int i = 0; i < N; ++i) {
-      Real v = moment_(i) * scale(i);
+      Real v = moment(i) * scale(i);
       for (int k = 0; k < i; ++k) v -= l(i, k) * y(k);
       y(i) = v / l(i, i);
     }
@@ -152,10 +184,13 @@ class ForgettingLeastSquares {
     }
     const Vector solution = x.cwiseProduct(scale);
     if (!all_finite(solution)) return EstimateStatus::non_finite;
-    // Residual mean square of the weighted rows, then diag((L L^T)^-1) via L^-1.
-    const Real residual = target_energy_ - 2.0 * solution.dot(moment_) +
-                            solution.dot(information_ * solution);
-    const Real variance = std::max(residual, 0.0) / weight_ * correlated_rows_;
+    const Real variance = residual_variance(solution);
+    if (with_prior) {
+      variance_ = variance;
+      estimate = solution;
+      return EstimateStatus::ok;
+    }
+    // diag((L L^T)^-1) via L^-1.
     Matrix inverse_l = Matrix::Zero();
     for (int i = 0; i < N; ++i) {
       inverse_l(i, i) = 1.0 / l(i, i);
@@ -174,10 +209,20 @@ class ForgettingLeastSquares {
   }
 
  private:
+  // The rows' residual mean square at `p`, inflated by their correlation: a
+  // parameter's variance is it times the inverse information.
+  Real residual_variance(const Vector& p) const noexcept {
+    const Real residual = target_energy_ - 2.0 * p.dot(moment_) + p.dot(information_ * p);
+    return std::max(residual, Real(0.0)) / weight_ * correlated_rows_;
+  }
+
   Real forgetting_;
   Real min_pivot_;
   Real max_relative_error_;
   Real correlated_rows_;
+  Vector prior_mean_ = Vector::Zero();
+  Vector prior_sd_ = Vector::Zero();  // zero: no prior
+  Real variance_ = -1.0;              // the last solution's residual variance; < 0: none yet
   Matrix information_ = Matrix::Zero();
   Vector moment_ = Vector::Zero();
   Real target_energy_ = 0.0;
@@ -245,6 +290,10 @@ class MomentumEstimator {
   bool update(const Measurement& estimate, const ElbowAngle& elbow, const Vec2& effective_torque,
               const Vec4& model1, const Vec3& model2, bool test_changes) noexcept;
 
+  // The initial estimate's P1, P2 as the fits' prior (MomentumConfig::prior),
+  // until reset or the first change of the arm.
+  void set_prior(const Vec4& p1, const Vec3& p2) noexcept;
+
   // The solutions of this step, valid when the status is ok.
   const Vec4& p1() const noexcept { return p1_; }
   const Vec3& p2() const noexcept { return p2_; }
@@ -267,6 +316,7 @@ class MomentumEstimator {
   Real change_floor_;  // N m s
   Real history_decay_;
   Real change_ratio_;
+  Real prior_;
   int skip_rows_;  // rows to drop after a restart: those that span the change
   int skipping_ = 0;
   bool fit2_turn_ = true;  // whose turn the next row is (the fits alternate)
