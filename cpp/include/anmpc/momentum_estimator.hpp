@@ -97,7 +97,7 @@ class ForgettingLeastSquares {
     target_energy_ = 0.0;
     row_energy_ = 0.0;
     weight_ = 0.0;
-    prior_sd_.setZero();
+    prior_relative_ = 0.0;
     variance_ = -1.0;
   }
 
@@ -108,7 +108,7 @@ class ForgettingLeastSquares {
   // as it faded: 21 % false alarms in 1,000 runs where it gave 0.8 %).
   void set_prior(const Vector& mean, Real relative) noexcept {
     prior_mean_ = mean;
-    prior_sd_ = relative * mean.cwiseAbs().cwiseMax(Real(1e-3));
+    prior_relative_ = relative;
     variance_ = -1.0;
   }
 
@@ -142,37 +142,38 @@ class ForgettingLeastSquares {
   // parameter's spread is gated (the prior bounds it).
   EstimateStatus solve(Vector& estimate) noexcept {
     if (!all_finite(information_) || !all_finite(moment_)) return EstimateStatus::non_finite;
-    const bool with_prior = prior_sd_(0) > 0.0;
-    Matrix information = information_;
-    Vector moment = moment_;
+    const bool with_prior = prior_relative_ > 0.0;
+    // The prior's precision on the diagonal (zero without one).
+    Vector precision = Vector::Zero();
     if (with_prior) {
       if (!(variance_ >= 0.0)) variance_ = residual_variance(prior_mean_);
-      const Vector precision = (variance_ * prior_sd_.array().square().inverse()).matrix();
-      information.diagonal() += precision;
-      moment += precision.cwiseProduct(prior_mean_);
+      for (int i = 0; i < N; ++i) {
+        const Real sd = prior_relative_ * std::max(std::fabs(prior_mean_(i)), Real(1e-3));
+        precision(i) = variance_ * (Real(1) / (sd * sd));
+      }
     }
     Vector scale;
     for (int i = 0; i < N; ++i) {
-      if (!(information(i, i) > 0.0)) return EstimateStatus::filling;
-      scale(i) = 1.0 / std::sqrt(information(i, i));
+      if (!(information_(i, i) + precision(i) > 0.0)) return EstimateStatus::filling;
+      scale(i) = 1.0 / std::sqrt(information_(i, i) + precision(i));
     }
     // Cholesky of the scaled (unit-diagonal) matrix; its pivots lie in (0, 1]
     // and the smallest measures how nearly dependent the columns are.
     Matrix l;  // only its lower triangle is written and read
     for (int j = 0; j < N; ++j) {
-      Real pivot = information(j, j) * scale(j) * scale(j);
+      Real pivot = (information_(j, j) + precision(j)) * scale(j) * scale(j);
       for (int k = 0; k < j; ++k) pivot -= l(j, k) * l(j, k);
       if (!(pivot > min_pivot_)) return EstimateStatus::ill_conditioned;
       l(j, j) = std::sqrt(pivot);
       for (int i = j + 1; i < N; ++i) {
-        Real v = information(i, j) * scale(i) * scale(j);
+        Real v = information_(i, j) * scale(i) * scale(j);
         for (int k = 0; k < j; ++k) v -= l(i, k) * l(j, k);
         l(i, j) = v / l(j, j);
       }
     }
     Vector y;
     for (int i = 0; i < N; ++i) {
-      Real v = moment(i) * scale(i);
+      Real v = (moment_(i) + precision(i) * prior_mean_(i)) * scale(i);
       for (int k = 0; k < i; ++k) v -= l(i, k) * y(k);
       y(i) = v / l(i, i);
     }
@@ -221,7 +222,7 @@ class ForgettingLeastSquares {
   Real max_relative_error_;
   Real correlated_rows_;
   Vector prior_mean_ = Vector::Zero();
-  Vector prior_sd_ = Vector::Zero();  // zero: no prior
+  Real prior_relative_ = 0.0;         // the prior's sd over |mean|; zero: no prior
   Real variance_ = -1.0;              // the last solution's residual variance; < 0: none yet
   Matrix information_ = Matrix::Zero();
   Vector moment_ = Vector::Zero();
