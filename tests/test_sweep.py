@@ -129,3 +129,82 @@ def test_cli_sweep_bad_arguments_exit_2(args, tmp_path):
                            str(tmp_path / "o")], capture_output=True, text=True)
     assert done.returncode == 2, done.stderr
     assert "error" in done.stderr and "Traceback" not in done.stderr
+
+
+# --------------------------------------------------------------- resuming
+
+KILLABLE = """
+import sys
+from anmpc import cli, sweeps
+sweeps.CHUNK_RUNS = 8  # many chunks in a short sweep
+sys.exit(cli.main(sys.argv[1:]))
+"""
+
+
+def _cli_sweep(out, runs, *extra, wait=True):
+    command = [sys.executable, "-c", KILLABLE, "sweep", "--runs", str(runs), "--duration", "8",
+               "--no-figures", "--no-progress", "--out", str(out), *extra]
+    if not wait:
+        return subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return subprocess.run(command, capture_output=True, text=True)
+
+
+def test_a_sweep_killed_with_sigkill_resumes_to_the_uninterrupted_table(tmp_path):
+    import signal
+    import time
+
+    out = tmp_path / "sweep"
+    running = _cli_sweep(out, 48, wait=False)
+    chunks = out / "chunks"
+    deadline = time.monotonic() + 120
+    while len(list(chunks.glob("chunk-*.json"))) < 2 and running.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    running.send_signal(signal.SIGKILL)
+    running.wait()
+    kept = {}
+    for chunk in chunks.glob("chunk-*.json"):  # each whole: it parses
+        kept.update(json.loads(chunk.read_text()))
+    assert 16 <= len(kept) < 48 and not (out / "runs.parquet").exists()
+    resumed = _cli_sweep(out, 48)
+    assert resumed.returncode == 0, resumed.stderr
+    table = pd.read_parquet(out / "runs.parquet")
+    assert not chunks.exists()  # gone once the table is written
+    # The kept runs were not run again (their timings are the chunks'), and
+    # the table is the uninterrupted one's.
+    for position, row in kept.items():
+        assert table["run_time_s"][int(position)] == row["run_time_s"]
+    uninterrupted = _cli_sweep(tmp_path / "again", 48)
+    assert uninterrupted.returncode == 0, uninterrupted.stderr
+    pd.testing.assert_frame_equal(comparable(table), comparable(pd.read_parquet(tmp_path / "again" / "runs.parquet")))
+
+
+def test_a_folder_holding_another_interrupted_sweep_is_refused(tmp_path):
+    out = tmp_path / "sweep"
+    store = anmpc.sweep_store.SweepStore(out / "chunks", small_sweep(3))
+    store.open()
+    done = _cli_sweep(out, 4)
+    assert done.returncode == 2
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and "interrupted sweep of other arguments" in lines[0]
+
+
+@pytest.mark.long
+def test_a_cluster_worker_killed_mid_sweep_costs_no_row_and_duplicates_none(tmp_path, local_table):
+    import os
+    import signal
+    import threading
+    import time
+
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=":0") as cluster, distributed.Client(cluster) as client:
+        result = {}
+        worker = threading.Thread(target=lambda: result.update(table=anmpc.sweep(
+            small_sweep(200), client=client, progress=False, checkpoint=tmp_path / "chunks")))
+        worker.start()
+        deadline = time.monotonic() + 120
+        while not list((tmp_path / "chunks").glob("chunk-*.json")) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        nanny = next(iter(cluster.workers.values()))
+        os.kill(nanny.process.process.pid, signal.SIGKILL)  # the worker; its nanny starts another
+        worker.join(timeout=300)
+    pd.testing.assert_frame_equal(comparable(result["table"]), comparable(local_table))

@@ -11,7 +11,7 @@ import pathlib
 import sys
 from typing import Dict, List, Optional, Tuple
 
-from . import extras, scenarios, sweeps
+from . import extras, scenarios, sweep_store, sweeps
 from ._core import __version__
 from .config import ControllerConfig
 from .output_folder import check_target, replaced_folder
@@ -159,13 +159,22 @@ def _sweep(args) -> int:
     except (ValueError, ImportError, OSError) as error:
         print(f"anmpc: error: {error}", file=sys.stderr)
         return 2
-    table = sweeps.sweep(scenario_list, client=client, progress=not args.no_progress)
+    # The rows are kept in OUT/chunks as they finish: the same command after an
+    # interruption resumes there; the chunks go once the table is written.
+    chunks = args.out / CHUNKS
+    try:
+        table = sweeps.sweep(scenario_list, client=client, progress=not args.no_progress, checkpoint=chunks)
+    except ValueError as error:
+        print(f"anmpc: error: {error}", file=sys.stderr)
+        return 2
     written = sweeps.write(table, args.out, figures=not args.no_figures)
+    sweep_store.discard(chunks)
     print(sweeps.describe(table))
     print("wrote " + ", ".join(str(path) for path in written))
     return 0
 
 
+CHUNKS = "chunks"  # the folder under `anmpc sweep --out` that keeps finished rows
 PAPER_OPTIONS = ("fault_joint", "fault_time", "horizon", "duration")
 # Every file `anmpc run` may write: an earlier run's folder may be replaced.
 RUN_FILES = ("result.npz", "result.csv", "metrics.json", "scenario.toml", "arm.gif", *PAPER_FIGURES)

@@ -6,7 +6,6 @@ parquet files), imported only when a sweep runs.
 
 from __future__ import annotations
 
-import contextlib
 import importlib
 import json
 import math
@@ -24,6 +23,7 @@ from .metrics import LOST_PATH, roc, run_row
 from .scenario import Scenario
 from .simulation import simulate
 from .sweep_figures import sweep_figures
+from .sweep_store import SweepStore, pending, plain_row
 
 
 
@@ -47,31 +47,34 @@ def run_one(scenario: Scenario) -> Dict[str, Any]:
     return row
 
 
-def _progress_callback(tqdm, total: int):
+def _progress_callback(bar):
     from dask.callbacks import Callback
 
     class TqdmCallback(Callback):
         """Advances a tqdm bar as the local scheduler finishes each run."""
 
-        def _start(self, dsk):
-            self._bar = tqdm(total=total, unit="run")
-
         def _posttask(self, key, result, dsk, state, worker_id):
             if isinstance(result, dict):
-                self._bar.update(1)
-
-        def _finish(self, dsk, state, errored):
-            self._bar.close()
+                bar.update(1)
 
     return TqdmCallback()
 
 
-def sweep(scenarios: Iterable[Scenario], *, client=None, progress: bool = True):
+# Finished runs per chunk of a checkpointed sweep: an interruption loses at
+# most the runs under way, and a chunk costs one small file.
+CHUNK_RUNS = 64
+
+
+def sweep(scenarios: Iterable[Scenario], *, client=None, progress: bool = True, checkpoint=None):
     """Run every scenario and return a pandas.DataFrame, one row each, in order.
 
     client=None runs on this machine's cores with Dask's local scheduler
     (processes, no server); a dask.distributed.Client runs the same tasks on
-    its cluster unchanged. progress shows a tqdm bar.
+    its cluster unchanged (a task whose worker dies is run again, and its row
+    taken once). progress shows a tqdm bar. checkpoint: a folder where the
+    rows are kept as they finish (anmpc.sweep_store); a sweep interrupted
+    there resumes, running only what is missing, and a folder of another
+    sweep is refused (ValueError) before any run.
     """
     dask, pandas, tqdm = require_extra()
     scenarios = list(scenarios)
@@ -80,19 +83,47 @@ def sweep(scenarios: Iterable[Scenario], *, client=None, progress: bool = True):
             raise ValueError(f"scenarios: item {i} is a {type(scenario).__name__}, not an anmpc.Scenario")
     if not scenarios:
         return pandas.DataFrame()
-    if client is None:
-        tasks = [dask.delayed(run_one, pure=False)(s) for s in scenarios]
-        with _progress_callback(tqdm, len(tasks)) if progress else contextlib.nullcontext():
-            rows = list(dask.compute(*tasks, scheduler="processes", num_workers=os.cpu_count()))
-    else:
-        distributed = extras.sweeping("distributed")
-        futures = client.map(run_one, scenarios, pure=False)
-        index = {future.key: i for i, future in enumerate(futures)}
-        rows = [None] * len(futures)
-        done = distributed.as_completed(futures, with_results=True)
-        for future, row in tqdm(done, total=len(futures), unit="run", disable=not progress):
-            rows[index[future.key]] = row
-    return pandas.DataFrame(rows)
+    store = SweepStore(checkpoint, scenarios) if checkpoint is not None else None
+    rows = store.open() if store is not None else {}
+    todo = pending(len(scenarios), rows)
+    save = store.save if store is not None else (lambda chunk: None)
+    with tqdm(total=len(scenarios), initial=len(rows), unit="run", disable=not progress) as bar:
+        if client is None:
+            _run_local(dask, [(i, scenarios[i]) for i in todo], rows, save, bar)
+        else:
+            _run_on(client, [(i, scenarios[i]) for i in todo], rows, save, bar)
+    return pandas.DataFrame([rows[i] for i in range(len(scenarios))])
+
+
+def _run_local(dask, work, rows, save, bar) -> None:
+    """Dask's local scheduler, a chunk at a time."""
+    for start in range(0, len(work), CHUNK_RUNS):
+        part = work[start:start + CHUNK_RUNS]
+        tasks = [dask.delayed(run_one, pure=False)(s) for _, s in part]
+        with _progress_callback(bar):
+            done = dask.compute(*tasks, scheduler="processes", num_workers=os.cpu_count())
+        chunk = {i: plain_row(row) for (i, _), row in zip(part, done)}
+        rows.update(chunk)
+        save(chunk)
+
+
+def _run_on(client, work, rows, save, bar) -> None:
+    """A distributed cluster: rows as they complete, saved a chunk at a time."""
+    distributed = extras.sweeping("distributed")
+    futures = client.map(run_one, [s for _, s in work], pure=False)
+    index = {future.key: i for (i, _), future in zip(work, futures)}
+    chunk = {}
+    for future, row in distributed.as_completed(futures, with_results=True):
+        if index[future.key] in rows or index[future.key] in chunk:
+            continue  # a rerun of a task whose result already came
+        chunk[index[future.key]] = plain_row(row)
+        bar.update(1)
+        if len(chunk) >= CHUNK_RUNS:
+            rows.update(chunk)
+            save(chunk)
+            chunk = {}
+    rows.update(chunk)
+    save(chunk)
 
 
 def _quantiles(values: np.ndarray) -> Dict[str, Optional[float]]:
