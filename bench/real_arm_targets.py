@@ -7,8 +7,7 @@ fault="any", effects="realistic", initial_error=0.3, sensor=Encoder(2^16, seed))
 with ControllerConfig.momentum_chain(), keeping the rows in OUT/chunks as they
 finish (an interrupted run resumes there), then prints one Markdown table:
 each target, what was measured, and whether it is met (by how much if not).
-Targets the sweep's rows do not measure are listed as such. The paper
-scenario's two targets are measured on their own runs.
+The paper scenario's two targets are measured on their own runs.
 """
 
 import argparse
@@ -40,6 +39,9 @@ def _rows(table):
     rms = ok[["rms_error_j1", "rms_error_j2"]].max(axis=1)
     false_alarms = int((ok["j1_false_alarm"] | ok["j2_false_alarm"]).sum())
     hours = float(ok["fault_time"].fillna(DURATION).clip(upper=DURATION).sum()) / HOUR
+    late = ok[["rms_error_late_j1", "rms_error_late_j2"]].max(axis=1)
+    gripped = ok[ok["payload"] != "none"]["grip_recovery_s"]
+    never = int(gripped.isna().sum())
     inertia = ok[["est_err_c1", "est_err_c2", "est_err_c3"]].abs().median().max()
     friction = ok[["est_err_mu1", "est_err_mu2"]].abs().median().max()
     return [
@@ -52,6 +54,9 @@ def _rows(table):
         ("abs(h_hat - h) 1 s after the flag, median", float(size_error.median()), 0.05),
         ("abs(h_hat - h) 1 s after the flag, p95", float(size_error.quantile(0.95)), 0.1),
         ("tracking RMS before the fault, p95 [rad]", float(rms.quantile(0.95)), 2e-3),
+        ("tracking RMS from 2 s on, median [rad]", float(late.median()), 1e-3),
+        (f"back under 1e-3 rad after a grip, median [s] ({never} of {len(gripped)} runs with a payload "
+         "never back, or gripped after a flag)", float(gripped.dropna().median()), 0.3),
         ("inertias' estimate error, worst median (healthy phases, 2 s on)", float(inertia), 0.02),
         ("frictions' estimate error, worst median", float(friction), 0.10),
         ("healthy runs that lost the arm (> 0.5 rad)", int((healthy["max_error_healthy"] > 0.5).sum()), 0),
@@ -67,10 +72,6 @@ def _paper_rows():
     return [("paper scenario: joint 2 flagged after its fault [s] (ideal sensor)",
              (flag - failed_at) if flag is not None else float("inf"), 0.030),
             ("paper scenario: tracking RMS before the fault [rad] (2^16)", float(rms), 1e-3)]
-
-
-NOT_MEASURED = ("tracking RMS from 2 s on, median <= 1e-3 rad", "tracking back under 1e-3 rad within 0.3 s "
-                "of a payload grip (median)")
 
 
 def _verdict(value, bound) -> str:
@@ -96,8 +97,6 @@ def main():
     for name, value, bound in _rows(table) + _paper_rows():
         shown = f"{value:.3g}" if isinstance(value, float) else str(value)
         print(f"| {name} | {shown} | {bound:g} | {_verdict(value, bound)} |")
-    for name in NOT_MEASURED:
-        print(f"| {name} | not measured by this script | | - |")
 
 
 if __name__ == "__main__":

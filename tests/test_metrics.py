@@ -109,3 +109,19 @@ def test_a_healthy_run_that_loses_its_path_is_counted_and_stopped_or_excited(on_
     assert row["max_error_healthy"] == pytest.approx(np.abs(result.theta - result.theta_des).max())
     assert row["stopped_lost"] == (on_lost_tracking == "stop")
     assert ((result.mode == anmpc.Mode.EXCITATION).any()) == (on_lost_tracking == "excite")
+
+
+def test_a_grip_s_recovery_and_the_late_tracking_rms():
+    # The paper scenario grips its payload at 10 s and drops it at 20 s,
+    # before its fault at 25 s: the recovery is read from the scenario's own
+    # times here, the metric finds the grip in the logged parameters.
+    result = anmpc.simulate(anmpc.scenarios.paper(controller=anmpc.ControllerConfig.momentum_chain()))
+    row = metrics.run_row(result)
+    error = np.abs(result.error).max(axis=1)
+    held = (result.t >= 10.0 - 1e-9) & (result.t < 20.0 - 1e-9)
+    peak = np.flatnonzero(held)[np.argmax(error[held])]
+    back = peak + np.flatnonzero(error[peak:] < metrics.TRACKED)[0]
+    assert row["grip_recovery_s"] == pytest.approx(result.t[back] - 10.0, abs=1e-9)
+    assert 0.0 < row["grip_recovery_s"] < 2.0
+    late = (result.t >= 2.0) & (result.t < 25.0)
+    assert row["rms_error_late_j2"] == pytest.approx(np.sqrt(np.mean(result.error[late, 1] ** 2)), rel=1e-12)

@@ -208,3 +208,12 @@ def test_a_cluster_worker_killed_mid_sweep_costs_no_row_and_duplicates_none(tmp_
         os.kill(nanny.process.process.pid, signal.SIGKILL)  # the worker; its nanny starts another
         worker.join(timeout=300)
     pd.testing.assert_frame_equal(comparable(result["table"]), comparable(local_table))
+
+
+def test_a_folder_of_another_anmpc_build_is_refused(tmp_path, monkeypatch):
+    scenarios_ = small_sweep(2)
+    anmpc.sweep_store.SweepStore(tmp_path, scenarios_).open()
+    assert anmpc.sweep_store.SweepStore(tmp_path, scenarios_).open() == {}  # the same build: resumes
+    monkeypatch.setattr(anmpc.sweep_store, "build_digest", lambda: "another build")
+    with pytest.raises(ValueError, match="another anmpc build"):
+        anmpc.sweep_store.SweepStore(tmp_path, scenarios_).open()

@@ -32,6 +32,8 @@ REST_SETTLE = 0.1  # s
 ESTIMATE_SETTLE = 2.0  # s after each change of the true parameters
 SIZE_DELAY = 1.0  # s after a flag at which the fault size is read
 LOST_PATH = 0.5  # rad: a healthy run further from its path than this has lost the arm
+TRACKED = 1e-3  # rad: the tracking error a grip's transient must come back under
+LATE_TRACKING = 2.0  # s: the start-up a run's late tracking RMS leaves out
 # Thresholds, as multiples of the configured one, at which the ROC is sampled.
 ROC_SCALES = tuple(float(s) for s in np.geomspace(0.25, 4.0, 9))
 
@@ -107,6 +109,29 @@ def at_rest(theta_des: np.ndarray, dt: float, settle: float = REST_SETTLE) -> np
     return (np.arange(len(moved)) - last_move) * dt >= settle - 1e-12
 
 
+def _grip_recovery(result, healthy: np.ndarray) -> float:
+    """The median over the run's payload grips (the true c1 rising) in its
+    healthy part of the time from the grip until the tracking error, past
+    its peak, is back under TRACKED; NaN without a grip, or when one's error
+    stays above until its phase ends."""
+    t, error = result.t, np.abs(result.error).max(axis=1)
+    grips = np.flatnonzero(np.diff(result.true_params[:, 0]) > 0) + 1
+    times = []
+    for k in grips:
+        if not healthy[k]:
+            continue
+        end = k + 1
+        while end < len(t) and healthy[end] and result.true_params[end, 0] == result.true_params[k, 0]:
+            end += 1
+        if error[k:end].max() < TRACKED:
+            times.append(0.0)
+            continue
+        peak = k + int(np.argmax(error[k:end]))
+        back = np.flatnonzero(error[peak:end] < TRACKED)
+        times.append(t[peak + back[0]] - t[k] if back.size else math.nan)
+    return float(np.median(times)) if times else math.nan
+
+
 def run_row(result, *, settle: float = ESTIMATE_SETTLE) -> Dict[str, float]:
     """One flat row of the sweep table for a finished run."""
     t, dt = result.t, result.dt
@@ -125,6 +150,10 @@ def run_row(result, *, settle: float = ESTIMATE_SETTLE) -> Dict[str, float]:
     error = result.error
     for i in (0, 1):
         row[f"rms_error_j{i + 1}"] = float(np.sqrt(np.mean(error[healthy, i] ** 2))) if healthy.any() else math.nan
+    late = healthy & (t >= LATE_TRACKING)
+    for i in (0, 1):
+        row[f"rms_error_late_j{i + 1}"] = float(np.sqrt(np.mean(error[late, i] ** 2))) if late.any() else math.nan
+    row["grip_recovery_s"] = _grip_recovery(result, healthy)
     # Lost the path: how far from it the arm got before any fault and flag,
     # and whether the controller stopped for it (on_lost_tracking = stop).
     row["max_error_healthy"] = float(np.abs(error[healthy]).max()) if healthy.any() else math.nan

@@ -1,7 +1,8 @@
 """A sweep's rows on disk as they finish, so that an interrupted sweep resumes.
 
 The folder holds `sweep.json` (the sweep's fingerprint: one digest per
-scenario, in order) and `chunk-*.json` files, each a whole set of finished
+scenario, in order, and one of the anmpc build that runs them, so that no
+table mixes rows of two builds) and `chunk-*.json` files, each a whole set of finished
 rows keyed by their position, written to a temporary name and renamed: a
 chunk is whole or absent, however the process ends. A sweep of other
 scenarios is refused rather than mixed in.
@@ -28,6 +29,17 @@ def scenario_digest(scenario: Scenario) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
+def build_digest() -> str:
+    """SHA-256 of the package's own files (its Python modules and the
+    compiled core): another build may give other rows."""
+    sha = hashlib.sha256()
+    package = pathlib.Path(__file__).parent
+    for path in sorted(package.glob("*.py")) + sorted(package.glob("_core*")):
+        sha.update(path.name.encode())
+        sha.update(path.read_bytes())
+    return sha.hexdigest()
+
+
 def plain_row(row: Dict[str, Any]) -> Dict[str, Any]:
     """The row as a chunk stores and returns it (numpy scalars become Python
     numbers), so that a resumed table and an uninterrupted one are alike."""
@@ -45,7 +57,7 @@ class SweepStore:
 
     def __init__(self, path: pathlib.Path, scenarios: Sequence[Scenario]):
         self.path = pathlib.Path(path)
-        self.digests = [scenario_digest(s) for s in scenarios]
+        self.fingerprint = {"digests": [scenario_digest(s) for s in scenarios], "build": build_digest()}
         self._chunks = 0
 
     def open(self) -> Dict[int, Dict[str, Any]]:
@@ -54,11 +66,11 @@ class SweepStore:
         self.path.mkdir(parents=True, exist_ok=True)
         fingerprint = self.path / FINGERPRINT
         if fingerprint.exists():
-            if json.loads(fingerprint.read_text()).get("digests") != self.digests:
-                raise ValueError(f"{self.path}: holds an interrupted sweep of other arguments; "
-                                 "give another --out or delete it")
+            if json.loads(fingerprint.read_text()) != self.fingerprint:
+                raise ValueError(f"{self.path}: holds an interrupted sweep of other arguments (or of another "
+                                 "anmpc build); give another --out or delete it")
         else:
-            _atomic_text(fingerprint, json.dumps({"digests": self.digests}))
+            _atomic_text(fingerprint, json.dumps(self.fingerprint))
         done: Dict[int, Dict[str, Any]] = {}
         for chunk in sorted(self.path.glob("chunk-*.json")):
             done.update({int(i): row for i, row in json.loads(chunk.read_text()).items()})
