@@ -10,9 +10,7 @@ namespace {
 // arm is, whatever mu2. Joint 2's row (c2, c3, mu2) fits some physical arm
 // whenever c2 > 0 and mu2 >= 0 (any c3 with a large enough c1).
 bool physical_row1(const Vec4& p1) noexcept { return ArmParams{p1(0), p1(1), p1(2), p1(3), 0.0}.is_physical(); }
-bool physical_row2(const Vec3& p2) noexcept {
-  return std::isfinite(p2(1)) && ArmParams{1.0, p2(0), 0.0, 0.0, p2(2)}.is_physical();
-}
+bool physical_row2(const Vec3& p2) noexcept { return p2.allFinite() && p2(0) > 0.0 && p2(2) >= 0.0; }
 
 Vec4 joint1_from_point_mass(const ArmParams& p, const Vec3& p2) noexcept {
   // P1 pins its parameters down more slowly than P2. Until it has, joint 1's

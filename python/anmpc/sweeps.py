@@ -113,9 +113,9 @@ def _run_on(client, work, rows, save, bar) -> None:
     futures = client.map(run_one, [s for _, s in work], pure=False)
     index = {future.key: i for (i, _), future in zip(work, futures)}
     chunk = {}
+    # A task whose worker dies is run again by the scheduler; its future
+    # completes once, and its row has one place.
     for future, row in distributed.as_completed(futures, with_results=True):
-        if index[future.key] in rows or index[future.key] in chunk:
-            continue  # a rerun of a task whose result already came
         chunk[index[future.key]] = plain_row(row)
         bar.update(1)
         if len(chunk) >= CHUNK_RUNS:
