@@ -265,7 +265,10 @@ def test_a_log_too_large_is_refused_before_allocating():
 
 
 INTERRUPTED_RUN = textwrap.dedent("""
-    import sys, time, anmpc
+    import signal, sys, time, anmpc
+    # Python leaves SIGINT ignored when it starts so (a job a non-interactive
+    # shell started in the background): the test needs Ctrl-C's handler.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     scenario = anmpc.Scenario(duration=100.0, substeps=10000)  # minutes of work
     print("start", flush=True)
     try:
