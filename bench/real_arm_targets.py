@@ -17,27 +17,22 @@ import pathlib
 import numpy as np
 
 import anmpc
-from anmpc import sweeps
+from anmpc import sweep_store, sweeps
+from sweep_table import fault_delays, size_errors
 
 HOUR = 3600.0
 DURATION = 30.0  # s, scenarios.random's runs
 
 
-def _delays(faulted, kind):
-    rows = faulted[faulted["fault"] == kind]
-    return rows["j1_delay"].where(rows["fault_joint"] == 1, rows["j2_delay"]).dropna()
-
-
 def _rows(table):
+    summary = sweeps.summary(table)
     ok = table[table["error"] == ""]
     faulted = ok[ok["fault"] != "none"]
     healthy = ok[ok["fault"] == "none"]
     low_h = faulted[faulted["fault_gain"] <= 0.7]
-    total, partial = _delays(faulted, "total"), _delays(faulted, "partial")
-    sized = faulted["j1_h_hat"].where(faulted["fault_joint"] == 1, faulted["j2_h_hat"])
-    size_error = (sized - faulted["fault_gain"]).abs().dropna()
+    total = fault_delays(faulted, "total")
+    size_error = size_errors(faulted)
     rms = ok[["rms_error_j1", "rms_error_j2"]].max(axis=1)
-    false_alarms = int((ok["j1_false_alarm"] | ok["j2_false_alarm"]).sum())
     hours = float(ok["fault_time"].fillna(DURATION).clip(upper=DURATION).sum()) / HOUR
     late = ok[["rms_error_late_j1", "rms_error_late_j2"]].max(axis=1)
     gripped = ok[ok["payload"] != "none"]["grip_recovery_s"]
@@ -45,12 +40,12 @@ def _rows(table):
     inertia = ok[["est_err_c1", "est_err_c2", "est_err_c3"]].abs().median().max()
     friction = ok[["est_err_mu1", "est_err_mu2"]].abs().median().max()
     return [
-        (f"false alarms (of {len(ok)} runs, about {hours:.1f} h before any fault)", false_alarms, 1),
-        ("isolation errors", int((ok["j1_isolation_error"] | ok["j2_isolation_error"]).sum()), 0),
+        (f"false alarms (of {len(ok)} runs, about {hours:.1f} h before any fault)", summary["false_alarms"], 1),
+        ("isolation errors", summary["isolation_errors"], 0),
         ("missed, h <= 0.7 (share)", float((low_h["j1_missed"] | low_h["j2_missed"]).mean()), 0.005),
         ("total-fault delay median [s]", float(total.median()), 0.015),
         ("total-fault delay p95 [s]", float(total.quantile(0.95)), 0.050),
-        ("partial (h <= 0.7) delay p95 [s]", float(_delays(low_h, "partial").quantile(0.95)), 0.5),
+        ("partial (h <= 0.7) delay p95 [s]", float(fault_delays(low_h, "partial").quantile(0.95)), 0.5),
         ("abs(h_hat - h) 1 s after the flag, median", float(size_error.median()), 0.05),
         ("abs(h_hat - h) 1 s after the flag, p95", float(size_error.quantile(0.95)), 0.1),
         ("tracking RMS before the fault, p95 [rad]", float(rms.quantile(0.95)), 2e-3),
@@ -92,6 +87,7 @@ def main():
             for seed in range(args.first_seed, args.first_seed + args.runs)]
     table = sweeps.sweep(runs, progress=False, checkpoint=args.out / "chunks")
     sweeps.write(table, args.out, figures=False)
+    sweep_store.discard(args.out / "chunks")  # the table is whole: as `anmpc sweep` does
     print(f"| target (seeds {args.first_seed}-{args.first_seed + args.runs - 1}) | measured | bound | verdict |")
     print("|---|---:|---:|---|")
     for name, value, bound in _rows(table) + _paper_rows():

@@ -74,6 +74,18 @@ HEADER = ("| label | false alarms | isolation errors | missed (faulted runs) | m
 RULE = "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
 
 
+def fault_delays(faulted, kind: str):
+    """The flag delays of the faulted joint, in the runs with a `kind` fault."""
+    rows = faulted[faulted["fault"] == kind]
+    return rows["j1_delay"].where(rows["fault_joint"] == 1, rows["j2_delay"]).dropna()
+
+
+def size_errors(faulted):
+    """|h_hat - h| of the faulted joint one second after its flag, where flagged."""
+    sized = faulted["j1_h_hat"].where(faulted["fault_joint"] == 1, faulted["j2_h_hat"])
+    return (sized - faulted["fault_gain"]).abs().dropna()
+
+
 def row(label: str, table) -> str:
     """One Markdown row of a sweep's table (the columns of HEADER)."""
     s = sweeps.summary(table)
@@ -81,15 +93,13 @@ def row(label: str, table) -> str:
     faulted = ok[ok["fault"] != "none"]
     delays = {}
     for kind in ("total", "partial"):
-        rows = faulted[faulted["fault"] == kind]
-        values = rows["j1_delay"].where(rows["fault_joint"] == 1, rows["j2_delay"]).dropna()
+        values = fault_delays(faulted, kind)
         delays[kind] = (values.median(), values.quantile(0.95)) if len(values) else (None, None)
     rest = s["rest_torque_rms_median"]
     low_h = faulted[faulted["fault_gain"] <= 0.7]
     missed_low = int((low_h["j1_missed"] | low_h["j2_missed"]).sum())
     rms = ok[["rms_error_j1", "rms_error_j2"]].max(axis=1)
-    sized = faulted["j1_h_hat"].where(faulted["fault_joint"] == 1, faulted["j2_h_hat"])
-    size_error = (sized - faulted["fault_gain"]).abs().dropna()
+    size_error = size_errors(faulted)
     return (f"| {label} | {s['false_alarms']} / {s['runs']} ({100 * s['false_alarm_rate']:.1f} %) "
             f"| {s['isolation_errors']} | {s['missed']} / {s['faulted_runs']} | {missed_low} / {len(low_h)} "
             f"| {_cell(delays['total'][0])} / {_cell(delays['total'][1])} "

@@ -120,9 +120,9 @@ def _grip_recovery(result, healthy: np.ndarray) -> float:
     for k in grips:
         if not healthy[k]:
             continue
-        end = k + 1
-        while end < len(t) and healthy[end] and result.true_params[end, 0] == result.true_params[k, 0]:
-            end += 1
+        # The phase ends where c1 changes again, or the healthy part does.
+        leaves = np.flatnonzero((result.true_params[k:, 0] != result.true_params[k, 0]) | ~healthy[k:])
+        end = k + int(leaves[0]) if leaves.size else len(t)
         if error[k:end].max() < TRACKED:
             times.append(0.0)
             continue
