@@ -49,32 +49,43 @@ def _runs():
     for seed in range(5):
         runs[f"random_{seed}"] = (lambda s=seed: anmpc.scenarios.random(s, duration=15.0))
     runs.update(_momentum_runs("momentum", anmpc.ControllerConfig.momentum_chain()))
-    # Without the fits' prior (2026-12-18), the momentum chain runs as it did
-    # before it, bit for bit: these are the preset's hashes of then.
+    # Without the fits' prior.
     runs.update(_momentum_runs("momentum_no_prior", anmpc.ControllerConfig.momentum_chain(momentum_prior=0.0)))
+    # With joint 2's rotor inertia in the model (opt-in).
+    runs.update(_momentum_runs("momentum_armature", anmpc.ControllerConfig.momentum_chain(momentum_armature_sd=0.01)))
     return runs
 
 
 RUNS = _runs()
 
 # 2026-12-18: the momentum_* runs moved with the real-sensor preset's fits'
-# prior (momentum_prior = 0.2, a method change: docs/momentum.md); without it
-# (momentum_no_prior_*) the chain holds its hashes of before.
+# prior (momentum_prior = 0.2, a method change: docs/momentum.md), and again
+# (2026-12-18 morning) with the start treated as a restart of the fits and
+# joint 2's fit 4x4 (a2's column zero unless momentum_armature_sd > 0), its
+# sums in index order. momentum_no_prior_* held their hashes of before both
+# but for three runs (paper, paper_encoder, random_1).
 GOLDEN = {
-    "momentum_paper": "d1d64a9c0d97855abc55ea1fd469c674d9dd1b9f90cf266cafe43da43e74c6e4",
-    "momentum_paper_encoder": "22eb8498ee3e3a0c4649575fa567e704bfdbd0ea114087e4a5feed3e8e00e152",
-    "momentum_random_0": "d62772c0cbf8d4163d25df2103fd76dee565d27dfee51d8e9dd4db886f976036",
-    "momentum_random_1": "9c6c7d0a1c1a7d539d200db1f58c0bc36975e36440536605164db8d5eab66dbd",
-    "momentum_random_2": "ad8dda47dff2da4afb0f89fb622938c65056de37965bfd83bbd56ba8b8420441",
-    "momentum_random_3": "46e056e6a973f595e3fb817233e0c61eeff589e1c953b6e509d6b4a663a8284e",
-    "momentum_random_4": "bdff6c0eb6e877f43c300b4c806fa5f7aecbefe6fcf525a5e24804de2b9b3ce3",
-    "momentum_no_prior_paper": "1047df385da667a6320012a0a0325e82643216087c3a656bafd839b8549a39f9",
-    "momentum_no_prior_paper_encoder": "77bd1892594f8d18bbbb47626e3d9f399e6876f82b5d22ba2ca8fd6068971a04",
+    "momentum_armature_paper": "8ab5f6f5089e7bc549c7136b77914c27e15527fcca19d0fda2bc1b325d3358da",
+    "momentum_armature_paper_encoder": "1ec5d24545207bf8d71dca5dc43e14fa2fefc4cdc3e099d5b8059199376a4e93",
+    "momentum_armature_random_0": "4d2fed1d5f853b4f7c320e85139e8c94b83c7312b750c8f8e652e79c8abe9697",
+    "momentum_armature_random_1": "b089579762bca3243df98e059985bff4ea4f7beda8a55010bda9493dba0dcb68",
+    "momentum_armature_random_2": "d906b8b121729c723abb863cf0ad49a5706d09acbc90c54f5374484b8ea3869d",
+    "momentum_armature_random_3": "d436b16e0e1f0113599ec117e0e94ba04f86bd89c5171128b08020870c44301c",
+    "momentum_armature_random_4": "5867416d5c6bccba0715ae453114723eb328bd0dc3a5fd586fa8b39c48622bd2",
+    "momentum_no_prior_paper": "7aebc0fefc0fdb2a5d3bc916b95f33961e28ba42e84dc3f29bfa61f06a55aa27",
+    "momentum_no_prior_paper_encoder": "6d65a46147d252c52200b6c93c408b938385bc34287c3297550a771b5ae79415",
     "momentum_no_prior_random_0": "3d671122e673b4d00e4b37c256260dc4d1d389d8c68c5708e03c99b2a9ed0af0",
-    "momentum_no_prior_random_1": "6bff6c7a44570a34b10def4b639a4235ed70d9a3f5e9a1e57feee172e7022e94",
+    "momentum_no_prior_random_1": "e91729385a8d7e561c1150a0369faa3e436657c1b7087f5d08dd7fee3fcaab06",
     "momentum_no_prior_random_2": "6bdc5c3395a0fb26399cecf689399579236c94b3d8fdfb372c210089128ed650",
     "momentum_no_prior_random_3": "40aa78b6a8c22e866259e2550d9b2b437291513c559ebe48bcd28b0c05b0f303",
     "momentum_no_prior_random_4": "40621e3062900d93d2f077ec1c739c92730c7a8c0a899e6102c490da606fa166",
+    "momentum_paper": "4afb01158ebdd0e15baef5d61edd8da823339c4965db834d3df1916f2761421f",
+    "momentum_paper_encoder": "530f47434794dd4e124b34927a04b70c7d2c320a91d7b5d05c75a0e1bfb3c742",
+    "momentum_random_0": "a1d0d909fd303bdaadaf22c2c554fe4861eb8e5100983f8803a693db79617187",
+    "momentum_random_1": "05883bac2d88ba105d095ce36caa9694feb78c544f936b0497b9c8cf7abded47",
+    "momentum_random_2": "39f84472a0ffa9525e88409b9cd50efd0881cab483879bb27e84bb72ef812271",
+    "momentum_random_3": "9cb6d5382aed2bc6314cf3b3d786c676d904be023a43f74d4b13f660848dd89e",
+    "momentum_random_4": "3ada0cb81f0dcb8f83d04df453d06228f41f9176aeb0f3611efdd386ef6206f6",
     "paper": "d350a0c68e2a3ddf7b630489ae06883573b540365df1449579e324c519c9b4b3",
     "paper_fault_joint1": "562ecdd9bb139eaf1d12a67b3fdab7e41f59c59eb8aad970f35a07948a5abda4",
     "paper_no_fault": "c4015381e1db8e2440d59826405cddac6cb2e81aeea244159fc6745172e791fc",

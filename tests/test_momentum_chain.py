@@ -14,16 +14,17 @@ NOMINAL = anmpc.ArmParams.nominal()
 CHAIN = anmpc.ControllerConfig.momentum_chain()
 
 
-def reference_motion(params, dt, seconds, rng, gains=(1.0, 1.0)):
+def reference_motion(params, dt, seconds, rng, gains=(1.0, 1.0), armature2=0.0):
     """True state samples of the arm under random piecewise-constant torques
-    (held over each period), integrated by scipy at tight tolerance."""
+    (held over each period), integrated by scipy at tight tolerance;
+    `armature2`: joint 2's rotor inertia, on M22."""
     n = round(seconds / dt)
     torque = np.repeat(rng.uniform(-0.5, 0.5, (n // 50 + 1, 2)), 50, axis=0)[:n]
     h = np.asarray(gains)
 
     def f(t, x):
         k = min(int(t / dt), n - 1)
-        return _derivative(params, x, h * torque[k])
+        return _derivative(params, x, h * torque[k], armature2)
 
     x = np.array([0.2, -0.3, 0.0, 0.0])
     states = [x]
@@ -34,8 +35,8 @@ def reference_motion(params, dt, seconds, rng, gains=(1.0, 1.0)):
     return np.array(states), torque
 
 
-def _derivative(params, x, tau):
-    m = anmpc.mass_matrix(params, x[1])
+def _derivative(params, x, tau, armature2=0.0):
+    m = anmpc.mass_matrix(params, x[1]) + np.diag([0.0, armature2])
     rhs = tau - anmpc.coriolis(params, x[1], x[2:]) - np.array([params.mu1 * x[2], params.mu2 * x[3]])
     return np.concatenate([x[2:], np.linalg.solve(m, rhs)])
 
@@ -51,12 +52,30 @@ def test_rows_hold_against_the_dynamics(motion):
     assert len(rows1) > 300
     p = NOMINAL
     lhs1 = rows1 @ np.array([p.c1, p.c2, p.c3, p.mu1])
-    lhs2 = rows2 @ np.array([p.c2, p.c3, p.mu2])
+    lhs2 = rows2 @ np.array([p.c2, p.c3, p.mu2, 0.0])
     scale = np.abs(integrals).max(axis=0)
     # Row 1 has no integral of the state: exact up to round-off.
     assert np.abs(lhs1 - integrals[:, 0]).max() < 1e-9 * scale[0]
     # Row 2 integrates sin(th2) dth1 (dth1 + dth2) by the trapezoidal rule.
     assert np.abs(lhs2 - integrals[:, 1]).max() < 1e-4 * scale[1]
+
+
+def test_rows_hold_with_joint_2s_rotor_inertia():
+    # a2 on M22 only, in the dynamics scipy integrates and in row 2's last
+    # column; joint 1's row holds as it was (its rotor inertia is in c1).
+    armature2 = 0.01
+    states, torque = reference_motion(NOMINAL, 1e-3, 0.6, np.random.default_rng(8), armature2=armature2)
+    rows1, rows2, integrals = _core.momentum_rows(states[:, :2], states[:, 2:], torque, 1e-3)
+    p = NOMINAL
+    scale = np.abs(integrals).max(axis=0)
+    assert np.abs(rows1 @ np.array([p.c1, p.c2, p.c3, p.mu1]) - integrals[:, 0]).max() < 1e-9 * scale[0]
+    lhs2 = rows2 @ np.array([p.c2, p.c3, p.mu2, armature2])
+    assert np.abs(lhs2 - integrals[:, 1]).max() < 1e-4 * scale[1]
+    # Without a2 row 2 misses by its share of the momentum; a least-squares
+    # fit of the four columns finds it.
+    assert np.abs(rows2[:, :3] @ np.array([p.c2, p.c3, p.mu2]) - integrals[:, 1]).max() > 0.1 * scale[1]
+    fitted, *_ = np.linalg.lstsq(rows2, integrals[:, 1], rcond=None)
+    np.testing.assert_allclose(fitted, [p.c2, p.c3, p.mu2, armature2], rtol=1e-3)
 
 
 def test_row_2_quadrature_error_shrinks_with_the_grid():
@@ -65,7 +84,7 @@ def test_row_2_quadrature_error_shrinks_with_the_grid():
     for dt in (1e-3, 2.5e-4):
         states, torque = reference_motion(NOMINAL, dt, 0.3, rng)
         _, rows2, integrals = _core.momentum_rows(states[:, :2], states[:, 2:], torque, dt, span=0.2, block=0.01)
-        lhs2 = rows2 @ np.array([NOMINAL.c2, NOMINAL.c3, NOMINAL.mu2])
+        lhs2 = rows2[:, :3] @ np.array([NOMINAL.c2, NOMINAL.c3, NOMINAL.mu2])
         errors.append(np.abs(lhs2 - integrals[:, 1]).max() / np.abs(integrals[:, 1]).max())
     assert errors[1] < errors[0] / 8  # second order: 16x for a 4x finer grid
 
@@ -73,9 +92,9 @@ def test_row_2_quadrature_error_shrinks_with_the_grid():
 def test_a_fault_scales_its_row_by_one_over_h():
     states, torque = reference_motion(NOMINAL, 1e-3, 0.6, np.random.default_rng(4), gains=(1.0, 0.5))
     rows1, rows2, integrals = _core.momentum_rows(states[:, :2], states[:, 2:], torque, 1e-3)
-    p2, *_ = np.linalg.lstsq(rows2, integrals[:, 1], rcond=None)
+    p2, *_ = np.linalg.lstsq(rows2[:, :3], integrals[:, 1], rcond=None)
     np.testing.assert_allclose(p2, np.array([NOMINAL.c2, NOMINAL.c3, NOMINAL.mu2]) / 0.5, rtol=1e-3)
-    p1, *_ = np.linalg.lstsq(rows1, integrals[:, 0], rcond=None)
+    p1, *_ = np.linalg.lstsq(rows1[:, :4], integrals[:, 0], rcond=None)
     np.testing.assert_allclose(p1, [NOMINAL.c1, NOMINAL.c2, NOMINAL.c3, NOMINAL.mu1], rtol=1e-6)
 
 

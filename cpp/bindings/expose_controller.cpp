@@ -65,7 +65,8 @@ void expose_estimator(py::module_& m, const char* name) {
 using Table = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // Runs the momentum rows over sampled (theta, velocity) and the torque applied
-// after each sample: (rows1 (m, 4), rows2 (m, 3), torque integrals (m, 2)).
+// after each sample: (rows1 (m, 4), rows2 (m, 4), torque integrals (m, 2)),
+// the columns (c1, c2, c3, mu1) and (c2, c3, mu2, a2).
 py::tuple momentum_rows(const Table& theta, const Table& velocity, const Table& torque, double dt,
                         double span, double block) {
   require(theta.cols() == 2 && velocity.cols() == 2 && torque.cols() == 2 &&
@@ -79,16 +80,16 @@ py::tuple momentum_rows(const Table& theta, const Table& velocity, const Table& 
   const std::string error = validation_error(c);
   require(error.empty(), error);
   MomentumRows rows(dt, c.momentum);
-  std::vector<Regressor1> r1;
-  std::vector<Regressor2> r2;
+  std::vector<MomentumRow1> r1;
+  std::vector<MomentumRow2> r2;
   std::vector<Vec2> integrals;
   for (Eigen::Index k = 0; k < theta.rows(); ++k) {
     Measurement m;
     m.theta = theta.row(k).transpose();
     m.velocity = velocity.row(k).transpose();
     const Vec2 applied = k > 0 ? Vec2(torque.row(k - 1).transpose()) : Vec2::Zero();
-    Regressor1 a;
-    Regressor2 b;
+    MomentumRow1 a;
+    MomentumRow2 b;
     Vec2 integral;
     if (rows.update(MomentumSample::of(m, ElbowAngle(m.theta(1))), applied, a, b, integral)) {
       r1.push_back(a);
@@ -97,7 +98,7 @@ py::tuple momentum_rows(const Table& theta, const Table& velocity, const Table& 
     }
   }
   const auto n = static_cast<Eigen::Index>(r1.size());
-  Table out1(n, 4), out2(n, 3), out3(n, 2);
+  Table out1(n, 4), out2(n, 4), out3(n, 2);
   for (Eigen::Index i = 0; i < n; ++i) {
     out1.row(i) = r1[static_cast<std::size_t>(i)];
     out2.row(i) = r2[static_cast<std::size_t>(i)];

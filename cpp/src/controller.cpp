@@ -126,17 +126,18 @@ Vec2 Controller::run(C& chain, Real t, const Vec2& desired, const Vec2& desired_
   if (info_.status_p1 == EstimateStatus::ok && info_.status_p2 == EstimateStatus::ok) ++estimates_produced_;
   const Vec4 p1 = chain.law_p1();
   const Vec3 p2 = chain.law_p2();
-  adopt_estimate(p1, p2);
+  adopt_estimate(p1, p2, chain.law_terms());
   chain.detect(step, p1, p2, info_);
   return steer(t, desired, desired_ahead, elbow);
 }
 
-void Controller::adopt_estimate(const Vec4& p1, const Vec3& p2) noexcept {
+void Controller::adopt_estimate(const Vec4& p1, const Vec3& p2, const JointTerms& terms) noexcept {
   // The law takes c1, mu1 from P1 and c2, c3, mu2 from the better-conditioned
   // P2, but only as a set that is physical: joints' filters settle at different
   // steps after a change, and a mixed set can have an indefinite mass matrix.
   const ArmParams candidate{p1(0), p2(0), p2(1), p1(3), p2(2)};
   if (candidate.is_physical()) info_.estimate = candidate;
+  if (terms.is_physical()) info_.terms = terms;
 }
 
 Vec2 Controller::steer(Real t, const Vec2& desired, const Vec2& desired_ahead, const ElbowAngle& elbow) noexcept {
@@ -209,6 +210,9 @@ Vec2 Controller::control_torque(Real t, const Vec2& desired, const Vec2& desired
                                                config_.t_max(i), config_.beta(i));
     reference(i) = reference_point(desired_ahead(i), error(i), time_coeff, horizon_time);
   }
+  // The law leaves the terms out: under an actuator lag the fit reads part of
+  // the lag as rotor inertia, and fed forward it destabilized the loop (11 of
+  // 200 runs lost the path under a 3 ms lag, against none; docs/design.md §12).
   return predictive_torque(info_.estimate, measurement_, elbow, reference, horizon_time);
 }
 

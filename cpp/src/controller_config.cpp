@@ -134,7 +134,10 @@ void check_momentum(const ControllerConfig& c, Checker& rules) noexcept {
                 mo.change_history);
   rules.require(std::isfinite(mo.prior) && mo.prior >= 0.0, "momentum_prior", "must be finite and >= 0",
                 mo.prior);
+  rules.require(std::isfinite(mo.armature_sd) && mo.armature_sd >= 0.0, "momentum_armature_sd",
+                "must be finite and >= 0", mo.armature_sd);
 }
+
 
 void check_residual(const ControllerConfig& c, Checker& rules) noexcept {
   const ResidualConfig& r = c.residual;

@@ -8,11 +8,18 @@ namespace {
 
 // Joint 1's row describes a whole arm (c1, c2, c3 and mu1): physical when that
 // arm is, whatever mu2. Joint 2's row (c2, c3, mu2) fits some physical arm
-// whenever c2 > 0 and mu2 >= 0 (any c3 with a large enough c1).
+// whenever c2 > 0 and mu2 >= 0 (any c3 with a large enough c1), and a2 >= 0.
 bool physical_row1(const Vec4& p1) noexcept { return ArmParams{p1(0), p1(1), p1(2), p1(3), 0.0}.is_physical(); }
-bool physical_row2(const Vec3& p2) noexcept { return p2.allFinite() && p2(0) > 0.0 && p2(2) >= 0.0; }
+bool physical_row2(const Vec4& p2) noexcept { return p2.allFinite() && p2(0) > 0.0 && p2(2) >= 0.0 && p2(3) >= 0.0; }
 
-Vec4 joint1_from_point_mass(const ArmParams& p, const Vec3& p2) noexcept {
+// Joint 2's fit with a2 projected onto the physical set: a negative rotor
+// inertia (the noise about a zero prior mean) is zero.
+Vec4 with_armature_projected(Vec4 p2) noexcept {
+  p2(3) = std::max(p2(3), Real(0));
+  return p2;
+}
+
+Vec4 joint1_from_point_mass(const ArmParams& p, const Vec4& p2) noexcept {
   // P1 pins its parameters down more slowly than P2. Until it has, joint 1's
   // model follows P2 as if the change were a point mass m at s on link 2: it
   // adds m s^2 to c2, m l1 s to c3 and m (l1^2 + s^2) = dc2 + dc3^2 / dc2 to c1.
@@ -36,7 +43,7 @@ MomentumChain::MomentumChain(const ControllerConfig& config, const ArmParams& p)
       momentum_(config.dt, config.momentum),
       residual_(config.dt, link1_length, config.residual),
       fitted_p1_(p.c1, p.c2, p.c3, p.mu1),
-      fitted_p2_(p.c2, p.c3, p.mu2) {
+      fitted_p2_(p.c2, p.c3, p.mu2, 0.0) {
   momentum_.set_prior(fitted_p1_, fitted_p2_);
 }
 
@@ -45,15 +52,20 @@ void MomentumChain::reset(const ArmParams& p) noexcept {
   torque_filter_.reset();
   momentum_.reset();
   residual_.reset();
+  fitted_p2_(3) = 0.0;
   restart_fits(p);
   momentum_.set_prior(fitted_p1_, fitted_p2_);
-  refit_wait_ = 0;
-  refitted_[0] = refitted_[1] = true;
+  // The start is a restart: the initial estimate may be wrong (and holds no
+  // rotor inertia), so neither the change test nor the residual test judges
+  // the arm by it before the fits have their first solutions.
+  refit_wait_ = refit_wait_periods_;
+  refitted_[0] = refitted_[1] = false;
 }
 
 void MomentumChain::restart_fits(const ArmParams& p) noexcept {
+  // a2 stays: a payload changes the links.
   fitted_p1_ << p.c1, p.c2, p.c3, p.mu1;
-  fitted_p2_ << p.c2, p.c3, p.mu2;
+  fitted_p2_.head<3>() << p.c2, p.c3, p.mu2;
 }
 
 void MomentumChain::estimate(const ChainStep& step, StepInfo& info) noexcept {
@@ -74,15 +86,16 @@ void MomentumChain::estimate(const ChainStep& step, StepInfo& info) noexcept {
   info.status_p1 = momentum_.status_p1();
   info.status_p2 = momentum_.status_p2();
   if (info.status_p1 == EstimateStatus::ok) info.raw_p1 = momentum_.p1();
-  if (info.status_p2 == EstimateStatus::ok) info.raw_p2 = momentum_.p2();
+  if (info.status_p2 == EstimateStatus::ok) info.raw_p2 = momentum_.p2().head<3>();
   // A flagged joint's row no longer describes the arm alone: keep its last
   // fit. So is a fit that describes no physical arm (an unmodelled effect
   // absorbed, as gravity's hold torque during rests): the residual and the
   // law never see it, and the chain keeps the last physical one.
+  const Vec4 p2 = with_armature_projected(momentum_.p2());
   const bool take_p1 = info.status_p1 == EstimateStatus::ok && physical_row1(info.raw_p1);
-  const bool take_p2 = info.status_p2 == EstimateStatus::ok && physical_row2(info.raw_p2);
+  const bool take_p2 = info.status_p2 == EstimateStatus::ok && physical_row2(p2);
   if (take_p1 && !info.fault[0]) fitted_p1_ = info.raw_p1;
-  if (take_p2 && !info.fault[1]) fitted_p2_ = info.raw_p2;
+  if (take_p2 && !info.fault[1]) fitted_p2_ = p2;
   refitted_[0] = refitted_[0] || take_p1;
   refitted_[1] = refitted_[1] || take_p2;
   if (refitted_[1] && !refitted_[0] && !info.fault[0]) {
@@ -94,7 +107,7 @@ void MomentumChain::estimate(const ChainStep& step, StepInfo& info) noexcept {
 }
 
 void MomentumChain::detect(const ChainStep& step, const Vec4&, const Vec3&, StepInfo& info) noexcept {
-  residual_.update(step.measurement, step.elbow, fitted_p1_, fitted_p2_, torque_filter_.estimate().theta,
+  residual_.update(step.measurement, step.elbow, law_p1(), law_p2(), law_terms(), torque_filter_.estimate().theta,
                    refit_wait_ == 0);
   // Only fits of this arm, not P2 standing in for P1 after a restart.
   if (refit_wait_ == 0 && refitted_[0] && refitted_[1]) {

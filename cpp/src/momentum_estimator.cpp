@@ -40,8 +40,8 @@ void MomentumRows::reset() noexcept {
   stored_coriolis_ = 0.0;
 }
 
-bool MomentumRows::update(const MomentumSample& sample, const Vec2& torque, Regressor1& row1,
-                          Regressor2& row2, Vec2& torque_integral) noexcept {
+bool MomentumRows::update(const MomentumSample& sample, const Vec2& torque, MomentumRow1& row1,
+                          MomentumRow2& row2, Vec2& torque_integral) noexcept {
   if (!primed_) {
     current_ = Block{sample};
     current_length_ = 0;
@@ -79,15 +79,18 @@ bool MomentumRows::update(const MomentumSample& sample, const Vec2& torque, Regr
   const Real coriolis_integral =
       dt_ * (stored_coriolis_ + current_.coriolis_sum + 0.5 * (sample.coriolis - a.coriolis));
   row1 << d(0), d(1), d(2), d(3);
-  row2 << d(4), d(5) + coriolis_integral, d(6);
+  row2 << d(4), d(5) + coriolis_integral, d(6), d(1);
   torque_integral = dt_ * (stored_torque_ + current_.torque_sum);
   return true;
 }
 
 MomentumEstimator::MomentumEstimator(Real dt, const MomentumConfig& c) noexcept
     : rows_(dt, c),
+      armature_sd_(c.armature_sd),
       fit1_(std::exp(-dt / c.memory), c.min_pivot, c.max_relative_error, c.span / dt),
-      fit2_(std::exp(-dt / c.memory), c.min_pivot, c.max_relative_error, c.span / dt),
+      // Without a2, its column is left out (zero, and its parameter with it).
+      fit2_(std::exp(-dt / c.memory), c.min_pivot, c.max_relative_error, c.span / dt,
+            {false, false, false, !(c.armature_sd > 0.0)}),
       min_speed_(c.min_speed),
       // The weight of rows arriving steadily for min_rows seconds.
       min_weight_((1.0 - std::exp(-c.min_rows / c.memory)) / (1.0 - std::exp(-dt / c.memory))),
@@ -106,11 +109,16 @@ void MomentumEstimator::reset() noexcept {
   fit2_turn_ = true;
 }
 
-void MomentumEstimator::set_prior(const Vec4& p1, const Vec3& p2) noexcept {
-  if (prior_ > 0.0) {
-    fit1_.set_prior(p1, prior_);
-    fit2_.set_prior(p2, prior_);
-  }
+void MomentumEstimator::set_prior(const Vec4& p1, const Vec4& p2) noexcept {
+  // The paper's parameters: sd relative to the mean (a zero mean's as if it
+  // were 1e-3); a2's: its own.
+  const auto sd = [this](const Vec4& mean, int parameters) {
+    Vec4 out(0.0, 0.0, 0.0, armature_sd_);
+    for (int i = 0; i < parameters; ++i) out(i) = prior_ * std::max(std::fabs(mean(i)), Real(1e-3));
+    return out;
+  };
+  fit1_.set_prior(p1, sd(p1, 4));
+  fit2_.set_prior(p2, sd(p2, 3));
 }
 
 void MomentumEstimator::restart() noexcept {
@@ -123,9 +131,9 @@ void MomentumEstimator::restart() noexcept {
   status1_ = status2_ = EstimateStatus::filling;
 }
 
-bool MomentumEstimator::changed(const Regressor1& row1, const Regressor2& row2,
+bool MomentumEstimator::changed(const MomentumRow1& row1, const MomentumRow2& row2,
                                 const Vec2& integral, const Vec4& model1,
-                                const Vec3& model2) noexcept {
+                                const Vec4& model2) noexcept {
   const Vec2 error(integral(0) - row1.dot(model1), integral(1) - row2.dot(model2));
   error_energy_ = change_decay_ * error_energy_ + error.cwiseProduct(error);
   // Judged against the targets, floored: rows near a velocity reversal carry
@@ -149,17 +157,19 @@ bool MomentumEstimator::changed(const Regressor1& row1, const Regressor2& row2,
 
 bool MomentumEstimator::update(const Measurement& estimate, const ElbowAngle& elbow,
                                const Vec2& effective_torque,
-                               const Vec4& model1, const Vec3& model2, bool test_changes) noexcept {
-  Regressor1 row1;
-  Regressor2 row2;
+                               const Vec4& model1, const Vec4& model2, bool test_changes) noexcept {
+  MomentumRow1 row1;
+  MomentumRow2 row2;
   Vec2 integral;
   if (!rows_.update(MomentumSample::of(estimate, elbow), effective_torque, row1, row2, integral)) return false;
   if (skipping_ > 0) {
     --skipping_;
     return false;
   }
+  if (!(armature_sd_ > 0.0)) row2(3) = 0.0;  // left out: no column
   if (test_changes && changed(row1, row2, integral, model1, model2)) {
     restart();
+    fit2_.set_prior(model2, Vec4(0.0, 0.0, 0.0, armature_sd_));
     skipping_ = skip_rows_;
     return true;
   }

@@ -77,7 +77,8 @@ auto ResidualDetector::direction_momenta(const ElbowAngle& elbow, const Vec2& v)
 }
 
 void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, const Vec4& p1,
-                              const Vec3& p2, const Vec2& commanded, bool models_current) noexcept {
+                              const Vec3& p2, const JointTerms& terms, const Vec2& commanded,
+                              bool models_current) noexcept {
   const std::array<Momentum, basis> directions = direction_momenta(elbow, m.velocity);
   if (!primed_) {
     previous_ = m;
@@ -94,7 +95,8 @@ void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, con
   const auto rate_of = [&](const ArmParams& c) {
     return momentum_rate(momentum(c, previous_elbow_, previous_.velocity), momentum(c, elbow, m.velocity));
   };
-  const Vec2 rate(rate_of(model1)(0), rate_of(model2)(1));
+  const Real armature_rate = terms.armature2 * (m.velocity(1) - previous_.velocity(1)) / dt_;  // of a2 dth2
+  const Vec2 rate(rate_of(model1)(0), rate_of(model2)(1) + armature_rate);
   residual_ = decay_ * residual_ + gain * (rate - commanded);
   filtered_torque_ = decay_ * filtered_torque_ + gain * commanded;
   // The directions are fixed, so their momenta at the previous sample are kept.

@@ -45,6 +45,7 @@ Eigen::Matrix<Real, 5, 1> as_vector(const ArmParams& p) {
 // The controller's outcome of step k, whole.
 void log_step(SimulationLog& log, std::int64_t k, const StepInfo& info) {
   store<5>(log.estimate, k, as_vector(info.estimate), true);
+  log.armature2[static_cast<std::size_t>(k)] = info.terms.armature2;
   store(log.v, k, info.v);
   store(log.statistic, k, info.statistic);
   store(log.h_hat, k, info.h_hat);

@@ -5,7 +5,9 @@
 //   L = diag(s2 / sd_i^2),  sd_i = r |x0_i|,
 //   s2 = c sum lambda^k (t - u.x0)^2 / sum lambda^k  (c: correlated rows),
 // computed here in long double from the rows themselves, apart from the
-// fit's Cholesky. A parameter the rows never see stays at the prior's mean.
+// fit's Cholesky. A parameter the rows never see stays at the prior's mean;
+// one left out of the model is zero, and the others are the plain least
+// squares of the rest.
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -28,7 +30,7 @@ int main() {
   const Real lambda = 0.999, correlated = 20.0, relative = 0.2;
   Fit fit(lambda, 1e-12, 0.1, correlated);
   const Fit::Vector truth(0.05, 0.02, 0.04), prior(0.04, 0.025, 0.03);
-  fit.set_prior(prior, relative);
+  fit.set_prior(prior, relative * prior.cwiseAbs());
   std::mt19937_64 random(7);
   std::normal_distribution<Real> noise(0.0, 1e-3), motion(0.0, 1.0);
   LMat a = LMat::Zero();
@@ -70,5 +72,14 @@ int main() {
   plain.add(Fit::Row(1.0, 0.5, 0.0), 0.06, 0.0);
   Fit::Vector y;
   CHECK(plain.solve(y) == EstimateStatus::filling);
+  // Left out, it no longer does: (x0, x1) solve the first two columns' normal
+  // equations, here exactly determined by two rows.
+  Fit reduced(1.0, 1e-12, 0.1, 1.0, Fit::Mask{false, false, true});
+  reduced.add(Fit::Row(1.0, 0.5, 0.0), 0.06, 0.0);
+  reduced.add(Fit::Row(0.2, -1.0, 0.0), 0.01, 0.0);
+  CHECK(reduced.solve(y) == EstimateStatus::ok);
+  const Eigen::Vector2d two = Eigen::Matrix2d{{1.0, 0.5}, {0.2, -1.0}}.inverse() * Eigen::Vector2d(0.06, 0.01);
+  std::printf("left out: (%.6f, %.6f, %.1f), closed form (%.6f, %.6f)\n", y(0), y(1), y(2), two(0), two(1));
+  CHECK(std::fabs(y(0) - two(0)) < 1e-12 && std::fabs(y(1) - two(1)) < 1e-12 && y(2) == 0.0);
   return anmpc_test::failures == 0 ? 0 : 1;
 }

@@ -117,6 +117,7 @@ class ControllerConfig:
     change_ratio: float = _CORE.change_ratio
     change_history: float = _CORE.change_history
     momentum_prior: float = _CORE.momentum_prior
+    momentum_armature_sd: float = _CORE.momentum_armature_sd
     residual_bandwidth: float = _CORE.residual_bandwidth
     residual_window: float = _CORE.residual_window
     confirm_time: float = _CORE.confirm_time

@@ -55,6 +55,8 @@ SERIES = (
     Series("fault", "fault", "bool", "joint flagged (latched)"),
     Series("fault_kind", "fault_kind", "", "the flag's kind", categories=FAULT_KIND_NAMES),
     Series("estimate", "estimate", "", "the parameters the law used", labels=PARAM_NAMES),
+    Series("armature2", "armature2", "kg m^2", "joint 2's rotor inertia a2 the residual used (momentum chain)",
+           labels=()),
     Series("true_params", "true", "", "the plant's true parameters", labels=PARAM_NAMES),
     Series("raw_p1", "raw_p1", "", "joint 1's raw estimate P1, NaN where none was produced", labels=P1_NAMES),
     Series("raw_p2", "raw_p2", "", "joint 2's raw estimate P2, NaN where none was produced", labels=P2_NAMES),

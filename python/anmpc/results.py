@@ -22,7 +22,8 @@ class SimResult:
     theta: the arm's true angle; theta_measured: what the controller was given
     (they differ only under a SensorFault event).
 
-    estimate: the parameters the law used (c1, c2, c3, mu1, mu2); raw_p1, raw_p2:
+    estimate: the parameters the law used (c1, c2, c3, mu1, mu2); armature2:
+    joint 2's rotor inertia a2 the chain fitted (zero for the paper's chain); raw_p1, raw_p2:
     unfiltered P1, P2 (NaN where the step skipped them); mode: anmpc.Mode values;
     fault_kind: anmpc FaultKind values per joint (0 none, 1 partial, 2 total);
     statistic: the detector's statistic per joint (flagged above 1; V_i / V_i^s
@@ -42,6 +43,7 @@ class SimResult:
     tau: np.ndarray
     tau_applied: np.ndarray
     estimate: np.ndarray
+    armature2: np.ndarray
     true_params: np.ndarray
     gains: np.ndarray
     v: np.ndarray

@@ -132,6 +132,18 @@ inline Vec2 forward_dynamics(const ArmParams& p, const ElbowAngle& elbow, const 
   return Vec2(m(1, 1) * rhs(0) - m(0, 1) * rhs(1), m(0, 0) * rhs(1) - m(1, 0) * rhs(0)) / det;
 }
 
+// The terms a real arm adds to (1), (2) that the lumped parameters cannot
+// hold (docs/design.md §12, "The real arm's terms"): joint 2's rotor inertia,
+// on M22 alone (joint 1's adds to M11 only, where c1 holds it). Zero: the
+// paper's arm.
+struct JointTerms {
+  Real armature2 = 0.0;  // kg m^2
+
+  // Finite and not negative: a physical arm's (with a physical ArmParams, M
+  // stays positive definite: a2 >= 0 only adds to M22).
+  bool is_physical() const noexcept { return std::isfinite(armature2) && armature2 >= 0.0; }
+};
+
 using Regressor1 = Eigen::Matrix<Real, 1, 4>;
 using Regressor2 = Eigen::Matrix<Real, 1, 3>;
 // D1 of (14): D1 (c1, c2, c3, mu1)^T is the first row of the dynamics.

@@ -8,6 +8,7 @@
 //   void estimate(const ChainStep&, StepInfo&) noexcept;  // raw estimates and their statuses
 //   Vec4 law_p1() const noexcept;                   // the P1, P2 the law uses
 //   Vec3 law_p2() const noexcept;
+//   JointTerms law_terms() const noexcept;          // the real arm's terms (the law leaves them out)
 //   // The verdict into info (flags, kinds, h_hat, statistics); p1, p2: this
 //   // step's law_p1(), law_p2(), which the controller has read already.
 //   void detect(const ChainStep&, const Vec4& p1, const Vec3& p2, StepInfo& info) noexcept;
@@ -37,6 +38,7 @@ struct StepInfo {
   Mode mode = Mode::anmpc;
   StopReason reason = StopReason::none;
   ArmParams estimate;  // the parameters the control law used
+  JointTerms terms;    // the real arm's terms the residual used (none for the paper's chain)
   // The unfiltered P1, P2 of this step: meaningful only where the status is ok.
   Vec4 raw_p1 = Vec4::Zero();
   Vec3 raw_p2 = Vec3::Zero();

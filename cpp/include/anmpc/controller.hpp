@@ -95,7 +95,7 @@ class Controller {
   template <class C>
   Vec2 run(C& chain, Real t, const Vec2& desired, const Vec2& desired_ahead) noexcept;
   // This step's P1, P2 into the law's estimate, as a physical set only.
-  void adopt_estimate(const Vec4& p1, const Vec3& p2) noexcept;
+  void adopt_estimate(const Vec4& p1, const Vec3& p2, const JointTerms& terms) noexcept;
   // The verdict's stop, the supervisor's mode, the law and the torque's shaping.
   Vec2 steer(Real t, const Vec2& desired, const Vec2& desired_ahead, const ElbowAngle& elbow) noexcept;
   bool accept_input(Real t, const Vec2& theta, const Vec2& desired,

@@ -130,6 +130,7 @@ struct ControllerConfig {
   X(change_ratio, momentum.change_ratio)                        \
   X(change_history, momentum.change_history)                    \
   X(momentum_prior, momentum.prior)                             \
+  X(momentum_armature_sd, momentum.armature_sd)                 \
   X(residual_bandwidth, residual.bandwidth)                     \
   X(residual_window, residual.window)                           \
   X(confirm_time, residual.confirm_time)                        \

@@ -18,11 +18,13 @@ class MomentumChain {
   Measurement measure(const Vec2& theta) noexcept { return velocity_filter_.update(theta); }
   void estimate(const ChainStep& step, StepInfo& info) noexcept;
   Vec4 law_p1() const noexcept { return fitted_p1_; }
-  Vec3 law_p2() const noexcept { return fitted_p2_; }
+  Vec3 law_p2() const noexcept { return fitted_p2_.head<3>(); }
+  JointTerms law_terms() const noexcept { return {fitted_p2_(3)}; }  // a2, from P2
   void detect(const ChainStep& step, const Vec4& p1, const Vec3& p2, StepInfo& info) noexcept;
 
  private:
-  // The fits start again from the initial estimate (at reset, and when the arm changed).
+  // The fits start again from the initial estimate (at reset, and when the arm
+  // changed), joint 2's rotor inertia as it was.
   void restart_fits(const ArmParams& initial_estimate) noexcept;
   void record_verdict(StepInfo& info) const noexcept;
 
@@ -33,12 +35,12 @@ class MomentumChain {
   KinematicFilter torque_filter_;
   MomentumEstimator momentum_;
   ResidualDetector residual_;
-  Vec4 fitted_p1_;  // the last accepted solutions
-  Vec3 fitted_p2_;
-  // Periods left in which, after a restart of the fits, the residual test
-  // waits for both joints to be re-fitted.
+  Vec4 fitted_p1_;  // the last accepted solutions: (c1, c2, c3, mu1)
+  Vec4 fitted_p2_;  // and (c2, c3, mu2, a2)
+  // Periods left in which, after the start or a restart of the fits, the
+  // residual test waits for both joints to be (re-)fitted.
   std::int64_t refit_wait_ = 0;
-  bool refitted_[2] = {true, true};
+  bool refitted_[2] = {false, false};
 };
 
 ANMPC_NAMESPACE_END

@@ -3,10 +3,11 @@
 // The generalized momentum p = M(theta) dtheta obeys, for this arm,
 //   dp1/dt = h1 tau1 - mu1 dtheta1
 //   dp2/dt = h2 tau2 - c3 sin(theta2) dtheta1 (dtheta1 + dtheta2) - mu2 dtheta2,
-// so over any interval [a, b] one row per joint is linear in
-// P1 = (c1, c2, c3, mu1) / h1 and P2 = (c2, c3, mu2) / h2:
+// with p2 holding joint 2's rotor inertia too (a2 dtheta2), so over any
+// interval [a, b] one row per joint is linear in P1 = (c1, c2, c3, mu1) / h1
+// and P2 = (c2, c3, mu2, a2) / h2:
 //   [D dth1, D dth2, D(cos th2 (2 dth1 + dth2)), D th1] P1 = int tau1 dt
-//   [D(dth1 + dth2), D(cos th2 dth1) + int sin th2 dth1 (dth1 + dth2) dt, D th2] P2 = int tau2 dt
+//   [D(dth1 + dth2), D(cos th2 dth1) + int sin th2 dth1 (dth1 + dth2) dt, D th2, D dth2] P2 = int tau2 dt
 // (D: value at b minus value at a). Only velocities appear, at the ends of
 // the interval and in one integral (trapezoidal rule); see docs/design.md.
 //
@@ -65,6 +66,11 @@ struct MomentumConfig {
   // fits, until the first change of the arm; 0: no prior (every parameter
   // must be pinned down by the rows alone, or the fit is not taken).
   Real prior = 0.0;
+  // Joint 2's rotor inertia (JointTerms), whose initial estimate is zero:
+  // the prior's standard deviation of it [kg m^2] (it has one whatever
+  // `prior`: a term the arm may lack cannot be gated on its relative
+  // error), 0 leaving it out of the model.
+  Real armature_sd = 0.0;
 };
 
 // Samples per block, and blocks per interval, as the rows count them: each
@@ -74,22 +80,27 @@ struct MomentumConfig {
 int momentum_block_samples(const MomentumConfig& config, Real dt) noexcept;
 int momentum_interval_blocks(const MomentumConfig& config, Real dt) noexcept;
 
-// An exponentially weighted least-squares fit of N parameters.
+// An exponentially weighted least-squares fit of N parameters, some of which
+// may be left out of the model (held at zero, their columns unused).
 template <int N>
 class ForgettingLeastSquares {
  public:
   using Row = Eigen::Matrix<Real, 1, N>;
   using Vector = Eigen::Matrix<Real, N, 1>;
   using Matrix = Eigen::Matrix<Real, N, N>;
+  using Mask = std::array<bool, N>;
 
   // `correlated_rows`: how many consecutive rows share their information (rows
   // overlap along an interval), which inflates the naive standard errors.
   ForgettingLeastSquares(Real forgetting, Real min_pivot, Real max_relative_error,
-                         Real correlated_rows) noexcept
+                         Real correlated_rows, const Mask& left_out = Mask{}) noexcept
       : forgetting_(forgetting),
         min_pivot_(min_pivot),
         max_relative_error_(max_relative_error),
-        correlated_rows_(correlated_rows) {}
+        correlated_rows_(correlated_rows),
+        left_out_(left_out) {
+    reset();
+  }
 
   void reset() noexcept {
     information_.setZero();
@@ -97,18 +108,25 @@ class ForgettingLeastSquares {
     target_energy_ = 0.0;
     row_energy_ = 0.0;
     weight_ = 0.0;
-    prior_relative_ = 0.0;
+    with_prior_ = false;
+    for (int i = 0; i < N; ++i) gated_[i] = !left_out_[i];
     variance_ = -1.0;
   }
 
-  // A Gaussian prior on the parameters: mean `mean`, standard deviation
-  // `relative` |mean| (a zero mean's as if it were 1e-3); `relative` 0 takes
-  // it away. Kept until reset(): unlike the rows it is not forgotten (a
-  // prior forgotten with the rows left the fits ungated and unregularised
-  // as it faded: 21 % false alarms in 1,000 runs where it gave 0.8 %).
-  void set_prior(const Vector& mean, Real relative) noexcept {
+  // A Gaussian prior on the parameters: mean `mean`, standard deviations
+  // `sd`, a zero sd leaving its parameter without one (and gated, below).
+  // Kept until reset(): unlike the rows it is not forgotten (a prior
+  // forgotten with the rows left the fits ungated and unregularised as it
+  // faded: 21 % false alarms in 1,000 runs where it gave 0.8 %).
+  void set_prior(const Vector& mean, const Vector& sd) noexcept {
     prior_mean_ = mean;
-    prior_relative_ = relative;
+    with_prior_ = false;
+    for (int i = 0; i < N; ++i) {
+      const bool has = sd(i) > 0.0;
+      prior_precision_(i) = has ? Real(1) / (sd(i) * sd(i)) : Real(0);
+      gated_[i] = !has && !left_out_[i];
+      with_prior_ = with_prior_ || has;
+    }
     variance_ = -1.0;
   }
 
@@ -116,12 +134,19 @@ class ForgettingLeastSquares {
 
   // Each row enters scaled to unit norm (rows shorter than `floor` are not
   // scaled up): a burst of large rows, as after a fault, then weighs as many
-  // rows as it holds, not as its size.
+  // rows as it holds, not as its size. A left-out parameter's column must be zero.
   void add(const Row& row, Real target, Real floor) noexcept {
-    const Real scale = 1.0 / std::max(row.norm(), floor);
+    // The sums in index order, here and in residual_variance, not Eigen's
+    // (which in single precision sums a 4-vector as one SIMD packet): the
+    // residual variance is a difference of nearly equal sums, and in float
+    // that order alone took the paper run's steady tracking from 1.1e-5 to
+    // 4e-4 rad (cpp/tests/test_single_precision.cpp).
+    Real energy = 0.0;
+    for (int i = 0; i < N; ++i) energy += row(i) * row(i);
+    const Real scale = 1.0 / std::max(std::sqrt(energy), floor);
     const Row unit = scale * row;
     information_ = forgetting_ * information_ + unit.transpose() * unit;
-    row_energy_ = forgetting_ * row_energy_ + row.squaredNorm();
+    row_energy_ = forgetting_ * row_energy_ + energy;
     moment_ = forgetting_ * moment_ + unit.transpose() * (scale * target);
     target_energy_ = forgetting_ * target_energy_ + scale * scale * target * target;
     weight_ = forgetting_ * weight_ + 1.0;
@@ -131,49 +156,50 @@ class ForgettingLeastSquares {
   Real row_rms() const noexcept { return weight_ > 0.0 ? std::sqrt(row_energy_ / weight_) : 0.0; }
 
   // Solves the normal equations into `estimate` when well conditioned and
-  // every parameter's standard error (from the fit's own residual) is within
-  // max_relative_error of its value: rows that pin down only a combination
-  // of the parameters, as one straight point-to-point move does, give none.
+  // every gated parameter's standard error (from the fit's own residual) is
+  // within max_relative_error of its value: rows that pin down only a
+  // combination of the parameters, as one straight point-to-point move does,
+  // give none.
   //
   // With a prior, the solution is its posterior mean: the rows' residual
   // variance (that of the last solution, or at the prior's mean at first)
   // weighs the prior against the rows, a parameter the rows do not pin
-  // down stays near the prior's mean instead of vetoing the rest, and no
-  // parameter's spread is gated (the prior bounds it).
+  // down stays near the prior's mean instead of vetoing the rest, and a
+  // parameter with a prior is not gated (the prior bounds its spread).
   EstimateStatus solve(Vector& estimate) noexcept {
     if (!all_finite(information_) || !all_finite(moment_)) return EstimateStatus::non_finite;
-    const bool with_prior = prior_relative_ > 0.0;
-    // The prior's precision on the diagonal (zero without one).
+    // The prior's precision on the diagonal (zero without one); a left-out
+    // parameter's equation is x_i = 0.
     Vector precision = Vector::Zero();
-    if (with_prior) {
+    if (with_prior_) {
       if (!(variance_ >= 0.0)) variance_ = residual_variance(prior_mean_);
-      for (int i = 0; i < N; ++i) {
-        const Real sd = prior_relative_ * std::max(std::fabs(prior_mean_(i)), Real(1e-3));
-        precision(i) = variance_ * (Real(1) / (sd * sd));
-      }
+      precision = variance_ * prior_precision_;
     }
+    Vector diagonal;
     Vector scale;
     for (int i = 0; i < N; ++i) {
-      if (!(information_(i, i) + precision(i) > 0.0)) return EstimateStatus::filling;
-      scale(i) = 1.0 / std::sqrt(information_(i, i) + precision(i));
+      diagonal(i) = left_out_[i] ? Real(1) : information_(i, i) + precision(i);
+      if (!(diagonal(i) > 0.0)) return EstimateStatus::filling;
+      scale(i) = 1.0 / std::sqrt(diagonal(i));
     }
+    const auto off_diagonal = [&](int i, int j) { return left_out_[i] || left_out_[j] ? Real(0) : information_(i, j); };
     // Cholesky of the scaled (unit-diagonal) matrix; its pivots lie in (0, 1]
     // and the smallest measures how nearly dependent the columns are.
     Matrix l;  // only its lower triangle is written and read
     for (int j = 0; j < N; ++j) {
-      Real pivot = (information_(j, j) + precision(j)) * scale(j) * scale(j);
+      Real pivot = diagonal(j) * scale(j) * scale(j);
       for (int k = 0; k < j; ++k) pivot -= l(j, k) * l(j, k);
       if (!(pivot > min_pivot_)) return EstimateStatus::ill_conditioned;
       l(j, j) = std::sqrt(pivot);
       for (int i = j + 1; i < N; ++i) {
-        Real v = information_(i, j) * scale(i) * scale(j);
+        Real v = off_diagonal(i, j) * scale(i) * scale(j);
         for (int k = 0; k < j; ++k) v -= l(i, k) * l(j, k);
         l(i, j) = v / l(j, j);
       }
     }
     Vector y;
     for (int i = 0; i < N; ++i) {
-      Real v = (moment_(i) + precision(i) * prior_mean_(i)) * scale(i);
+      Real v = left_out_[i] ? Real(0) : (moment_(i) + precision(i) * prior_mean_(i)) * scale(i);
       for (int k = 0; k < i; ++k) v -= l(i, k) * y(k);
       y(i) = v / l(i, i);
     }
@@ -186,8 +212,8 @@ class ForgettingLeastSquares {
     const Vector solution = x.cwiseProduct(scale);
     if (!all_finite(solution)) return EstimateStatus::non_finite;
     const Real variance = residual_variance(solution);
-    if (with_prior) {
-      variance_ = variance;
+    if (with_prior_) variance_ = variance;
+    if (std::none_of(gated_.begin(), gated_.end(), [](bool g) { return g; })) {
       estimate = solution;
       return EstimateStatus::ok;
     }
@@ -202,6 +228,7 @@ class ForgettingLeastSquares {
       }
     }
     for (int i = 0; i < N; ++i) {
+      if (!gated_[i]) continue;
       const Real spread = std::sqrt(variance * inverse_l.col(i).squaredNorm()) * scale(i);
       if (!(spread <= max_relative_error_ * std::fabs(solution(i)))) return EstimateStatus::uncertain;
     }
@@ -213,7 +240,14 @@ class ForgettingLeastSquares {
   // The rows' residual mean square at `p`, inflated by their correlation: a
   // parameter's variance is it times the inverse information.
   Real residual_variance(const Vector& p) const noexcept {
-    const Real residual = target_energy_ - 2.0 * p.dot(moment_) + p.dot(information_ * p);
+    Real cross = 0.0, quadratic = 0.0;
+    for (int i = 0; i < N; ++i) {
+      cross += p(i) * moment_(i);
+      Real row = 0.0;
+      for (int j = 0; j < N; ++j) row += information_(i, j) * p(j);
+      quadratic += p(i) * row;
+    }
+    const Real residual = target_energy_ - 2.0 * cross + quadratic;
     return std::max(residual, Real(0.0)) / weight_ * correlated_rows_;
   }
 
@@ -221,8 +255,11 @@ class ForgettingLeastSquares {
   Real min_pivot_;
   Real max_relative_error_;
   Real correlated_rows_;
+  Mask left_out_;
   Vector prior_mean_ = Vector::Zero();
-  Real prior_relative_ = 0.0;         // the prior's sd over |mean|; zero: no prior
+  Vector prior_precision_ = Vector::Zero();  // 1 / sd^2, zero without a prior
+  Mask gated_{};                             // in the model and without a prior
+  bool with_prior_ = false;
   Real variance_ = -1.0;              // the last solution's residual variance; < 0: none yet
   Matrix information_ = Matrix::Zero();
   Vector moment_ = Vector::Zero();
@@ -230,6 +267,11 @@ class ForgettingLeastSquares {
   Real row_energy_ = 0.0;
   Real weight_ = 0.0;
 };
+
+// The momentum rows' parameters: joint 1's (c1, c2, c3, mu1) and joint 2's
+// (c2, c3, mu2, a2), its rotor inertia (JointTerms) after the paper's.
+using MomentumRow1 = Regressor1;
+using MomentumRow2 = Eigen::Matrix<Real, 1, 4>;
 
 // The quantities of one sample whose differences make the momentum rows.
 struct MomentumSample {
@@ -249,7 +291,7 @@ class MomentumRows {
   // Adds sample k; `torque` is the effective torque applied since sample k - 1.
   // Returns true when a full-length interval ends at this sample, and fills
   // its rows and torque integrals.
-  bool update(const MomentumSample& sample, const Vec2& torque, Regressor1& row1, Regressor2& row2,
+  bool update(const MomentumSample& sample, const Vec2& torque, MomentumRow1& row1, MomentumRow2& row2,
               Vec2& torque_integral) noexcept;
 
  private:
@@ -274,7 +316,8 @@ class MomentumRows {
   Real stored_coriolis_ = 0.0;
 };
 
-// Both joints' rows, the two fits and their latest solutions.
+// Both joints' rows, the two fits and their latest solutions (the rows'
+// parameters).
 class MomentumEstimator {
  public:
   MomentumEstimator(Real dt, const MomentumConfig& config) noexcept;
@@ -289,27 +332,30 @@ class MomentumEstimator {
   // sample (a change of the arm).
   // `elbow` is the trig of estimate.theta(1).
   bool update(const Measurement& estimate, const ElbowAngle& elbow, const Vec2& effective_torque,
-              const Vec4& model1, const Vec3& model2, bool test_changes) noexcept;
+              const Vec4& model1, const Vec4& model2, bool test_changes) noexcept;
 
-  // The initial estimate's P1, P2 as the fits' prior (MomentumConfig::prior),
-  // until reset or the first change of the arm.
-  void set_prior(const Vec4& p1, const Vec3& p2) noexcept;
+  // The initial estimate as the fits' prior (MomentumConfig::prior, and
+  // a2's sd), until reset or the first change of the arm; after a change a2
+  // alone keeps a prior, about the model in use when it came: a payload
+  // changes the links, not the joint's rotor.
+  void set_prior(const Vec4& p1, const Vec4& p2) noexcept;
 
   // The solutions of this step, valid when the status is ok.
   const Vec4& p1() const noexcept { return p1_; }
-  const Vec3& p2() const noexcept { return p2_; }
+  const Vec4& p2() const noexcept { return p2_; }
   EstimateStatus status_p1() const noexcept { return status1_; }
   EstimateStatus status_p2() const noexcept { return status2_; }
 
  private:
   EstimateStatus gate(Real weight, Real speed) const noexcept;
-  bool changed(const Regressor1& row1, const Regressor2& row2, const Vec2& integral,
-               const Vec4& model1, const Vec3& model2) noexcept;
+  bool changed(const MomentumRow1& row1, const MomentumRow2& row2, const Vec2& integral,
+               const Vec4& model1, const Vec4& model2) noexcept;
   void restart() noexcept;
 
   MomentumRows rows_;
+  Real armature_sd_;  // the prior's sd of a2; zero: a2 left out of the model
   ForgettingLeastSquares<4> fit1_;
-  ForgettingLeastSquares<3> fit2_;
+  ForgettingLeastSquares<4> fit2_;
   Real min_speed_;
   Real min_weight_;
   Real change_decay_;
@@ -326,7 +372,7 @@ class MomentumEstimator {
   Vec2 usual_error_ = Vec2::Zero();    // slow EW means of the relative squared error
   Vec2 usual_weight_ = Vec2::Zero();
   Vec4 p1_ = Vec4::Zero();
-  Vec3 p2_ = Vec3::Zero();
+  Vec4 p2_ = Vec4::Zero();
   EstimateStatus status1_ = EstimateStatus::filling;
   EstimateStatus status2_ = EstimateStatus::filling;
 };

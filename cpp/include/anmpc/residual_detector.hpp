@@ -58,13 +58,13 @@ class ResidualDetector {
 
   // One sample of the velocity estimate, each joint's own current estimate
   // (P1 = (c1, c2, c3, mu1) for joint 1, P2 = (c2, c3, mu2) for joint 2: a
-  // fault on one joint then leaves the other's residual alone), and the
-  // commanded torque applied since the previous sample. `models_current`
+  // fault on one joint then leaves the other's residual alone), the real
+  // arm's terms, and the commanded torque applied since the previous sample. `models_current`
   // false (the estimator restarted after a change of the arm and has not
   // re-fitted both joints) suspends the test: a residual on a stale model
   // reads the change itself as a fault. `elbow` is the trig of estimate.theta(1).
   void update(const Measurement& estimate, const ElbowAngle& elbow, const Vec4& p1, const Vec3& p2,
-              const Vec2& commanded, bool models_current) noexcept;
+              const JointTerms& terms, const Vec2& commanded, bool models_current) noexcept;
 
   // The slow, structural test: both joints' fits estimate c2 and c3, and a
   // fault on joint i scales joint i's fit by 1 / h_i, while a payload moves

@@ -87,6 +87,7 @@ struct SimulationSetup {
   X(tau, Real, 2)             \
   X(tau_applied, Real, 2)     \
   X(estimate, Real, 5)        \
+  X(armature2, Real, 1)       \
   X(true_params, Real, 5)     \
   X(gains, Real, 2)           \
   X(v, Real, 2)               \
