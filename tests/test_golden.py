@@ -60,27 +60,28 @@ RUNS = _runs()
 
 # 2026-12-18: the momentum_* runs moved with the real-sensor preset's fits'
 # prior (momentum_prior = 0.2, a method change: docs/momentum.md), and again
-# (2026-12-18 morning) with the start treated as a restart of the fits and
+# (2026-12-18 morning) with the start treated as a restart of the fits,
 # joint 2's fit 4x4 (a2's column zero unless momentum_armature_sd > 0), its
-# sums in index order. momentum_no_prior_* held their hashes of before both
-# but for three runs (paper, paper_encoder, random_1).
+# sums in index order, and the residual test's friction hypothesis
+# (friction_width = 0.05); momentum_no_prior_random_0, 2, 3 and 4 held
+# their hashes of before all of it.
 GOLDEN = {
-    "momentum_armature_paper": "8ab5f6f5089e7bc549c7136b77914c27e15527fcca19d0fda2bc1b325d3358da",
-    "momentum_armature_paper_encoder": "1ec5d24545207bf8d71dca5dc43e14fa2fefc4cdc3e099d5b8059199376a4e93",
+    "momentum_armature_paper": "300da4d3f4ae5961df40fbf085885140831584f6a291db6cdde69f766a75aafd",
+    "momentum_armature_paper_encoder": "74f4c5b1123f2f3b83c7aceb0bdf519bea477fc02b6f0ccd164e2ae052ada519",
     "momentum_armature_random_0": "4d2fed1d5f853b4f7c320e85139e8c94b83c7312b750c8f8e652e79c8abe9697",
     "momentum_armature_random_1": "b089579762bca3243df98e059985bff4ea4f7beda8a55010bda9493dba0dcb68",
     "momentum_armature_random_2": "d906b8b121729c723abb863cf0ad49a5706d09acbc90c54f5374484b8ea3869d",
     "momentum_armature_random_3": "d436b16e0e1f0113599ec117e0e94ba04f86bd89c5171128b08020870c44301c",
     "momentum_armature_random_4": "5867416d5c6bccba0715ae453114723eb328bd0dc3a5fd586fa8b39c48622bd2",
-    "momentum_no_prior_paper": "7aebc0fefc0fdb2a5d3bc916b95f33961e28ba42e84dc3f29bfa61f06a55aa27",
-    "momentum_no_prior_paper_encoder": "6d65a46147d252c52200b6c93c408b938385bc34287c3297550a771b5ae79415",
+    "momentum_no_prior_paper": "16430e9c4e85e028026db2c91148ca191497d81cd003f44bee4d30897cdc2f8f",
+    "momentum_no_prior_paper_encoder": "6c1b8e243e91a99df919a216e8203f036038208edb250aba66452d10c16473ba",
     "momentum_no_prior_random_0": "3d671122e673b4d00e4b37c256260dc4d1d389d8c68c5708e03c99b2a9ed0af0",
     "momentum_no_prior_random_1": "e91729385a8d7e561c1150a0369faa3e436657c1b7087f5d08dd7fee3fcaab06",
     "momentum_no_prior_random_2": "6bdc5c3395a0fb26399cecf689399579236c94b3d8fdfb372c210089128ed650",
     "momentum_no_prior_random_3": "40aa78b6a8c22e866259e2550d9b2b437291513c559ebe48bcd28b0c05b0f303",
     "momentum_no_prior_random_4": "40621e3062900d93d2f077ec1c739c92730c7a8c0a899e6102c490da606fa166",
-    "momentum_paper": "4afb01158ebdd0e15baef5d61edd8da823339c4965db834d3df1916f2761421f",
-    "momentum_paper_encoder": "530f47434794dd4e124b34927a04b70c7d2c320a91d7b5d05c75a0e1bfb3c742",
+    "momentum_paper": "a5ecfb770b8b256e949a03b941e4f61fae6535659e88dea154d27ba76a0f2063",
+    "momentum_paper_encoder": "49ac6f9056c8c867399d0286c477564520fa79dfd81e6b9b6eef60697de85b7b",
     "momentum_random_0": "a1d0d909fd303bdaadaf22c2c554fe4861eb8e5100983f8803a693db79617187",
     "momentum_random_1": "05883bac2d88ba105d095ce36caa9694feb78c544f936b0497b9c8cf7abded47",
     "momentum_random_2": "39f84472a0ffa9525e88409b9cd50efd0881cab483879bb27e84bb72ef812271",

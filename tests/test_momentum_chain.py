@@ -300,3 +300,18 @@ def test_the_fits_prior_adapts_c1_and_mu1_from_a_wrong_model():
     without, with_prior = errors[0.0], errors[CHAIN.momentum_prior]
     assert CHAIN.momentum_prior == 0.2
     assert with_prior[0] < 0.6 * without[0] and with_prior[1] < without[1], errors
+
+
+@pytest.mark.parametrize("seed", [9, 40])
+def test_the_friction_hypothesis_waits_where_friction_explains_the_residual(seed):
+    """Unmodelled Coulomb friction (0.2 N m per joint), no fault: without the
+    friction hypothesis these runs flag a joint, the friction read as a fault
+    of a torque that follows the motion; with it the residual test waits."""
+    flagged = {}
+    for width in (0.0, CHAIN.friction_width):
+        scenario = anmpc.scenarios.random(
+            seed, fault="none", duration=15.0, controller=CHAIN.replace(friction_width=width),
+            effects=anmpc.PlantEffects(coulomb=(0.2, 0.2)), sensor=anmpc.Encoder(counts_per_rev=2**16, seed=seed))
+        flagged[width] = bool(anmpc.simulate(scenario).fault.any())
+    assert CHAIN.friction_width == 0.05
+    assert flagged == {0.0: True, 0.05: False}

@@ -164,6 +164,8 @@ void check_residual(const ControllerConfig& c, Checker& rules) noexcept {
   rules.require(finite_positive(r.quiet), "residual_quiet", "must be finite and > 0", r.quiet);
   rules.require(std::isfinite(r.payload_margin) && r.payload_margin >= 1.0, "payload_margin",
                 "must be finite and >= 1", r.payload_margin);
+  rules.require(std::isfinite(r.friction_width) && r.friction_width >= 0.0, "friction_width",
+                "must be finite and >= 0", r.friction_width);
   rules.require(finite_positive(r.refine_time), "refine_time", "must be finite and > 0",
                 r.refine_time);
   rules.require(std::isfinite(r.refit_wait) && r.refit_wait >= 0.0, "refit_wait",
@@ -195,6 +197,12 @@ ControllerConfig momentum_chain_config() noexcept {
   // spread of a model known to +-30 % (uniform: 17 %). Judged on seeds
   // 20000-20999 after a choice on 0-199 and 10000-10999 (docs/momentum.md).
   config.momentum.prior = 0.2;
+  // The residual test weighs a change of a joint's friction against its
+  // fault: realistic arms 251 -> 206 false alarms in 1,000 on held-out seeds
+  // (0-999: 278 -> 237); on the ideal arm 9 more of 582 partial faults
+  // missed (0-999: 24 more of 592; docs/momentum.md). 0.05 rad/s: a few times the velocity estimate's
+  // noise at rest at 2^16 counts/rev; 0.01 and 0.2 did as well on 0-199.
+  config.residual.friction_width = 0.05;
   return config;
 }
 

@@ -19,6 +19,9 @@ Real hypotenuse(Real a, Real b) noexcept {
   return big * std::sqrt(1.0 + ratio * ratio);
 }
 
+// v / sqrt(v^2 + w^2): the sign of v, smoothed over |v| of about w.
+Real smooth_sign(Real v, Real w) noexcept { return v / std::sqrt(v * v + w * w); }
+
 }  // namespace
 
 ResidualDetector::ResidualDetector(Real dt, Real link1_length, const ResidualConfig& c) noexcept
@@ -29,18 +32,13 @@ ResidualDetector::ResidualDetector(Real dt, Real link1_length, const ResidualCon
       noise_decay_(std::exp(-dt / c.noise_time)),
       confirm_steps_(std::max(1, static_cast<int>(std::lround(c.confirm_time / dt)))),
       config_(c),
-      link1_(link1_length) {
-  // Positions s of a point mass on link 2, from near the joint to past its tip.
-  for (int i = 0; i < positions; ++i) {
-    const Real s = 0.05 + 0.3 * i / (positions - 1);
-    position_weights_[static_cast<std::size_t>(i)] = Vec3(1.0, s * s, s);
-  }
-}
+      link1_(link1_length) {}
 
 void ResidualDetector::reset() noexcept {
   primed_ = false;
   residual_.setZero();
   filtered_torque_.setZero();
+  filtered_sign_.setZero();
   payload_.setZero();
   sums_ = {};
   h_hat_.setOnes();
@@ -99,6 +97,13 @@ void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, con
   const Vec2 rate(rate_of(model1)(0), rate_of(model2)(1) + armature_rate);
   residual_ = decay_ * residual_ + gain * (rate - commanded);
   filtered_torque_ = decay_ * filtered_torque_ + gain * commanded;
+  if (config_.friction_width > 0.0) {
+    // The friction's torque over the period, by the trapezoidal rule as beta.
+    const Real w = config_.friction_width;
+    const Vec2 sign(smooth_sign(previous_.velocity(0), w) + smooth_sign(m.velocity(0), w),
+                    smooth_sign(previous_.velocity(1), w) + smooth_sign(m.velocity(1), w));
+    filtered_sign_ = decay_ * filtered_sign_ + (0.5 * gain) * sign;
+  }
   // The directions are fixed, so their momenta at the previous sample are kept.
   for (std::size_t a = 0; a < directions.size(); ++a) {
     payload_.col(static_cast<Eigen::Index>(a)) = decay_ * payload_.col(static_cast<Eigen::Index>(a)) +
@@ -108,32 +113,7 @@ void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, con
   previous_elbow_ = elbow;
   previous_directions_ = directions;
 
-  // The residual's usual level, measured while no joint is flagged; the test
-  // reads everything in its units, so a coarser encoder needs no retuning.
-  const Vec2 noise_level = noise();
-  if (!any_fault()) {
-    // Winsorized at 4 sigma: a fault's residual may raise the level by
-    // under 1 % per period, while a noisier sensor is learned within seconds.
-    const Vec2 capped = residual_.cwiseProduct(residual_).cwiseMin(16.0 * noise_level.cwiseProduct(noise_level));
-    noise_energy_ = noise_decay_ * noise_energy_ + capped;
-    noise_weight_ = noise_decay_ * noise_weight_ + 1.0;
-  }
-  for (int j = 0; j < 2; ++j) {
-    Sums& s = sums_[static_cast<std::size_t>(j)];
-    // The expected spread: sensor noise, and a model error that grows with the torque.
-    const Real spread = hypotenuse(noise_level(j), config_.model_error * std::fabs(filtered_torque_(j)));
-    spread_(j) = spread;
-    const Real inv_noise = 1.0 / spread;
-    const Real r = residual_(j) * inv_noise;
-    const Real t = filtered_torque_(j) * inv_noise;
-    const Vec3 w = payload_.row(j).transpose() * inv_noise;
-    s.rr = window_decay_ * s.rr + r * r;
-    s.rt = window_decay_ * s.rt + r * t;
-    s.tt = window_decay_ * s.tt + t * t;
-    s.rw = window_decay_ * s.rw + r * w;
-    s.ww = window_decay_ * s.ww + w * w.transpose();
-    s.weight = window_decay_ * s.weight + 1.0;
-  }
+  accumulate();
   tested_gain_.setConstant(std::numeric_limits<Real>::quiet_NaN());
   for (int j = 0; j < 2; ++j) {
     if (kind_[static_cast<std::size_t>(j)] == FaultKind::none) {
@@ -157,6 +137,38 @@ void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, con
   }
 }
 
+void ResidualDetector::accumulate() noexcept {
+  // The residual's usual level, measured while no joint is flagged; the test
+  // reads everything in its units, so a coarser encoder needs no retuning.
+  const Vec2 noise_level = noise();
+  if (!any_fault()) {
+    // Winsorized at 4 sigma: a fault's residual may raise the level by
+    // under 1 % per period, while a noisier sensor is learned within seconds.
+    const Vec2 capped = residual_.cwiseProduct(residual_).cwiseMin(16.0 * noise_level.cwiseProduct(noise_level));
+    noise_energy_ = noise_decay_ * noise_energy_ + capped;
+    noise_weight_ = noise_decay_ * noise_weight_ + 1.0;
+  }
+  for (int j = 0; j < 2; ++j) {
+    Sums& s = sums_[static_cast<std::size_t>(j)];
+    // The expected spread: sensor noise, and a model error that grows with the torque.
+    const Real spread = hypotenuse(noise_level(j), config_.model_error * std::fabs(filtered_torque_(j)));
+    spread_(j) = spread;
+    const Real inv_noise = 1.0 / spread;
+    const Real r = residual_(j) * inv_noise;
+    const Real t = filtered_torque_(j) * inv_noise;
+    const Vec3 w = payload_.row(j).transpose() * inv_noise;
+    s.rr = window_decay_ * s.rr + r * r;
+    s.rt = window_decay_ * s.rt + r * t;
+    s.tt = window_decay_ * s.tt + t * t;
+    const Real f = filtered_sign_(j) * inv_noise;
+    s.rs = window_decay_ * s.rs + r * f;
+    s.ss = window_decay_ * s.ss + f * f;
+    s.rw = window_decay_ * s.rw + r * w;
+    s.ww = window_decay_ * s.ww + w * w.transpose();
+    s.weight = window_decay_ * s.weight + 1.0;
+  }
+}
+
 void ResidualDetector::test(int j) noexcept {
   const auto i = static_cast<std::size_t>(j);
   const Sums& own = sums_[i];
@@ -172,7 +184,8 @@ void ResidualDetector::test(int j) noexcept {
     const Real h = 1.0 + g;
     tested_gain_(j) = h;
     // The payload fits, the test's costliest part, only when the rest holds.
-    if (significant && explains && quiet && beats_every_payload(own, other, explained)) {
+    if (significant && explains && quiet && beats_friction(own, explained) &&
+        beats_every_payload(own, other, explained)) {
       statistic_(j) = (1.0 - h) / (1.0 - config_.partial_threshold);
       holds = h < config_.partial_threshold;
     }
@@ -186,11 +199,20 @@ bool ResidualDetector::beats_every_payload(const Sums& own, const Sums& other, R
   Real payload_best = 0.0;
   const Vec3 rw = own.rw + other.rw;
   const Eigen::Matrix<Real, 3, 3> ww = own.ww + other.ww;
-  for (const Vec3& alpha : position_weights_) {
+  // Positions s of a point mass on link 2, from near the joint to past its tip.
+  for (int i = 0; i < positions; ++i) {
+    const Real s = 0.05 + 0.3 * i / (positions - 1);
+    const Vec3 alpha(1.0, s * s, s);
     const Real den = alpha.dot(ww * alpha);
     if (den > 0.0) payload_best = std::max(payload_best, alpha.dot(rw) * alpha.dot(rw) / den);
   }
   return total - payload_best >= config_.payload_margin * (total - explained);
+}
+
+bool ResidualDetector::beats_friction(const Sums& own, Real explained) const noexcept {
+  if (!(config_.friction_width > 0.0) || !(own.ss > 0.0)) return true;
+  const Real friction_explained = own.rs * own.rs / own.ss;
+  return own.rr - friction_explained >= config_.payload_margin * (own.rr - explained);
 }
 
 void ResidualDetector::flag(int j, Real h) noexcept {

@@ -470,6 +470,12 @@ class CoreConfig:
     def excitation_frequency(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def friction_width(self) -> float:
+        ...
+    @friction_width.setter
+    def friction_width(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def hold_horizon(self) -> float:
         ...
     @hold_horizon.setter
@@ -1082,7 +1088,7 @@ def simulate(setup: SimulationSetup) -> dict:
     Low-level; use anmpc.simulate(Scenario).
     """
 __version__: str = '0.2.0'
-config_fields: tuple = ('dt', 'horizon', 't_max', 't_min', 'beta', 'sigmoid', 'differentiation', 'pairing', 'tau_min', 'cond_max', 'window', 'min_fill', 'mode_trim', 'mode_bins', 'mode_levels', 'mode_stride', 'mode_method', 'v_threshold', 'confirm_steps', 'on_fault', 'trip_error', 'trip_velocity', 'excitation_amplitude', 'excitation_frequency', 'excitation_duration', 'on_lost_tracking', 'tau_max', 'hold_horizon', 'estimator', 'detector', 'on_partial', 'velocity_bandwidth', 'momentum_span', 'momentum_block', 'momentum_memory', 'momentum_min_pivot', 'max_relative_error', 'momentum_min_speed', 'momentum_min_rows', 'change_window', 'change_threshold', 'change_floor', 'change_ratio', 'change_history', 'momentum_prior', 'momentum_armature_sd', 'residual_bandwidth', 'residual_window', 'confirm_time', 'partial_threshold', 'total_threshold', 'residual_min_torque', 'residual_noise', 'noise_time', 'model_error', 'residual_significance', 'residual_explained', 'residual_quiet', 'payload_margin', 'refine_time', 'refit_wait', 'ratio_agreement')
+config_fields: tuple = ('dt', 'horizon', 't_max', 't_min', 'beta', 'sigmoid', 'differentiation', 'pairing', 'tau_min', 'cond_max', 'window', 'min_fill', 'mode_trim', 'mode_bins', 'mode_levels', 'mode_stride', 'mode_method', 'v_threshold', 'confirm_steps', 'on_fault', 'trip_error', 'trip_velocity', 'excitation_amplitude', 'excitation_frequency', 'excitation_duration', 'on_lost_tracking', 'tau_max', 'hold_horizon', 'estimator', 'detector', 'on_partial', 'velocity_bandwidth', 'momentum_span', 'momentum_block', 'momentum_memory', 'momentum_min_pivot', 'max_relative_error', 'momentum_min_speed', 'momentum_min_rows', 'change_window', 'change_threshold', 'change_floor', 'change_ratio', 'change_history', 'momentum_prior', 'momentum_armature_sd', 'residual_bandwidth', 'residual_window', 'confirm_time', 'partial_threshold', 'total_threshold', 'residual_min_torque', 'residual_noise', 'noise_time', 'model_error', 'residual_significance', 'residual_explained', 'residual_quiet', 'payload_margin', 'friction_width', 'refine_time', 'refit_wait', 'ratio_agreement')
 default_max_log_bytes: int = 4294967296
 log_columns: tuple = (('t', 1), ('theta', 2), ('theta_measured', 2), ('theta_des', 2), ('velocity', 2), ('tau', 2), ('tau_applied', 2), ('estimate', 5), ('armature2', 1), ('true_params', 5), ('gains', 2), ('v', 2), ('raw_p1', 4), ('raw_p2', 3), ('statistic', 2), ('h_hat', 2), ('residual', 2), ('residual_spread', 2), ('tested_gain', 2), ('fault', 2), ('fault_kind', 2), ('mode', 1), ('reason', 1))
 max_substeps: int = 10000

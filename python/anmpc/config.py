@@ -131,6 +131,7 @@ class ControllerConfig:
     residual_explained: float = _CORE.residual_explained
     residual_quiet: float = _CORE.residual_quiet
     payload_margin: float = _CORE.payload_margin
+    friction_width: float = _CORE.friction_width
     refine_time: float = _CORE.refine_time
     refit_wait: float = _CORE.refit_wait
     ratio_agreement: float = _CORE.ratio_agreement

@@ -144,6 +144,7 @@ struct ControllerConfig {
   X(residual_explained, residual.explained)                     \
   X(residual_quiet, residual.quiet)                             \
   X(payload_margin, residual.payload_margin)                    \
+  X(friction_width, residual.friction_width)                    \
   X(refine_time, residual.refine_time)                          \
   X(refit_wait, residual.refit_wait)                            \
   X(ratio_agreement, residual.ratio_agreement)

@@ -13,7 +13,11 @@
 // the other joint quiet) and a payload (one m, the best s on a grid). A
 // joint is flagged when its fault hypothesis is significant against the
 // noise, explains its residual, beats every payload, and the fitted gain
-// 1 + g lies below partial_threshold, for confirm_time. See docs/design.md.
+// 1 + g lies below partial_threshold, for confirm_time. With friction_width
+// set, it must also beat "the joint's friction is not what the model holds"
+// (r_i = phi s(dtheta_i) filtered, s a smooth sign): Coulomb friction the
+// model lacks reads as a fault while the torque follows the motion, and
+// where the two cannot be told apart the test waits. See docs/design.md.
 #pragma once
 
 #include <array>
@@ -44,7 +48,8 @@ struct ResidualConfig {
   Real significance = 6.0;       // fault fit's mean square, in units of the noise
   Real explained = 0.6;          // share of the joint's residual energy the fault must explain
   Real quiet = 16.0;             // the other joint's residual mean square allowed, in units of its noise
-  Real payload_margin = 3.0;     // the fault fit must leave this many times less energy than a payload
+  Real payload_margin = 3.0;     // the fault fit must leave this many times less energy than a payload (or a friction change)
+  Real friction_width = 0.0;     // rad/s, the smooth sign's width of the friction hypothesis; 0: no such hypothesis
   Real refine_time = 0.5;        // s, time constant of the fault-size fit after a flag
   Real refit_wait = 1.0;         // s the test waits at most, after a restart of the fits, for both re-fits
   Real ratio_agreement = 0.05;   // structural test: c2 and c3 ratios must agree within this, relative
@@ -98,15 +103,21 @@ class ResidualDetector {
   // Exponentially weighted sums of one joint's test.
   struct Sums {
     Real rr = 0.0, rt = 0.0, tt = 0.0;
+    Real rs = 0.0, ss = 0.0;  // with the filtered smooth sign of the joint's velocity
     Eigen::Matrix<Real, basis, 1> rw = Eigen::Matrix<Real, basis, 1>::Zero();
     Eigen::Matrix<Real, basis, basis> ww = Eigen::Matrix<Real, basis, basis>::Zero();
     Real weight = 0.0;
   };
 
+  // The residual's noise level and the test window's sums, this sample's.
+  void accumulate() noexcept;
   void test(int joint) noexcept;
   // Whether the fault fit on `own`'s joint leaves payload_margin times less
   // residual energy than a point mass at the best of the grid's positions.
   bool beats_every_payload(const Sums& own, const Sums& other, Real explained) const noexcept;
+  // Whether it leaves payload_margin times less than a change of the joint's
+  // friction (always, without the friction hypothesis).
+  bool beats_friction(const Sums& own, Real explained) const noexcept;
   void flag(int joint, Real h) noexcept;
   // Row i of M(theta) dtheta, and the non-torque terms beta of dp/dt = h tau - beta.
   struct Momentum {
@@ -135,7 +146,6 @@ class ResidualDetector {
   int confirm_steps_;
   ResidualConfig config_;
   Real link1_;
-  std::array<Vec3, positions> position_weights_;  // (1, s^2, s) per grid point
 
   bool primed_ = false;
   Measurement previous_;
@@ -143,6 +153,7 @@ class ResidualDetector {
   std::array<Momentum, basis> previous_directions_{};  // the directions' momenta at previous_
   Vec2 residual_ = Vec2::Zero();
   Vec2 filtered_torque_ = Vec2::Zero();
+  Vec2 filtered_sign_ = Vec2::Zero();  // the smooth signs of the velocities, as filtered as the torque
   Eigen::Matrix<Real, 2, basis> payload_ = Eigen::Matrix<Real, 2, basis>::Zero();  // w_a per joint
   std::array<Sums, 2> sums_{};
   Vec2 h_hat_ = Vec2::Ones();
