@@ -63,11 +63,12 @@ RUNS = _runs()
 # (2026-12-18 morning) with the start treated as a restart of the fits,
 # joint 2's fit 4x4 (a2's column zero unless momentum_armature_sd > 0), its
 # sums in index order, and the residual test's friction hypothesis
-# (friction_width = 0.05); momentum_no_prior_random_0, 2, 3 and 4 held
-# their hashes of before all of it.
+# (friction_width = 0.05), and the torque limited to (10, 6) N m (it binds
+# in momentum_armature_paper_encoder only); momentum_no_prior_random_0, 2, 3
+# and 4 held their hashes of before all of it.
 GOLDEN = {
     "momentum_armature_paper": "300da4d3f4ae5961df40fbf085885140831584f6a291db6cdde69f766a75aafd",
-    "momentum_armature_paper_encoder": "74f4c5b1123f2f3b83c7aceb0bdf519bea477fc02b6f0ccd164e2ae052ada519",
+    "momentum_armature_paper_encoder": "28aad7ad909d0a884ef94bc04eafa80c61fec3e00a303a5ae34b8f1c58fd526e",
     "momentum_armature_random_0": "4d2fed1d5f853b4f7c320e85139e8c94b83c7312b750c8f8e652e79c8abe9697",
     "momentum_armature_random_1": "b089579762bca3243df98e059985bff4ea4f7beda8a55010bda9493dba0dcb68",
     "momentum_armature_random_2": "d906b8b121729c723abb863cf0ad49a5706d09acbc90c54f5374484b8ea3869d",

@@ -203,6 +203,13 @@ ControllerConfig momentum_chain_config() noexcept {
   // missed (0-999: 24 more of 592; docs/momentum.md). 0.05 rad/s: a few times the velocity estimate's
   // noise at rest at 2^16 counts/rev; 0.01 and 0.2 did as well on 0-199.
   config.residual.friction_width = 0.05;
+  // The torque limited to the excitation's amplitude, the largest the
+  // supervisor drives the arm with: a law made unstable by a wrong model and
+  // a lag commanded thousands of N m before the stop on lost tracking
+  // (realistic arms from +-30 %, held-out seeds: 109 -> 17 runs in 1,000
+  // lost the path; the ideal arm's table unchanged but for a delay tail;
+  // docs/momentum.md).
+  config.tau_max = config.excitation_amplitude;
   return config;
 }
 

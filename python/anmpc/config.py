@@ -199,7 +199,7 @@ def _settings_apart(core: _core.CoreConfig) -> dict:
             continue
         if field.name in _CORE_ENUMS:
             value = value.name
-        elif field.name in _PAIRS:
+        elif field.name in _PAIRS or field.name == "tau_max":
             value = tuple(float(v) for v in value)
         settings[field.name] = value
     return settings
