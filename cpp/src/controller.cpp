@@ -126,7 +126,7 @@ Vec2 Controller::run(C& chain, Real t, const Vec2& desired, const Vec2& desired_
   if (info_.status_p1 == EstimateStatus::ok && info_.status_p2 == EstimateStatus::ok) ++estimates_produced_;
   const Vec4 p1 = chain.law_p1();
   const Vec3 p2 = chain.law_p2();
-  adopt_estimate(p1, p2, chain.law_terms());
+  adopt_estimate(p1, p2, chain.fitted_terms());
   chain.detect(step, p1, p2, info_);
   return steer(t, desired, desired_ahead, elbow);
 }

@@ -107,7 +107,7 @@ void MomentumChain::estimate(const ChainStep& step, StepInfo& info) noexcept {
 }
 
 void MomentumChain::detect(const ChainStep& step, const Vec4&, const Vec3&, StepInfo& info) noexcept {
-  residual_.update(step.measurement, step.elbow, law_p1(), law_p2(), law_terms(), torque_filter_.estimate().theta,
+  residual_.update(step.measurement, step.elbow, law_p1(), law_p2(), fitted_terms(), torque_filter_.estimate().theta,
                    refit_wait_ == 0);
   // Only fits of this arm, not P2 standing in for P1 after a restart.
   if (refit_wait_ == 0 && refitted_[0] && refitted_[1]) {

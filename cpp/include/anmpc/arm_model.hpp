@@ -133,7 +133,7 @@ inline Vec2 forward_dynamics(const ArmParams& p, const ElbowAngle& elbow, const 
 }
 
 // The terms a real arm adds to (1), (2) that the lumped parameters cannot
-// hold (docs/design.md §12, "The real arm's terms"): joint 2's rotor inertia,
+// hold (docs/design.md §12, "Joint 2's rotor inertia"): joint 2's rotor inertia,
 // on M22 alone (joint 1's adds to M11 only, where c1 holds it). Zero: the
 // paper's arm.
 struct JointTerms {

@@ -19,7 +19,7 @@ class MomentumChain {
   void estimate(const ChainStep& step, StepInfo& info) noexcept;
   Vec4 law_p1() const noexcept { return fitted_p1_; }
   Vec3 law_p2() const noexcept { return fitted_p2_.head<3>(); }
-  JointTerms law_terms() const noexcept { return {fitted_p2_(3)}; }  // a2, from P2
+  JointTerms fitted_terms() const noexcept { return {fitted_p2_(3)}; }  // a2, from P2
   void detect(const ChainStep& step, const Vec4& p1, const Vec3& p2, StepInfo& info) noexcept;
 
  private:

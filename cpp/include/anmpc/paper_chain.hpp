@@ -19,7 +19,7 @@ class PaperChain {
   void estimate(const ChainStep& step, StepInfo& info) noexcept;
   Vec4 law_p1() const noexcept;
   Vec3 law_p2() const noexcept;
-  JointTerms law_terms() const noexcept { return {}; }  // the paper's arm has none
+  JointTerms fitted_terms() const noexcept { return {}; }  // the paper's arm has none
   void detect(const ChainStep& step, const Vec4& p1, const Vec3& p2, StepInfo& info) noexcept;
 
  private:
