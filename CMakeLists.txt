@@ -83,10 +83,12 @@ set(ANMPC_REALTIME_SOURCES
   cpp/src/plant.cpp
   cpp/src/mode_filter.cpp
   cpp/src/controller_config.cpp
+  cpp/src/stop_path.cpp
   cpp/src/supervisor.cpp
   cpp/src/paper_chain.cpp
   cpp/src/momentum_chain.cpp
   cpp/src/controller.cpp
+  cpp/src/controller_stop.cpp
   cpp/src/cosine_trajectory.cpp
   cpp/src/momentum_estimator.cpp
   cpp/src/residual_detector.cpp

@@ -35,3 +35,7 @@ if(TARGET anmpc_rt_momentum)
   target_compile_definitions(anmpc_rt_momentum PUBLIC ANMPC_STATIC_WINDOW=0 ANMPC_STATIC_GRID=1
                              ANMPC_STATIC_MOMENTUM_BLOCKS=20)
 endif()
+# The cold code, at -Os: the config's rules (checked once, at construction)
+# and the safe stop (a step in a stop runs no estimator).
+set_source_files_properties(cpp/src/controller_config.cpp cpp/src/controller_stop.cpp cpp/src/stop_path.cpp
+                            PROPERTIES COMPILE_OPTIONS -Os)

@@ -162,7 +162,8 @@ def test_step_info_matches_what_simulate_logs():
 def test_statuses_are_int_enums_named_in_the_core():
     result = anmpc.simulate(anmpc.Scenario(duration=0.05))
     assert (result.mode == anmpc.Mode.ANMPC).all() and (result.reason == anmpc.StopReason.none).all()
-    assert list(anmpc.StopReason.__members__)[-4:] == ["wrong_step", "invalid_config", "inactive", "tracking_lost"]
+    assert list(anmpc.StopReason.__members__)[-4:] == ["tracking_lost", "desired_beyond_limits", "angle_beyond_limits",
+                                                      "excitation_beyond_limits"]
     assert anmpc.result_table.REASON_NAMES == tuple(anmpc.StopReason.__members__)
     assert [int(m) for m in anmpc.EstimateStatus] == list(range(len(anmpc.EstimateStatus)))
 

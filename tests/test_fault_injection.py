@@ -105,8 +105,9 @@ def test_overlapping_sensor_faults_rejected():
                                     anmpc.ControllerConfig.momentum_chain(on_fault="stop_faulted")],
                          ids=["paper", "momentum"])
 def test_stop_faulted_never_excites_after_a_flag(config):
-    """With joint 2 failed and only its torque off, the healthy joint 1 goes on
-    tracking or the arm stops; it is never driven by the excitation."""
+    """With joint 2 failed and its torque off, the healthy joint 1 comes to
+    rest and holds (docs/design.md §7, "Stops"); it is never driven by the
+    excitation."""
     r = anmpc.simulate(anmpc.scenarios.paper(controller=config, fault_time=5.0, duration=12.0, payload_interval=None))
     flag = r.fault_time(2)
     assert flag is not None and r.fault_time(1) is None
@@ -115,9 +116,5 @@ def test_stop_faulted_never_excites_after_a_flag(config):
     # Off from 10 ms after the flag: the momentum chain may first size a total
     # fault as partial and compensate for a few periods before it is total.
     np.testing.assert_array_equal(r.tau[r.t >= flag + 0.01, 1], 0.0)
-    tracking = after & (r.mode == int(anmpc.Mode.ANMPC))
-    stopped = after & (r.mode == int(anmpc.Mode.SAFE_STOP))
-    assert tracking.sum() + stopped.sum() == after.sum()
-    assert np.abs(r.error[tracking, 0]).max(initial=0.0) < 0.5  # joint 1 tracks while it runs
-    np.testing.assert_array_equal(r.tau[stopped], 0.0)
-    assert np.abs(r.velocity[after, 0]).max() < 10.0
+    assert (r.mode[r.t >= flag + 0.01] == int(anmpc.Mode.SAFE_STOP)).all()
+    assert np.ptp(r.theta[r.t >= r.t[-1] - 5.0, 0]) < 1e-3  # joint 1 held

@@ -65,28 +65,31 @@ RUNS = _runs()
 # sums in index order, and the residual test's friction hypothesis
 # (friction_width = 0.05), and the torque limited to (10, 6) N m (it binds
 # in momentum_armature_paper_encoder only); momentum_no_prior_random_0, 2, 3
-# and 4 held their hashes of before all of it.
+# and 4 held their hashes of before all of it. The runs that stop moved
+# again with the preset's stop (stop = "hold": the working joint brakes and
+# holds instead of coasting; docs/design.md §7, "Stops"); those that do not
+# stop kept theirs.
 GOLDEN = {
-    "momentum_armature_paper": "300da4d3f4ae5961df40fbf085885140831584f6a291db6cdde69f766a75aafd",
-    "momentum_armature_paper_encoder": "28aad7ad909d0a884ef94bc04eafa80c61fec3e00a303a5ae34b8f1c58fd526e",
-    "momentum_armature_random_0": "4d2fed1d5f853b4f7c320e85139e8c94b83c7312b750c8f8e652e79c8abe9697",
+    "momentum_armature_paper": "776d04047d8e7955cd547d7e63611b3ebf5e66201d8d3f2c2cb66341ff698731",
+    "momentum_armature_paper_encoder": "99497b4a52f198efc208dd7213acf3a5a95d556f8db784fc8e3fa7ad96dca5d4",
+    "momentum_armature_random_0": "f402deec5b18af45c1cf25af6ecfa45d92e32c448e1ac34411bc5e2e63176cf4",
     "momentum_armature_random_1": "b089579762bca3243df98e059985bff4ea4f7beda8a55010bda9493dba0dcb68",
     "momentum_armature_random_2": "d906b8b121729c723abb863cf0ad49a5706d09acbc90c54f5374484b8ea3869d",
-    "momentum_armature_random_3": "d436b16e0e1f0113599ec117e0e94ba04f86bd89c5171128b08020870c44301c",
+    "momentum_armature_random_3": "20b8bcd8a49ed3e140c6eeee1ec18af47a2d0e436a29e7e88e5729b001aea427",
     "momentum_armature_random_4": "5867416d5c6bccba0715ae453114723eb328bd0dc3a5fd586fa8b39c48622bd2",
-    "momentum_no_prior_paper": "16430e9c4e85e028026db2c91148ca191497d81cd003f44bee4d30897cdc2f8f",
-    "momentum_no_prior_paper_encoder": "6c1b8e243e91a99df919a216e8203f036038208edb250aba66452d10c16473ba",
-    "momentum_no_prior_random_0": "3d671122e673b4d00e4b37c256260dc4d1d389d8c68c5708e03c99b2a9ed0af0",
+    "momentum_no_prior_paper": "8d9e498f39c7f2b589df2809c17ba28c8735a32c87ea5c6ef92c4a3e6181ca73",
+    "momentum_no_prior_paper_encoder": "9456d12b76bb99c5551c1a09fdfae3887a3e9c986c22f6696cf0044b7e88a96d",
+    "momentum_no_prior_random_0": "8ce98501d4c90dcee9a8618f8f1407ab405a1cf1d4a4b9a19f3c6a281e7f7567",
     "momentum_no_prior_random_1": "e91729385a8d7e561c1150a0369faa3e436657c1b7087f5d08dd7fee3fcaab06",
     "momentum_no_prior_random_2": "6bdc5c3395a0fb26399cecf689399579236c94b3d8fdfb372c210089128ed650",
-    "momentum_no_prior_random_3": "40aa78b6a8c22e866259e2550d9b2b437291513c559ebe48bcd28b0c05b0f303",
+    "momentum_no_prior_random_3": "be9fae8c4c97e4c4b095a2cfcd0c0ad4f02e39499412239384eed71fab6da97d",
     "momentum_no_prior_random_4": "40621e3062900d93d2f077ec1c739c92730c7a8c0a899e6102c490da606fa166",
-    "momentum_paper": "a5ecfb770b8b256e949a03b941e4f61fae6535659e88dea154d27ba76a0f2063",
-    "momentum_paper_encoder": "49ac6f9056c8c867399d0286c477564520fa79dfd81e6b9b6eef60697de85b7b",
-    "momentum_random_0": "a1d0d909fd303bdaadaf22c2c554fe4861eb8e5100983f8803a693db79617187",
+    "momentum_paper": "af6404017ddb07367845c65306c8b1b5d8c5af45155fa27ec14312fb07146fa0",
+    "momentum_paper_encoder": "0231c05de78909cdbc0afc0c4d2fdd84eb983a5dcfa635fee80287a3e74cbabd",
+    "momentum_random_0": "6d239aa41d8b8703b9cab6c7a10d9798eac0f800678c9015698338d974cd0819",
     "momentum_random_1": "05883bac2d88ba105d095ce36caa9694feb78c544f936b0497b9c8cf7abded47",
     "momentum_random_2": "39f84472a0ffa9525e88409b9cd50efd0881cab483879bb27e84bb72ef812271",
-    "momentum_random_3": "9cb6d5382aed2bc6314cf3b3d786c676d904be023a43f74d4b13f660848dd89e",
+    "momentum_random_3": "4e48b51c4dcc6924d021ccd38dbdf5756765595f9bc7ec478647b2c35a5cb5e5",
     "momentum_random_4": "3ada0cb81f0dcb8f83d04df453d06228f41f9176aeb0f3611efdd386ef6206f6",
     "paper": "d350a0c68e2a3ddf7b630489ae06883573b540365df1449579e324c519c9b4b3",
     "paper_fault_joint1": "562ecdd9bb139eaf1d12a67b3fdab7e41f59c59eb8aad970f35a07948a5abda4",

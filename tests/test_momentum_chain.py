@@ -145,7 +145,10 @@ def test_paper_scenario_total_fault_flagged_fast_and_isolated(sensor):
     delay = r.fault_time(2) - 25.0
     assert 0.0 <= delay <= 0.05
     assert r.fault_kind[-1, 1] == int(_core.FaultKind.total)
-    assert np.abs(r.tau[r.t >= r.fault_time(2) + 0.01]).max() == 0.0  # safe stop
+    stopped = r.t >= r.fault_time(2) + 0.01
+    assert (r.mode[stopped] == int(anmpc.Mode.SAFE_STOP)).all()
+    assert np.abs(r.tau[stopped, 1]).max() == 0.0  # the failed joint's torque off; joint 1 holds
+    assert r.metrics()["stop"]["joint1"]["time"] is not None
     # Outside the payload switches it tracks to 1e-4 rad; the two switches,
     # where the fits restart and the law falls back to the initial estimate,
     # raise the RMS over 0-25 s to about 2e-3 (the README reports it).

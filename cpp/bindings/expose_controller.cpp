@@ -125,6 +125,9 @@ void expose_enums(py::module_& m) {
   expose_enum<OnLostTracking>(m, "OnLostTracking", on_lost_tracking_names, "enum.Enum");
   expose_enum<Pairing>(m, "Pairing", pairing_names, "enum.Enum");
   expose_enum<OnFault>(m, "OnFault", on_fault_names, "enum.Enum");
+  expose_enum<StopCategory>(m, "StopCategory", stop_category_names, "enum.Enum");
+  expose_enum<StopPhase>(m, "StopPhase", stop_phase_names, "enum.IntEnum",
+                         "Where a joint is in a safe stop (docs/design.md §7, \"Stops\").");
   expose_enum<ModeMethod>(m, "ModeMethod", mode_method_names, "enum.Enum");
 }
 
@@ -233,6 +236,12 @@ void expose_step_info(py::module_& m) {
       .def_property_readonly("fault", [](const StepInfo& i) { return py::make_tuple(i.fault[0], i.fault[1]); })
       .def_property_readonly("fault_kind", [](const StepInfo& i) {
         return py::make_tuple(i.fault_kind[0], i.fault_kind[1]);
+      })
+      .def_property_readonly("reference", [](const StepInfo& i) { return Vec2(i.reference); },
+                             "The angle the law steered toward: the desired path as the limits govern "
+                             "it, or a stop's path; NaN where no law ran.")
+      .def_property_readonly("stop_phase", [](const StepInfo& i) {
+        return py::make_tuple(i.stop_phase[0], i.stop_phase[1]);
       })
       .def("__reduce__", refuse_pickle("a StepInfo is read from a Controller; copy the fields you need"));
 }

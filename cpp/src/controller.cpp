@@ -1,6 +1,7 @@
 #include "anmpc/controller.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "anmpc/control_law.hpp"
 #include "anmpc/reference.hpp"
@@ -57,6 +58,7 @@ void Controller::reset() noexcept {
   torque_lag2_.setZero();
   last_time_ = 0.0;
   has_stepped_ = false;
+  stop_begun_ = false;
   if (built_invalid_) supervisor_.stop(StopReason::invalid_config);  // latched for good
   info_.mode = supervisor_.mode();
   info_.reason = supervisor_.reason();
@@ -100,27 +102,53 @@ Vec3 Controller::filtered_p2() const noexcept {
 
 bool Controller::accept_input(Real t, const Vec2& theta, const Vec2& desired,
                               const Vec2& desired_ahead) noexcept {
-  if (supervisor_.mode() == Mode::safe_stop) {
+  const bool stopped = supervisor_.mode() == Mode::safe_stop;
+  // A stop latched outside a step (deactivate, an invalid config, the last
+  // step's torque) has no trusted measurement to brake by: torque off.
+  if (stopped && !stop_begun_) end_powered_stop();
+  StopReason bad_measurement = StopReason::none;
+  if (stopped && !powered_stop()) {
     // Nothing below runs: no estimate is produced, so none is reported.
   } else if (!std::isfinite(t) || (has_stepped_ && !(t > last_time_))) {
-    supervisor_.stop(StopReason::time_not_advancing);
+    bad_measurement = StopReason::time_not_advancing;
   } else if (!theta.allFinite()) {
-    supervisor_.stop(StopReason::non_finite_measurement);
+    bad_measurement = StopReason::non_finite_measurement;
   } else if (theta.cwiseAbs().maxCoeff() > max_measured_angle) {
-    supervisor_.stop(StopReason::angle_out_of_range);
+    bad_measurement = StopReason::angle_out_of_range;
+  } else if (stopped) {
+    // A stop follows its own path: the desired one is not read.
   } else if (!desired.allFinite() || !desired_ahead.allFinite()) {
     supervisor_.stop(StopReason::non_finite_desired);
+  } else if (!limits().inside(desired)) {  // a horizon ahead is clipped, and stops a horizon later
+    supervisor_.stop(StopReason::desired_beyond_limits);
+  } else if (!limits().inside(theta)) {
+    supervisor_.stop(StopReason::angle_beyond_limits);
+  }
+  if (bad_measurement != StopReason::none) {
+    supervisor_.stop(bad_measurement);
+    end_powered_stop();  // a stop cannot steer by a measurement it cannot trust
   }
   if (supervisor_.mode() != Mode::safe_stop) return true;
   info_.status_p1 = info_.status_p2 = EstimateStatus::stopped;
+  // A stop latched just now by the desired path's checks begins this step.
+  if (!stop_begun_ || powered_stop()) return true;
+  info_.reference.setConstant(std::numeric_limits<Real>::quiet_NaN());
   return false;
 }
 
-template <class C>
-Vec2 Controller::run(C& chain, Real t, const Vec2& desired, const Vec2& desired_ahead) noexcept {
+Vec2 Controller::advance(Real t, const Vec2& desired, const Vec2& desired_ahead) noexcept {
+  if (!has_stepped_) governor_.start(limits(), measurement_.theta);
   has_stepped_ = true;
   last_time_ = t;
   const ElbowAngle elbow(measurement_.theta(1));
+  if (supervisor_.mode() == Mode::safe_stop) return finish(stop_torque(t, elbow));
+  with_chain([&](auto& chain) { estimate_and_detect(chain, elbow); });
+  governor_.follow(limits(), config_.dt, config_.horizon_time(), desired, desired_ahead);
+  return steer(t, elbow);
+}
+
+template <class C>
+void Controller::estimate_and_detect(C& chain, const ElbowAngle& elbow) noexcept {
   const ChainStep step{initial_estimate_, measurement_, elbow, torque_lag1_, torque_lag2_};
   chain.estimate(step, info_);
   if (info_.status_p1 == EstimateStatus::ok && info_.status_p2 == EstimateStatus::ok) ++estimates_produced_;
@@ -128,7 +156,6 @@ Vec2 Controller::run(C& chain, Real t, const Vec2& desired, const Vec2& desired_
   const Vec3 p2 = chain.law_p2();
   adopt_estimate(p1, p2, chain.fitted_terms());
   chain.detect(step, p1, p2, info_);
-  return steer(t, desired, desired_ahead, elbow);
 }
 
 void Controller::adopt_estimate(const Vec4& p1, const Vec3& p2, const JointTerms& terms) noexcept {
@@ -140,17 +167,27 @@ void Controller::adopt_estimate(const Vec4& p1, const Vec3& p2, const JointTerms
   if (terms.is_physical()) info_.terms = terms;
 }
 
-Vec2 Controller::steer(Real t, const Vec2& desired, const Vec2& desired_ahead, const ElbowAngle& elbow) noexcept {
-  // A joint whose torque is off swings freely: its error says nothing of tracking.
-  Vec2 error = desired - measurement_.theta;
-  Vec2 velocity = measurement_.velocity;
-  bool flagged = false;
-  for (int i = 0; i < 2; ++i) {
-    flagged = flagged || info_.fault[static_cast<std::size_t>(i)];
-    if (torque_off(i)) error(i) = velocity(i) = 0.0;
+Vec2 Controller::steer(Real t, const ElbowAngle& elbow) noexcept {
+  const Vec2 error = governor_.now() - measurement_.theta;
+  const bool flagged = info_.fault[0] || info_.fault[1];
+  supervisor_.update(t, error, measurement_.velocity, fault_stop(), flagged, estimates_produced_);
+  if (supervisor_.mode() == Mode::excitation && !excitation_keeps_to_limits()) {
+    supervisor_.stop(StopReason::excitation_beyond_limits);
   }
-  supervisor_.update(t, error, velocity, fault_stop(), flagged, estimates_produced_);
-  return finish(control_torque(t, desired, desired_ahead, elbow));
+  switch (supervisor_.mode()) {
+    case Mode::safe_stop:
+      return finish(stop_torque(t, elbow));
+    case Mode::excitation:
+      info_.reference.setConstant(std::numeric_limits<Real>::quiet_NaN());
+      return finish(supervisor_.excitation_torque(t));
+    case Mode::anmpc:
+      break;
+  }
+  info_.reference = governor_.now();
+  // The law leaves the terms out: under an actuator lag the fit reads part of
+  // the lag as rotor inertia, and fed forward it destabilized the loop (11 of
+  // 200 runs lost the path under a 3 ms lag, against none; docs/design.md §12).
+  return finish(law_torque(governor_.now(), governor_.ahead(), elbow, -1, true));
 }
 
 Vec2 Controller::step(Real t, const Vec2& theta, const Vec2& desired,
@@ -158,10 +195,8 @@ Vec2 Controller::step(Real t, const Vec2& theta, const Vec2& desired,
   // Backward differences of theta would be paired with exact-mode torque lags.
   if (config_.differentiation != Differentiation::backward) supervisor_.stop(StopReason::wrong_step);
   if (!accept_input(t, theta, desired, desired_ahead)) return finish(Vec2::Zero());
-  return with_chain([&](auto& chain) {
-    measurement_ = chain.measure(theta);
-    return run(chain, t, desired, desired_ahead);
-  });
+  with_chain([&](auto& chain) { measurement_ = chain.measure(theta); });
+  return advance(t, desired, desired_ahead);
 }
 
 Vec2 Controller::step_exact(Real t, const Measurement& m, const Vec2& desired,
@@ -173,46 +208,38 @@ Vec2 Controller::step_exact(Real t, const Measurement& m, const Vec2& desired,
     return finish(Vec2::Zero());
   }
   measurement_ = m;
-  return with_chain([&](auto& chain) { return run(chain, t, desired, desired_ahead); });
+  return advance(t, desired, desired_ahead);
 }
 
-bool Controller::fault_stop() const noexcept {
-  // A joint must stop when its fault is total, or partial without compensation.
-  bool must_stop[2];
-  for (int i = 0; i < 2; ++i) {
-    const FaultKind kind = info_.fault_kind[static_cast<std::size_t>(i)];
-    must_stop[i] = kind == FaultKind::total ||
-                   (kind == FaultKind::partial && config_.on_partial == OnPartial::stop);
-  }
-  return config_.on_fault == OnFault::stop_all ? must_stop[0] || must_stop[1]
-                                               : must_stop[0] && must_stop[1];
+bool Controller::fault_stop() const noexcept { return joint_off(0) || joint_off(1); }
+
+bool Controller::excitation_keeps_to_limits() const noexcept {
+  // Where each joint would come to rest if braked now at stop_deceleration.
+  const Vec2& v = measurement_.velocity;
+  const Vec2 rest = measurement_.theta + v.cwiseProduct(v.cwiseAbs()) / (2.0 * config_.stop_deceleration);
+  return limits().inside(rest) && (v.cwiseAbs().array() <= config_.velocity_max.array()).all();
 }
 
-Vec2 Controller::control_torque(Real t, const Vec2& desired, const Vec2& desired_ahead,
-                                const ElbowAngle& elbow) const noexcept {
-  switch (supervisor_.mode()) {
-    case Mode::safe_stop:
-      return Vec2::Zero();
-    case Mode::excitation:
-      return supervisor_.excitation_torque(t);
-    case Mode::anmpc:
-      break;
-  }
+Vec2 Controller::law_torque(const Vec2& desired, const Vec2& desired_ahead, const ElbowAngle& elbow,
+                            int free_joint, bool shaped) const noexcept {
   // Holding still, the law may look further ahead: a softer hold does not
   // hunt between encoder counts (docs/design.md, "Holding still").
   const bool holding = config_.hold_horizon > 0.0 &&
                        (desired_ahead - desired).cwiseAbs().maxCoeff() <= hold_tolerance;
   const Real horizon_time = holding ? config_.hold_horizon : config_.horizon_time();
-  const Vec2 error = desired - measurement_.theta;
-  Vec2 reference;
-  for (int i = 0; i < 2; ++i) {
-    const Real time_coeff = time_coefficient(config_.sigmoid, error(i), config_.t_min(i),
-                                               config_.t_max(i), config_.beta(i));
-    reference(i) = reference_point(desired_ahead(i), error(i), time_coeff, horizon_time);
+  Vec2 reference = desired_ahead;
+  if (shaped) {
+    const Vec2 error = desired - measurement_.theta;
+    for (int i = 0; i < 2; ++i) {
+      const Real time_coeff = time_coefficient(config_.sigmoid, error(i), config_.t_min(i),
+                                                 config_.t_max(i), config_.beta(i));
+      reference(i) = reference_point(desired_ahead(i), error(i), time_coeff, horizon_time);
+    }
   }
-  // The law leaves the terms out: under an actuator lag the fit reads part of
-  // the lag as rotor inertia, and fed forward it destabilized the loop (11 of
-  // 200 runs lost the path under a 3 ms lag, against none; docs/design.md §12).
+  if (free_joint >= 0) {
+    return predictive_torque_one_free(info_.estimate, measurement_, elbow, reference, horizon_time,
+                                      free_joint);
+  }
   return predictive_torque(info_.estimate, measurement_, elbow, reference, horizon_time);
 }
 
@@ -221,23 +248,19 @@ bool Controller::compensated(int i) const noexcept {
          config_.on_partial == OnPartial::compensate && info_.h_hat(i) > 0.0;
 }
 
-bool Controller::torque_off(int i) const noexcept {
-  return info_.fault_kind[static_cast<std::size_t>(i)] != FaultKind::none && !compensated(i) &&
-         config_.on_fault == OnFault::stop_faulted;
+bool Controller::joint_off(int i) const noexcept {
+  return info_.fault_kind[static_cast<std::size_t>(i)] != FaultKind::none && !compensated(i);
 }
 
 Vec2 Controller::finish(Vec2 torque) noexcept {
   const Vec2 h = info_.h_hat;
   for (int i = 0; i < 2; ++i) {
-    if (compensated(i)) {
-      torque(i) /= h(i);  // the joint delivers h times the command
-    } else if (torque_off(i)) {
-      torque(i) = 0.0;
-    }
+    if (compensated(i)) torque(i) /= h(i);  // the joint delivers h times the command
   }
   torque = torque.cwiseMax(-config_.tau_max).cwiseMin(config_.tau_max);
   if (!torque.allFinite()) {
     supervisor_.stop(StopReason::non_finite_torque);
+    end_powered_stop();
     torque.setZero();
   }
   torque_lag2_ = torque_lag1_;

@@ -7,6 +7,8 @@ ANMPC_NAMESPACE_BEGIN
 
 namespace {
 
+constexpr Real pi = 3.14159265358979323846;
+
 bool finite_positive(Real x) noexcept { return std::isfinite(x) && x > 0.0; }
 bool positive_or_unbounded(Real x) noexcept { return x > 0.0 && !std::isnan(x); }
 
@@ -83,6 +85,18 @@ void check_supervision(const ControllerConfig& c, Checker& rules) noexcept {
                      "tau_max", "must be > 0 (inf for none)", c.tau_max);
   rules.require(std::isfinite(c.hold_horizon) && c.hold_horizon >= 0.0, "hold_horizon",
                 "must be finite and >= 0", c.hold_horizon);
+}
+
+// The joints' limits and the stops.
+void check_limits(const ControllerConfig& c, Checker& rules) noexcept {
+  rules.require_pair(c.theta_min(0) < ControllerConfig::unbounded, c.theta_min(1) < ControllerConfig::unbounded,
+                     "theta_min", "must be a number or -inf", c.theta_min);
+  rules.require_pair(c.theta_max(0) > c.theta_min(0), c.theta_max(1) > c.theta_min(1), "theta_max",
+                     "must be > theta_min (inf for none)", c.theta_max);
+  rules.require_pair(positive_or_unbounded(c.velocity_max(0)), positive_or_unbounded(c.velocity_max(1)),
+                     "velocity_max", "must be > 0 (inf for none)", c.velocity_max);
+  rules.require(finite_positive(c.stop_deceleration), "stop_deceleration", "must be finite and > 0",
+                c.stop_deceleration);
 }
 
 // The chain: estimator and detector go together.
@@ -181,6 +195,7 @@ Issue check(const ControllerConfig& c) noexcept {
   check_law(c, rules);
   check_mode_filter(c, rules);
   check_supervision(c, rules);
+  check_limits(c, rules);
   check_chain(c, rules);
   check_momentum(c, rules);
   check_residual(c, rules);
@@ -210,6 +225,16 @@ ControllerConfig momentum_chain_config() noexcept {
   // lost the path; the ideal arm's table unchanged but for a delay tail;
   // docs/momentum.md).
   config.tau_max = config.excitation_amplitude;
+  // A real arm's limits (docs/design.md §7, "Limits"): +-pi rad, beyond the
+  // random scenarios' paths (+-2 rad), and 10 rad/s, beyond their fastest
+  // (8.8 rad/s in 2,000); a stop brings the working joints to rest at the
+  // default 40 rad/s^2 (within (10, 6) N m on the Table II arm with its
+  // payload) and holds the pose: the arm stays where it stopped, tilted base
+  // or not, instead of coasting.
+  config.theta_min = Vec2::Constant(-pi);
+  config.theta_max = Vec2::Constant(pi);
+  config.velocity_max = Vec2::Constant(10.0);
+  config.stop = StopCategory::hold;
   return config;
 }
 

@@ -1,4 +1,6 @@
 #include "anmpc/simulator.hpp"
+
+#include "anmpc/joint_limits.hpp"
 #include "anmpc/validation_messages.hpp"
 
 #include <algorithm>
@@ -123,6 +125,28 @@ void SimulationLog::resize(std::int64_t steps) {
 #undef ANMPC_LOG_RESIZE
 }
 
+// The first period whose desired angle leaves the controller's position
+// limits, if any: a path the controller would stop on at run time is refused
+// here, before any work.
+std::string desired_beyond_limits(const SimulationSetup& s) {
+  const JointLimits limits(s.controller);
+  if ((limits.theta_min.array() == -ControllerConfig::unbounded).all() &&
+      (limits.theta_max.array() == ControllerConfig::unbounded).all()) {
+    return {};
+  }
+  for (std::int64_t k = 0; k < s.steps; ++k) {
+    const Real t = static_cast<Real>(k) * s.dt;
+    const Vec2 desired = s.desired->at(t);
+    if (limits.inside(desired)) continue;
+    std::ostringstream out;
+    out.precision(12);
+    out << "desired: leaves the controller's position limits [theta_min, theta_max] at t=" << t
+        << " (theta = " << desired(0) << ", " << desired(1) << ")";
+    return out.str();
+  }
+  return {};
+}
+
 std::string validation_error(const SimulationSetup& s) {
   std::ostringstream out;
   out.precision(12);
@@ -190,7 +214,7 @@ std::string validation_error(const SimulationSetup& s) {
     sensor_start[e.joint - 1] = e.time;
     sensor_end[e.joint - 1] = e.time + e.duration;
   }
-  return {};
+  return desired_beyond_limits(s);
 }
 
 SimulationLog simulate(const SimulationSetup& s) {

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnLostTracking', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
+__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnLostTracking', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopCategory', 'StopPhase', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
 class ArmParams:
     """
     Lumped parameters of the two-link arm (docs/design.md §1); immutable.
@@ -200,7 +200,10 @@ class StopReason(enum.IntEnum):
     Why the controller is in SAFE_STOP (none: it is not).
     """
     actuator_fault: typing.ClassVar[StopReason]
+    angle_beyond_limits: typing.ClassVar[StopReason]
     angle_out_of_range: typing.ClassVar[StopReason]
+    desired_beyond_limits: typing.ClassVar[StopReason]
+    excitation_beyond_limits: typing.ClassVar[StopReason]
     inactive: typing.ClassVar[StopReason]
     invalid_config: typing.ClassVar[StopReason]
     non_finite_desired: typing.ClassVar[StopReason]
@@ -288,6 +291,26 @@ class OnFault(enum.Enum):
     stop_faulted: typing.ClassVar[OnFault]
     @classmethod
     def __new__(cls, value):
+        ...
+class StopCategory(enum.Enum):
+    controlled: typing.ClassVar[StopCategory]
+    hold: typing.ClassVar[StopCategory]
+    torque_off: typing.ClassVar[StopCategory]
+    @classmethod
+    def __new__(cls, value):
+        ...
+class StopPhase(enum.IntEnum):
+    """
+    Where a joint is in a safe stop (docs/design.md §7, "Stops").
+    """
+    braking: typing.ClassVar[StopPhase]
+    holding: typing.ClassVar[StopPhase]
+    none: typing.ClassVar[StopPhase]
+    off: typing.ClassVar[StopPhase]
+    @classmethod
+    def __new__(cls, value):
+        ...
+    def __format__(self, format_spec):
         ...
 class ModeMethod(enum.Enum):
     exact: typing.ClassVar[ModeMethod]
@@ -378,6 +401,7 @@ class CoreConfig:
     on_partial: OnPartial
     pairing: Pairing
     sigmoid: Sigmoid
+    stop: StopCategory
     @staticmethod
     def __new__(type, *args, **kwargs):
         """
@@ -656,6 +680,12 @@ class CoreConfig:
     def residual_window(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def stop_deceleration(self) -> float:
+        ...
+    @stop_deceleration.setter
+    def stop_deceleration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def t_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @t_max.setter
@@ -678,6 +708,18 @@ class CoreConfig:
         ...
     @tau_min.setter
     def tau_min(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def theta_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @theta_max.setter
+    def theta_max(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def theta_min(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @theta_min.setter
+    def theta_min(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def total_threshold(self) -> float:
@@ -708,6 +750,12 @@ class CoreConfig:
         ...
     @velocity_bandwidth.setter
     def velocity_bandwidth(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def velocity_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @velocity_max.setter
+    def velocity_max(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def window(self) -> int:
@@ -759,6 +807,11 @@ class StepInfo:
     def reason(self) -> StopReason:
         ...
     @property
+    def reference(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        The angle the law steered toward: the desired path as the limits govern it, or a stop's path; NaN where no law ran.
+        """
+    @property
     def residual(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         Momentum residual per joint, N m (momentum chain).
@@ -778,6 +831,9 @@ class StepInfo:
         ...
     @property
     def status_p2(self) -> EstimateStatus:
+        ...
+    @property
+    def stop_phase(self) -> tuple[StopPhase, StopPhase]:
         ...
     @property
     def tested_gain(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
@@ -1088,7 +1144,7 @@ def simulate(setup: SimulationSetup) -> dict:
     Low-level; use anmpc.simulate(Scenario).
     """
 __version__: str = '0.2.0'
-config_fields: tuple = ('dt', 'horizon', 't_max', 't_min', 'beta', 'sigmoid', 'differentiation', 'pairing', 'tau_min', 'cond_max', 'window', 'min_fill', 'mode_trim', 'mode_bins', 'mode_levels', 'mode_stride', 'mode_method', 'v_threshold', 'confirm_steps', 'on_fault', 'trip_error', 'trip_velocity', 'excitation_amplitude', 'excitation_frequency', 'excitation_duration', 'on_lost_tracking', 'tau_max', 'hold_horizon', 'estimator', 'detector', 'on_partial', 'velocity_bandwidth', 'momentum_span', 'momentum_block', 'momentum_memory', 'momentum_min_pivot', 'max_relative_error', 'momentum_min_speed', 'momentum_min_rows', 'change_window', 'change_threshold', 'change_floor', 'change_ratio', 'change_history', 'momentum_prior', 'momentum_armature_sd', 'residual_bandwidth', 'residual_window', 'confirm_time', 'partial_threshold', 'total_threshold', 'residual_min_torque', 'residual_noise', 'noise_time', 'model_error', 'residual_significance', 'residual_explained', 'residual_quiet', 'payload_margin', 'friction_width', 'refine_time', 'refit_wait', 'ratio_agreement')
+config_fields: tuple = ('dt', 'horizon', 't_max', 't_min', 'beta', 'sigmoid', 'differentiation', 'pairing', 'tau_min', 'cond_max', 'window', 'min_fill', 'mode_trim', 'mode_bins', 'mode_levels', 'mode_stride', 'mode_method', 'v_threshold', 'confirm_steps', 'on_fault', 'trip_error', 'trip_velocity', 'excitation_amplitude', 'excitation_frequency', 'excitation_duration', 'on_lost_tracking', 'tau_max', 'theta_min', 'theta_max', 'velocity_max', 'stop', 'stop_deceleration', 'hold_horizon', 'estimator', 'detector', 'on_partial', 'velocity_bandwidth', 'momentum_span', 'momentum_block', 'momentum_memory', 'momentum_min_pivot', 'max_relative_error', 'momentum_min_speed', 'momentum_min_rows', 'change_window', 'change_threshold', 'change_floor', 'change_ratio', 'change_history', 'momentum_prior', 'momentum_armature_sd', 'residual_bandwidth', 'residual_window', 'confirm_time', 'partial_threshold', 'total_threshold', 'residual_min_torque', 'residual_noise', 'noise_time', 'model_error', 'residual_significance', 'residual_explained', 'residual_quiet', 'payload_margin', 'friction_width', 'refine_time', 'refit_wait', 'ratio_agreement')
 default_max_log_bytes: int = 4294967296
 log_columns: tuple = (('t', 1), ('theta', 2), ('theta_measured', 2), ('theta_des', 2), ('velocity', 2), ('tau', 2), ('tau_applied', 2), ('estimate', 5), ('armature2', 1), ('true_params', 5), ('gains', 2), ('v', 2), ('raw_p1', 4), ('raw_p2', 3), ('statistic', 2), ('h_hat', 2), ('residual', 2), ('residual_spread', 2), ('tested_gain', 2), ('fault', 2), ('fault_kind', 2), ('mode', 1), ('reason', 1))
 max_substeps: int = 10000

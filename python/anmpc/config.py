@@ -25,9 +25,13 @@ _CORE_ENUMS = {
     "on_partial": _core.OnPartial,
     "on_lost_tracking": _core.OnLostTracking,
     "mode_method": _core.ModeMethod,
+    "stop": _core.StopCategory,
 }
 _CHOICES = {name: tuple(enum.__members__) for name, enum in _CORE_ENUMS.items()}
-_PAIRS = ("t_max", "t_min", "beta", "v_threshold", "excitation_amplitude", "residual_noise")
+_PAIRS = ("t_max", "t_min", "beta", "v_threshold", "excitation_amplitude", "theta_min", "theta_max",
+          "residual_noise")
+# Bounds per joint that None leaves off (the core's inf) and a number sets for both joints.
+_BOUNDS = ("tau_max", "velocity_max")
 _INTS = ("horizon", "window", "min_fill", "mode_bins", "mode_levels", "mode_stride",
          "confirm_steps")
 
@@ -65,7 +69,9 @@ class ControllerConfig:
     `horizon=None` is the core's 10 periods of 1 ms as periods of this `dt`
     (the horizon is a time: at dt = 0.1 ms, 10 periods made the paper's law
     flag a healthy arm within 1.5 s). `trip_velocity=None` disables the velocity trip; `tau_max=None` means no
-    saturation, a number bounds both joints, a pair bounds each.
+    saturation, a number bounds both joints, a pair bounds each; `velocity_max` the same. `theta_min`,
+    `theta_max` are pairs, -inf and inf for none (docs/design.md §7, "Limits"); `stop` is how a safe stop
+    stops the joints that still work (docs/design.md §7, "Stops").
     """
 
     dt: float = _CORE.dt
@@ -95,6 +101,11 @@ class ControllerConfig:
     excitation_duration: float = _CORE.excitation_duration
     on_lost_tracking: str = _CORE.on_lost_tracking.name
     tau_max: Union[None, float, Pair] = None  # the core's (inf, inf)
+    theta_min: Pair = tuple(_CORE.theta_min)  # type: ignore[assignment]
+    theta_max: Pair = tuple(_CORE.theta_max)  # type: ignore[assignment]
+    velocity_max: Union[None, float, Pair] = None  # the core's (inf, inf)
+    stop: str = _CORE.stop.name
+    stop_deceleration: float = _CORE.stop_deceleration
 
     # The estimation and detection chain: ("paper", "paper") or ("momentum",
     # "residual"); docs/design.md describes both. The momentum chain's times
@@ -149,8 +160,9 @@ class ControllerConfig:
         for name, options in _CHOICES.items():
             if getattr(self, name) not in options:
                 raise ValueError(f"{name}: must be one of {options}, got {getattr(self, name)!r}")
-        if self.tau_max is not None and not _is_number(self.tau_max):
-            object.__setattr__(self, "tau_max", _as_pair("tau_max", self.tau_max))
+        for name in _BOUNDS:
+            if getattr(self, name) is not None and not _is_number(getattr(self, name)):
+                object.__setattr__(self, name, _as_pair(name, getattr(self, name)))
         for field in dataclasses.fields(self):
             value = getattr(self, field.name)
             if field.name not in _CHOICES and field.name not in _PAIRS and value is not None and not isinstance(value, tuple):
@@ -170,7 +182,7 @@ class ControllerConfig:
                 value = getattr(_CORE_ENUMS[field.name], value)
             elif field.name == "trip_velocity":
                 value = math.inf if value is None else float(value)
-            elif field.name == "tau_max":
+            elif field.name in _BOUNDS:
                 value = (math.inf, math.inf) if value is None else value
                 value = (float(value), float(value)) if isinstance(value, (int, float)) else value
             try:
@@ -199,7 +211,7 @@ def _settings_apart(core: _core.CoreConfig) -> dict:
             continue
         if field.name in _CORE_ENUMS:
             value = value.name
-        elif field.name in _PAIRS or field.name == "tau_max":
+        elif field.name in _PAIRS or field.name in _BOUNDS:
             value = tuple(float(v) for v in value)
         settings[field.name] = value
     return settings

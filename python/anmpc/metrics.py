@@ -14,7 +14,11 @@ Definitions (docs/design.md, "Metrics"):
   joint was flagged is an isolation error; a missed fault has no flag of its
   joint by the end;
 - the arm is "at rest" where the desired path has not moved for REST_SETTLE
-  seconds (the first moments of a rest are the end of the move).
+  seconds (the first moments of a rest are the end of the move);
+- a stop starts at the run's first SAFE_STOP period; a joint has stopped
+  at the first period from which its true angle moves slower than
+  STOPPED_SPEED for STOPPED_FOR seconds; its stopping distance is how far
+  it got from the stop's start until then.
 """
 
 from __future__ import annotations
@@ -34,6 +38,8 @@ SIZE_DELAY = 1.0  # s after a flag at which the fault size is read
 LOST_PATH = 0.5  # rad: a healthy run further from its path than this has lost the arm
 TRACKED = 1e-3  # rad: the tracking error a grip's transient must come back under
 LATE_TRACKING = 2.0  # s: the start-up a run's late tracking RMS leaves out
+STOPPED_SPEED = 0.01  # rad/s
+STOPPED_FOR = 0.5  # s
 # Thresholds, as multiples of the configured one, at which the ROC is sampled.
 ROC_SCALES = tuple(float(s) for s in np.geomspace(0.25, 4.0, 9))
 
@@ -132,6 +138,30 @@ def _grip_recovery(result, healthy: np.ndarray) -> float:
     return float(np.median(times)) if times else math.nan
 
 
+def stopping(result) -> Dict[str, float]:
+    """`stop_time_j{i}` [s] and `stop_distance_j{i}` [rad] per joint (see the
+    module's definitions): NaN without a stop, or for a joint that has not
+    stopped by the end of the run."""
+    row = {f"stop_{name}_j{i}": math.nan for i in (1, 2) for name in ("time", "distance")}
+    start = _first_index(result.mode == int(_core.Mode.SAFE_STOP))
+    if start is None:
+        return row
+    theta = result.theta[start:]
+    speed = np.abs(np.diff(theta, axis=0)) / result.dt
+    quiet_needed = int(round(STOPPED_FOR / result.dt))
+    periods = np.arange(len(speed))
+    for i in (0, 1):
+        moving = np.flatnonzero(speed[:, i] >= STOPPED_SPEED)
+        # Periods from each one to the next that moves (or to the end).
+        next_move = np.append(moving, len(speed))[np.searchsorted(moving, periods)]
+        rest = _first_index(next_move - periods >= quiet_needed)
+        if rest is None:
+            continue
+        row[f"stop_time_j{i + 1}"] = rest * result.dt
+        row[f"stop_distance_j{i + 1}"] = float(np.abs(theta[:rest + 1, i] - theta[0, i]).max())
+    return row
+
+
 def run_row(result, *, settle: float = ESTIMATE_SETTLE) -> Dict[str, float]:
     """One flat row of the sweep table for a finished run."""
     t, dt = result.t, result.dt
@@ -178,6 +208,7 @@ def run_row(result, *, settle: float = ESTIMATE_SETTLE) -> Dict[str, float]:
     relative = result.estimate[settled] / result.true_params[settled] - 1.0
     for i, name in enumerate(PARAM_NAMES):
         row[f"est_err_{name}"] = float(np.median(relative[:, i])) if settled.any() else math.nan
+    row.update(stopping(result))
     row.update(roc_row(result, faults, first_fault, first_flag))
     return row
 

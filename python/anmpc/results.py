@@ -133,7 +133,15 @@ class SimResult:
             "isolation_errors": isolation_errors,
             "estimate_phases": phases,
             "max_abs_torque_after_flag": self._torque_after_flag(),
+            "stop": self._stop(),
         }
+
+    def _stop(self) -> Dict[str, Dict[str, Optional[float]]]:
+        """Per joint, the stopping time [s] and distance [rad] from the first
+        SAFE_STOP period (None without a stop, or still moving at the end)."""
+        row = run_metrics.stopping(self)
+        return {f"joint{j}": {name: None if math.isnan(row[f"stop_{name}_j{j}"]) else row[f"stop_{name}_j{j}"]
+                              for name in ("time", "distance")} for j in (1, 2)}
 
     def _torque_after_flag(self) -> Optional[float]:
         flagged = np.flatnonzero(self.fault.any(axis=1))

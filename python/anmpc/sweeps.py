@@ -158,6 +158,10 @@ def summary(table) -> Dict[str, Any]:
         # those the controller stopped for it.
         "lost_path": int((ok["max_error_healthy"] > LOST_PATH).sum()),
         "stopped_lost": int(ok["stopped_lost"].sum()),
+        # A stop's time and distance per joint over the runs that stopped
+        # (NaN rows, no stop or still moving at the end, left out; counted).
+        "stop_time": {f"joint{j}": _quantiles(ok[f"stop_time_j{j}"].to_numpy(float)) for j in (1, 2)},
+        "stop_distance": {f"joint{j}": _quantiles(ok[f"stop_distance_j{j}"].to_numpy(float)) for j in (1, 2)},
         "delay": {},
         "delay_raw": {},
     }

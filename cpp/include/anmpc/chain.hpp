@@ -56,6 +56,10 @@ struct StepInfo {
   Vec2 tested_gain = Vec2::Constant(std::numeric_limits<Real>::quiet_NaN());
   std::array<bool, 2> fault{false, false};
   std::array<FaultKind, 2> fault_kind{FaultKind::none, FaultKind::none};
+  // The angle the law steered toward this step: the desired path as the
+  // limits govern it, or a stop's path (NaN where no law ran).
+  Vec2 reference = Vec2::Constant(std::numeric_limits<Real>::quiet_NaN());
+  std::array<StopPhase, 2> stop_phase{StopPhase::none, StopPhase::none};
 };
 
 // The step's inputs a chain reads.

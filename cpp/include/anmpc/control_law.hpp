@@ -31,4 +31,24 @@ inline Vec2 predictive_torque(const ArmParams& estimate, const Measurement& m,
                           predictive_acceleration(m, reference, horizon_time));
 }
 
+// tau of (10) with joint `free_joint`'s torque off: that joint moves as the
+// model says it will under zero torque (row free of M a + n = tau), and the
+// other joint's torque reaches its acceleration with the free link's
+// coupling in it. The free joint's own acceleration is not steered.
+inline Vec2 predictive_torque_one_free(const ArmParams& estimate, const Measurement& m,
+                                       const ElbowAngle& elbow, const Vec2& reference,
+                                       Real horizon_time, int free_joint) noexcept {
+  const Vec2 wanted = predictive_acceleration(m, reference, horizon_time);
+  const Mat2 mass = mass_matrix(estimate, elbow);
+  const Vec2 bias = coriolis(estimate, elbow, m.velocity) + friction(estimate, m.velocity);
+  const int driven = 1 - free_joint;
+  const Real free_acceleration =
+      -(mass(free_joint, driven) * wanted(driven) + bias(free_joint)) / mass(free_joint, free_joint);
+  Vec2 torque;
+  torque(free_joint) = 0.0;
+  torque(driven) = mass(driven, driven) * wanted(driven) +
+                   mass(driven, free_joint) * free_acceleration + bias(driven);
+  return torque;
+}
+
 ANMPC_NAMESPACE_END

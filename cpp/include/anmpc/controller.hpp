@@ -15,9 +15,11 @@
 #include "anmpc/arm_model.hpp"
 #include "anmpc/chain.hpp"
 #include "anmpc/controller_config.hpp"
+#include "anmpc/joint_limits.hpp"
 #include "anmpc/momentum_chain.hpp"
 #include "anmpc/paper_chain.hpp"
 #include "anmpc/precision.hpp"
+#include "anmpc/stop_path.hpp"
 #include "anmpc/supervisor.hpp"
 
 ANMPC_NAMESPACE_BEGIN
@@ -90,29 +92,55 @@ class Controller {
     if (auto* paper = std::get_if<PaperChain>(&chain)) return f(*paper);
     return f(*std::get_if<MomentumChain>(&chain));
   }
-  // The step after the input checks and the measurement, for either chain;
-  // what every chain shares is out of the template, compiled once.
+  // The step after the input checks and the measurement: the stop's torque
+  // in SAFE_STOP, else the chain's estimates and verdict, then the law.
+  Vec2 advance(Real t, const Vec2& desired, const Vec2& desired_ahead) noexcept;
+  // The chain's part of a step, for either chain; all the rest is out of the
+  // template, compiled once.
   template <class C>
-  Vec2 run(C& chain, Real t, const Vec2& desired, const Vec2& desired_ahead) noexcept;
+  void estimate_and_detect(C& chain, const ElbowAngle& elbow) noexcept;
   // This step's P1, P2 into the law's estimate, as a physical set only.
   void adopt_estimate(const Vec4& p1, const Vec3& p2, const JointTerms& terms) noexcept;
   // The verdict's stop, the supervisor's mode, the law and the torque's shaping.
-  Vec2 steer(Real t, const Vec2& desired, const Vec2& desired_ahead, const ElbowAngle& elbow) noexcept;
+  Vec2 steer(Real t, const ElbowAngle& elbow) noexcept;
+  // Whether this step's measurement may be used: false (nothing runs, the
+  // torque is zero) on bad input or in a stop with every torque off.
   bool accept_input(Real t, const Vec2& theta, const Vec2& desired,
                     const Vec2& desired_ahead) noexcept;
   bool fault_stop() const noexcept;
   // A partial fault whose joint's torque is scaled by 1 / h_hat.
   bool compensated(int joint_index) const noexcept;
-  // A flagged joint whose torque is switched off while the other goes on.
-  bool torque_off(int joint_index) const noexcept;
-  Vec2 control_torque(Real t, const Vec2& desired, const Vec2& desired_ahead,
-                      const ElbowAngle& elbow) const noexcept;
+  // A flagged joint whose actuator is not trusted: its torque goes off.
+  bool joint_off(int joint_index) const noexcept;
+  // The law's torque toward `desired` (`desired_ahead` a horizon on);
+  // free_joint >= 0: that joint's torque is off and its coupling is
+  // compensated (predictive_torque_one_free). shaped: the reference (5)-(7)
+  // leads back to the path over the time coefficient (up to t_max, 10 s:
+  // the paper's smooth recovery); unshaped, as a stop needs, it is the path a
+  // horizon ahead.
+  Vec2 law_torque(const Vec2& desired, const Vec2& desired_ahead, const ElbowAngle& elbow,
+                  int free_joint, bool shaped) const noexcept;
+  bool excitation_keeps_to_limits() const noexcept;
+
+  // The safe stop (controller_stop.cpp; docs/design.md §7, "Stops").
+  Vec2 stop_torque(Real t, const ElbowAngle& elbow) noexcept;
+  void begin_stop(Real t) noexcept;
+  void settle_stop(Real t) noexcept;
+  // A stop under way with a joint still driven: the measurement is still read.
+  bool powered_stop() const noexcept;
+  void end_powered_stop() noexcept;
   Vec2 finish(Vec2 torque) noexcept;
+  JointLimits limits() const noexcept { return JointLimits(config_); }
 
   ControllerConfig config_;
   ArmParams initial_estimate_;
   Chain chain_;
   Supervisor supervisor_;
+  ReferenceGovernor governor_;
+  StopPath stop_path_;
+  StopCategory stop_category_ = StopCategory::torque_off;  // the stop under way's
+  bool stop_begun_ = false;
+  Real last_moving_ = 0.0;  // the stop's last step with a joint faster than its rest speed
 
   Measurement measurement_;
   // The step's outcome; its estimate, raw estimates, statuses and the

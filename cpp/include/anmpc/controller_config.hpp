@@ -37,6 +37,13 @@ constexpr const char* on_partial_names[] = {"compensate", "stop"};
 // drives it further, at full amplitude, for as long as it runs.
 enum class OnLostTracking { excite, stop };
 constexpr const char* on_lost_tracking_names[] = {"excite", "stop"};
+// How a safe stop stops the joints whose actuator still works, in IEC
+// 60204-1's terms (docs/design.md §7, "Stops"): torque_off is category 0 (the
+// paper's: the arm coasts), controlled category 1 (to rest at a bounded
+// deceleration, then torque off) and hold category 2 (to rest, then the pose
+// is held). A stop whose measurement cannot be trusted is always torque_off.
+enum class StopCategory { torque_off, controlled, hold };
+constexpr const char* stop_category_names[] = {"torque_off", "controlled", "hold"};
 
 struct ControllerConfig {
   static constexpr Real unbounded = std::numeric_limits<Real>::infinity();
@@ -66,6 +73,14 @@ struct ControllerConfig {
   OnLostTracking on_lost_tracking = OnLostTracking::excite;
 
   Vec2 tau_max{unbounded, unbounded};  // per-joint saturation; unbounded = none
+  // Joint limits, rad and rad/s (docs/design.md §7, "Limits"): the law
+  // follows the desired path clipped to [theta_min, theta_max] and moving no
+  // faster than velocity_max; unbounded = none.
+  Vec2 theta_min{-unbounded, -unbounded};
+  Vec2 theta_max{unbounded, unbounded};
+  Vec2 velocity_max{unbounded, unbounded};
+  StopCategory stop = StopCategory::torque_off;
+  Real stop_deceleration = 40.0;  // rad/s^2: a powered stop's deceleration to rest
 
   // s; > 0: while the desired path is still, the law's horizon is this long
   // instead of horizon * dt. 0 (the paper's law) keeps one horizon.
@@ -112,6 +127,11 @@ struct ControllerConfig {
   X(excitation_duration, excitation_duration)                   \
   X(on_lost_tracking, on_lost_tracking)                         \
   X(tau_max, tau_max)                                           \
+  X(theta_min, theta_min)                                       \
+  X(theta_max, theta_max)                                       \
+  X(velocity_max, velocity_max)                                 \
+  X(stop, stop)                                                 \
+  X(stop_deceleration, stop_deceleration)                       \
   X(hold_horizon, hold_horizon)                                 \
   X(estimator, estimator)                                       \
   X(detector, detector)                                         \

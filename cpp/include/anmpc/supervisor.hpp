@@ -26,11 +26,21 @@ enum class StopReason : std::uint8_t {
   invalid_config,  // built from an invalid config or estimate (builds without exceptions)
   inactive,        // configured but not (or no longer) activated: Controller::activate starts it
   tracking_lost,   // the error passed trip_error (or trip_velocity), with on_lost_tracking = stop
+  desired_beyond_limits,     // a desired angle outside [theta_min, theta_max]: followed clipped, then stopped
+  angle_beyond_limits,       // a measured angle outside [theta_min, theta_max]
+  excitation_beyond_limits,  // excitation would leave the position or velocity limits
 };
 constexpr const char* stop_reason_names[] = {
     "none", "actuator_fault", "non_finite_measurement", "angle_out_of_range",
     "non_finite_desired", "time_not_advancing", "non_finite_torque", "wrong_step",
-    "invalid_config", "inactive", "tracking_lost"};
+    "invalid_config", "inactive", "tracking_lost", "desired_beyond_limits",
+    "angle_beyond_limits", "excitation_beyond_limits"};
+
+// Where each joint is in a safe stop (docs/design.md §7, "Stops"): braking
+// along the stop path, holding its pose (StopCategory::hold), or with its
+// torque off (a torque_off stop, a controlled stop at rest, a flagged joint).
+enum class StopPhase : std::uint8_t { none, braking, holding, off };
+constexpr const char* stop_phase_names[] = {"none", "braking", "holding", "off"};
 
 class Supervisor {
  public:
