@@ -1,5 +1,7 @@
 """Property tests (hypothesis) on Controller.step: whatever the measurements and
-times, the torque is finite, saturation holds, and SAFE_STOP latches until reset.
+times, the torque is finite, saturation holds, the law's reference keeps to
+the position limits, and SAFE_STOP latches until reset (with zero torque
+unless a powered stop drives a joint).
 Each property runs 10^3 generated sequences in the default tier and 10^4 in
 the long tier (`python -m pytest -m long`)."""
 
@@ -30,7 +32,16 @@ CONFIGS = [
     anmpc.ControllerConfig(window=8, min_fill=4, tau_max=1.0, trip_velocity=50.0),
     anmpc.ControllerConfig(window=8, min_fill=4, mode_stride=3, on_fault="stop_faulted", horizon=1,
                            mode_method="grid"),
+    # A powered stop within limits: its torque may be nonzero in SAFE_STOP.
+    anmpc.ControllerConfig(window=8, min_fill=4, tau_max=(0.5, 0.3), theta_min=(-1.0, -1.0),
+                           theta_max=(1.0, 1.0), velocity_max=2.0, stop="hold"),
 ]
+POWERED = (anmpc.StopPhase.braking, anmpc.StopPhase.holding)
+
+
+def powered(controller) -> bool:
+    """A stop under way with a joint still driven (docs/design.md §7, "Stops")."""
+    return any(phase in POWERED for phase in controller.info.stop_phase)
 EXAMPLES = [pytest.param(1000, id="10^3"), pytest.param(10_000, id="10^4", marks=pytest.mark.long)]
 
 
@@ -64,8 +75,11 @@ def torque_is_finite_and_saturated(config, sequence):
     for _, tau, mode in drive(controller, sequence):
         assert np.all(np.isfinite(tau))
         assert np.all(np.abs(tau) <= limit)
-        if mode == anmpc.Mode.SAFE_STOP:
+        if mode == anmpc.Mode.SAFE_STOP and not powered(controller):
             assert np.all(tau == 0.0)
+        reference = np.asarray(controller.info.reference)
+        if np.all(np.isfinite(reference)):
+            assert np.all((reference >= config.theta_min) & (reference <= config.theta_max))
 
 
 def safe_stop_latches_until_reset(config, sequence, after):
@@ -75,7 +89,7 @@ def safe_stop_latches_until_reset(config, sequence, after):
         stopped = stopped or mode == anmpc.Mode.SAFE_STOP
         if stopped:
             assert mode == anmpc.Mode.SAFE_STOP and controller.reason != anmpc.StopReason.none
-            assert np.all(tau == 0.0)
+            assert powered(controller) or np.all(tau == 0.0)
     controller.reset()
     assert controller.mode == anmpc.Mode.ANMPC and controller.reason == anmpc.StopReason.none
     assert not any(controller.fault)

@@ -65,6 +65,13 @@ ControllerConfig make_config(FuzzedDataProvider& in) {
   c.excitation_frequency = value(in, -10.0, 10.0);
   c.excitation_duration = value(in, -1.0, 0.2);
   c.tau_max = in.ConsumeBool() ? Vec2::Constant(ControllerConfig::unbounded) : pair(in, -1.0, 5.0);
+  if (in.ConsumeBool()) {
+    c.theta_min = pair(in, -3.0, 1.0);
+    c.theta_max = pair(in, -1.0, 3.0);
+    c.velocity_max = pair(in, -1.0, 10.0);
+  }
+  c.stop = static_cast<StopCategory>(in.ConsumeIntegralInRange(0, 2));
+  c.stop_deceleration = value(in, -1.0, 100.0);
   return c;
 }
 
@@ -99,7 +106,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     check(tau.allFinite());
     check((tau.cwiseAbs().array() <= config.tau_max.array()).all());
-    if (stopped) check(controller.mode() == Mode::safe_stop && tau.isZero(0.0));
+    const StepInfo& info = controller.info();
+    const bool powered = info.stop_phase[0] == StopPhase::braking || info.stop_phase[0] == StopPhase::holding ||
+                         info.stop_phase[1] == StopPhase::braking || info.stop_phase[1] == StopPhase::holding;
+    if (stopped) check(controller.mode() == Mode::safe_stop && (powered || tau.isZero(0.0)));
+    if (info.reference.allFinite()) check(JointLimits(config).inside(info.reference));
     stopped = controller.mode() == Mode::safe_stop;
   }
   return 0;

@@ -193,7 +193,7 @@ Vec2 Controller::steer(Real t, const ElbowAngle& elbow) noexcept {
 Vec2 Controller::step(Real t, const Vec2& theta, const Vec2& desired,
                       const Vec2& desired_ahead) noexcept {
   // Backward differences of theta would be paired with exact-mode torque lags.
-  if (config_.differentiation != Differentiation::backward) supervisor_.stop(StopReason::wrong_step);
+  if (config_.differentiation != Differentiation::backward) stop_on_wrong_step();
   if (!accept_input(t, theta, desired, desired_ahead)) return finish(Vec2::Zero());
   with_chain([&](auto& chain) { measurement_ = chain.measure(theta); });
   return advance(t, desired, desired_ahead);
@@ -201,7 +201,7 @@ Vec2 Controller::step(Real t, const Vec2& theta, const Vec2& desired,
 
 Vec2 Controller::step_exact(Real t, const Measurement& m, const Vec2& desired,
                             const Vec2& desired_ahead) noexcept {
-  if (config_.differentiation != Differentiation::exact) supervisor_.stop(StopReason::wrong_step);
+  if (config_.differentiation != Differentiation::exact) stop_on_wrong_step();
   if (!accept_input(t, m.theta, desired, desired_ahead)) return finish(Vec2::Zero());
   if (!m.velocity.allFinite() || !m.acceleration.allFinite()) {
     supervisor_.stop(StopReason::non_finite_measurement);
@@ -209,6 +209,11 @@ Vec2 Controller::step_exact(Real t, const Measurement& m, const Vec2& desired,
   }
   measurement_ = m;
   return advance(t, desired, desired_ahead);
+}
+
+void Controller::stop_on_wrong_step() noexcept {
+  supervisor_.stop(StopReason::wrong_step);
+  end_powered_stop();  // the measurement is not what the config says it is
 }
 
 bool Controller::fault_stop() const noexcept { return joint_off(0) || joint_off(1); }

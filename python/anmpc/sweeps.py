@@ -134,6 +134,14 @@ def _quantiles(values: np.ndarray) -> Dict[str, Optional[float]]:
             "p95": float(np.percentile(values, 95)), "max": float(values.max())}
 
 
+def _working_joint_quantiles(ok, name: str) -> Dict[str, Any]:
+    out = {}
+    for j in (1, 2):
+        working = ok[~ok[f"j{j}_flagged"].astype(bool) & ~((ok["fault"] != "none") & (ok["fault_joint"] == j))]
+        out[f"joint{j}"] = _quantiles(working[f"{name}_j{j}"].to_numpy(float))
+    return out
+
+
 def summary(table) -> Dict[str, Any]:
     """Rates and delay statistics of a sweep table (the `summary.json`)."""
     ok = table[table["error"] == ""]
@@ -158,10 +166,11 @@ def summary(table) -> Dict[str, Any]:
         # those the controller stopped for it.
         "lost_path": int((ok["max_error_healthy"] > LOST_PATH).sum()),
         "stopped_lost": int(ok["stopped_lost"].sum()),
-        # A stop's time and distance per joint over the runs that stopped
-        # (NaN rows, no stop or still moving at the end, left out; counted).
-        "stop_time": {f"joint{j}": _quantiles(ok[f"stop_time_j{j}"].to_numpy(float)) for j in (1, 2)},
-        "stop_distance": {f"joint{j}": _quantiles(ok[f"stop_distance_j{j}"].to_numpy(float)) for j in (1, 2)},
+        # A working joint's stop, per joint: over the runs that stopped with
+        # that joint neither failed nor flagged (a flagged joint's torque is
+        # off); NaN rows, still moving at the end, are left out of the quantiles.
+        "stop_time": _working_joint_quantiles(ok, "stop_time"),
+        "stop_distance": _working_joint_quantiles(ok, "stop_distance"),
         "delay": {},
         "delay_raw": {},
     }

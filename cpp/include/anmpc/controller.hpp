@@ -108,6 +108,7 @@ class Controller {
   bool accept_input(Real t, const Vec2& theta, const Vec2& desired,
                     const Vec2& desired_ahead) noexcept;
   bool fault_stop() const noexcept;
+  void stop_on_wrong_step() noexcept;
   // A partial fault whose joint's torque is scaled by 1 / h_hat.
   bool compensated(int joint_index) const noexcept;
   // A flagged joint whose actuator is not trusted: its torque goes off.

@@ -19,6 +19,8 @@ constexpr const char* differentiation_names[] = {"backward", "exact"};
 // Which torque is paired with regressor row j (docs/design.md §5).
 enum class Pairing { average, lag1 };
 constexpr const char* pairing_names[] = {"average", "lag1"};
+// A flagged joint's torque goes off either way; stop_all stops the other
+// joints as `stop` says, stop_faulted brings them to rest and holds the pose.
 enum class OnFault { stop_all, stop_faulted };
 constexpr const char* on_fault_names[] = {"stop_all", "stop_faulted"};
 // The two estimation and detection chains (docs/design.md): the paper's
