@@ -197,6 +197,12 @@ def describe(table) -> str:
     rest = s["rest_torque_rms_median"]
     lines.append(f"torque at rest, median RMS: joint 1 {_fmt(rest['joint1'])} N m, "
                  f"joint 2 {_fmt(rest['joint2'])} N m")
+    for joint in ("joint1", "joint2"):
+        time, distance = s["stop_time"][joint], s["stop_distance"][joint]
+        if time["n"]:
+            lines.append(f"stop of the working {joint.replace('joint', 'joint ')}: median {_fmt(time['median'])} s "
+                         f"and {_fmt(distance['median'])} rad, p95 {_fmt(time['p95'])} s and "
+                         f"{_fmt(distance['p95'])} rad ({time['n']} stops)")
     return "\n".join(lines)
 
 
