@@ -1,76 +1,71 @@
-"""docs/design.md §1: lumped parameters, rigid-body terms, regressor identity, ArmParams rules."""
+"""The arm's model (ArmModel: link 1's length) reaches the chains, and
+matters: on an arm whose link 1 is not Table II's, the momentum chain follows
+a gripped point mass only with the arm's own length. The reference is the
+closed form of a point mass m at s on link 2 (docs/design.md §1):
+c1 += m (l1^2 + s^2), c2 += m s^2, c3 += m l1 s."""
+
+import dataclasses
+import math
 
 import numpy as np
 import pytest
 
 import anmpc
-from conftest import TABLE_II
-from dynamics_reference import mass, nonlinear
+
+SHORT_LINK = 0.1  # m: link 1 of the arm under test (Table II's is 0.243)
+MASS, POSITION = 1.0, 0.25  # kg, m from joint 2
 
 
-def test_from_physical_reproduces_table_ii_with_l1_erratum():
-    p = anmpc.ArmParams.from_physical(**TABLE_II)
-    assert round(p.c1, 4) == 0.0711
-    assert round(p.c2, 4) == 0.0173
-    assert round(p.c3, 4) == 0.0152
-    # The paper's printed m2*l2^2 would give a different c1: the erratum matters.
-    misprint = TABLE_II["m1"] * TABLE_II["lc1"] ** 2 + TABLE_II["m2"] * (
-        TABLE_II["l2"] ** 2 + TABLE_II["lc2"] ** 2) + TABLE_II["I1"] + TABLE_II["I2"]
-    assert round(misprint, 4) != 0.0711
+def gripping_scenario(model):
+    physical = dict(anmpc.plant.TABLE_II, l1=SHORT_LINK)
+    arm = anmpc.ArmParams.from_physical(**physical)
+    gripped = anmpc.ArmParams(arm.c1 + MASS * (SHORT_LINK**2 + POSITION**2), arm.c2 + MASS * POSITION**2,
+                              arm.c3 + MASS * SHORT_LINK * POSITION, arm.mu1, arm.mu2)
+    scenario = anmpc.Scenario(duration=6.0, plant_params=arm, initial_estimate=arm, model=model,
+                              controller=anmpc.ControllerConfig.momentum_chain(),
+                              events=(anmpc.ParamChange(2.0, gripped),))
+    return scenario, gripped
 
 
-def test_nominal_and_payload_values():
-    assert anmpc.ArmParams.nominal().to_array().tolist() == [0.0711, 0.0173, 0.0152, 0.0390, 0.0350]
-    assert anmpc.ArmParams.payload().to_array().tolist() == [0.1502, 0.0374, 0.0483, 0.0390, 0.0400]
+def test_the_chain_follows_a_grip_with_the_arms_own_link_length():
+    scenario, gripped = gripping_scenario(anmpc.ArmModel(link1_length=SHORT_LINK))
+    r = anmpc.simulate(scenario)
+    after = r.t >= 3.0
+    np.testing.assert_allclose(r.estimate[after, 0], gripped.c1, rtol=0.02)
+    np.testing.assert_allclose(r.estimate[after, 1], gripped.c2, rtol=0.02)
+    assert not r.fault.any()
 
 
-def test_params_value_semantics():
-    a = anmpc.ArmParams(0.1, 0.02, 0.01, 0.03, 0.04)
-    assert a == anmpc.ArmParams(0.1, 0.02, 0.01, 0.03, 0.04)
-    assert a != anmpc.ArmParams.nominal()
-    assert hash(a) == hash(anmpc.ArmParams(0.1, 0.02, 0.01, 0.03, 0.04))
-    assert "c1=0.1" in repr(a) and "mu2=0.04" in repr(a)
-    with pytest.raises(AttributeError):
-        a.c1 = 1.0
+def test_with_table_ii_link_length_the_same_grip_is_not_followed():
+    """The point mass then seems to sit 0.61 m out, off link 2: the change is
+    not taken for a payload, the law keeps the old model and joint 1 is
+    flagged (measured at about 4 s)."""
+    scenario, gripped = gripping_scenario(None)
+    r = anmpc.simulate(scenario)
+    assert abs(r.estimate[int(3.0 / r.dt), 0] / gripped.c1 - 1.0) > 0.5
+    assert r.fault[:, 0].any()
 
 
-def test_mass_matrix_and_bias_match_reference(rng):
-    p = anmpc.ArmParams.payload()
-    for _ in range(50):
-        th2, w = rng.uniform(-4, 4), rng.normal(size=2) * 3
-        np.testing.assert_allclose(anmpc.mass_matrix(p, th2), mass(p.to_array(), th2), rtol=1e-14)
-        acc = rng.normal(size=2)
-        expected = mass(p.to_array(), th2) @ acc + nonlinear(p.to_array(), th2, w)
-        np.testing.assert_allclose(anmpc.inverse_dynamics(p, th2, w, acc), expected, rtol=1e-12)
+def test_the_default_model_is_table_ii_bit_for_bit():
+    scenario = anmpc.scenarios.paper(controller=anmpc.ControllerConfig.momentum_chain(), duration=12.0)
+    default = anmpc.simulate(scenario)
+    explicit = anmpc.simulate(dataclasses.replace(scenario, model=anmpc.ArmModel(link1_length=0.243)))
+    np.testing.assert_array_equal(default.tau, explicit.tau)
+    assert anmpc.ArmModel().link1_length == anmpc.plant.TABLE_II["l1"]
 
 
-def test_regressor_identity(rng):
-    for _ in range(200):
-        c = rng.uniform(0.01, 0.2, size=3)
-        c[0] = c[1] + c[2] ** 2 / c[1] + 0.01  # keep det M > 0 for every theta2
-        mu = rng.uniform(0, 0.1, size=2)
-        p = anmpc.ArmParams(c[0], c[1], c[2], mu[0], mu[1])
-        th2, w, a = rng.uniform(-4, 4), rng.normal(size=2) * 5, rng.normal(size=2) * 50
-        torque = mass(p.to_array(), th2) @ a + nonlinear(p.to_array(), th2, w)
-        row1 = anmpc.regressor_joint1(th2, w, a)
-        row2 = anmpc.regressor_joint2(th2, w, a)
-        got = np.array([row1 @ [p.c1, p.c2, p.c3, p.mu1], row2 @ [p.c2, p.c3, p.mu2]])
-        scale = np.abs(mass(p.to_array(), th2) @ a).max() + np.abs(nonlinear(p.to_array(), th2, w)).max()
-        assert np.abs(got - torque).max() <= 1e-12 * scale
+@pytest.mark.parametrize("value", [0.0, -0.2, math.nan, math.inf, "0.3", True])
+def test_a_bad_link_length_is_refused_naming_the_field(value):
+    with pytest.raises(ValueError, match="^link1_length: "):
+        anmpc.ArmModel(link1_length=value)
 
 
-@pytest.mark.parametrize("field, values, rule", [
-    ("c1", (np.nan, 0.0173, 0.0152, 0.039, 0.035), "finite"),
-    ("c2", (0.0711, np.inf, 0.0152, 0.039, 0.035), "finite"),
-    ("c3", (0.0711, 0.0173, -np.inf, 0.039, 0.035), "finite"),
-    ("mu1", (0.0711, 0.0173, 0.0152, np.nan, 0.035), "finite"),
-    ("mu2", (0.0711, 0.0173, 0.0152, 0.039, np.nan), "finite"),
-    ("c1", (0.0, 0.0173, 0.0152, 0.039, 0.035), "> 0"),
-    ("c2", (0.0711, -0.01, 0.0152, 0.039, 0.035), "> 0"),
-    ("mu1", (0.0711, 0.0173, 0.0152, -0.001, 0.035), ">= 0"),
-    ("mu2", (0.0711, 0.0173, 0.0152, 0.039, -0.001), ">= 0"),
-    ("c3", (0.0711, 0.0173, 0.05, 0.039, 0.035), "positive definite"),
-])
-def test_arm_params_rejects(field, values, rule):
-    with pytest.raises(ValueError, match=rf"^{field}: .*{rule}"):
-        anmpc.ArmParams(*values)
+def test_the_model_is_checked_by_type_and_round_trips_through_a_scenario_file(tmp_path):
+    with pytest.raises(ValueError, match="^model: needs an anmpc.ArmModel"):
+        anmpc.Scenario(duration=1.0, model=0.3)
+    with pytest.raises(ValueError, match="^model: needs an anmpc.ArmModel"):
+        anmpc.Controller(model=0.3)
+    scenario = anmpc.Scenario(duration=1.0, model=anmpc.ArmModel(link1_length=0.3))
+    scenario.to_toml(tmp_path / "s.toml")
+    assert anmpc.Scenario.from_toml(tmp_path / "s.toml").model == anmpc.ArmModel(link1_length=0.3)
+    assert anmpc.Controller(model=anmpc.ArmModel(link1_length=0.3)).model.link1_length == 0.3

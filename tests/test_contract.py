@@ -206,7 +206,8 @@ def test_core_refuses_what_python_did_not_check():
     """The same rules hold for the core's own entry point, without the dataclasses."""
     ok = anmpc.Scenario(duration=1.0, events=[anmpc.SensorFault(0.1, 0.2, 1)])
     fields = dict(steps=ok.steps, dt=ok.dt, substeps=ok.substeps, plant_params=ok.plant_params,
-                  initial_estimate=ok.initial_estimate, controller=ok.controller.to_core(),
+                  initial_estimate=ok.initial_estimate, model=anmpc.ArmModel().to_core(),
+                  controller=ok.controller.to_core(),
                   sensor=anmpc.Encoder().to_core(), effects=anmpc.PlantEffects().to_core(), desired=ok.desired,
                   param_changes=[], faults=[],
                   sensor_faults=[(0.1, 0.2, 1, "stuck")], max_log_bytes=_core.default_max_log_bytes)

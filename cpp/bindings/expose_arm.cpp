@@ -48,6 +48,16 @@ Vec2 as_torque(const Eigen::VectorXd& tau) {
   return tau;
 }
 
+// The arm's fixed part; anmpc.ArmModel builds it.
+void expose_model(py::module_& m) {
+  guarded_class<ArmModel>(m, "CoreArmModel", "The arm's fixed part, as the core holds it (anmpc.ArmModel).")
+      .def(py::init<>())
+      .def_readwrite("link1_length", &ArmModel::link1_length)
+      .def("validation_error", [](const ArmModel& model) { return validation_error(model); },
+           "'' when valid, else 'field: rule'.")
+      .def("__reduce__", refuse_pickle("pickle the anmpc.ArmModel it was built from"));
+}
+
 // The lumped parameters.
 void expose_params(py::module_& m) {
   guarded_class<ArmParams>(m, "ArmParams",
@@ -170,6 +180,7 @@ void expose_plant(py::module_& m) {
 }  // namespace
 
 void expose_arm(py::module_& m) {
+  expose_model(m);
   expose_params(m);
   expose_dynamics(m);
   expose_plant_effects(m);

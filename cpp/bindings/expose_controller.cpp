@@ -249,8 +249,8 @@ void expose_step_info(py::module_& m) {
 // The controller: the step, its lifecycle, and its outcome read field by field.
 void expose_controller_class(py::module_& m) {
   guarded_class<Controller>(m, "Controller", "The real-time ANMPC controller (docs/design.md §2-§8, §10).")
-      .def(py::init<const ControllerConfig&, const ArmParams&>(), py::arg("config"),
-           py::arg("initial_estimate"))
+      .def(py::init<const ControllerConfig&, const ArmParams&, const ArmModel&>(), py::arg("config"),
+           py::arg("initial_estimate"), py::arg("model") = ArmModel{})
       .def("reset", &Controller::reset)
       .def("step", &step_from_python, py::arg("t"), py::arg("theta"), py::arg("theta_des"),
            py::arg("theta_des_ahead"),

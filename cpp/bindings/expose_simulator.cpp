@@ -97,7 +97,8 @@ void set_events(SimulationSetup& setup, const ParamChanges& changes, const Fault
 }
 
 SimulationSetup make_setup(std::int64_t steps, double dt, std::int64_t substeps, const ArmParams& plant_params,
-                           const ArmParams& initial_estimate, const ControllerConfig& controller,
+                           const ArmParams& initial_estimate, const ArmModel& model,
+                           const ControllerConfig& controller,
                            const EncoderConfig& sensor, const PlantEffects& effects,
                            std::shared_ptr<Trajectory> desired,
                            const ParamChanges& param_changes, const Faults& faults,
@@ -108,6 +109,7 @@ SimulationSetup make_setup(std::int64_t steps, double dt, std::int64_t substeps,
   setup.substeps = substeps;
   setup.plant_params = plant_params;
   setup.initial_estimate = initial_estimate;
+  setup.model = model;
   setup.controller = controller;
   setup.sensor = sensor;
   setup.effects = effects;
@@ -146,7 +148,8 @@ void expose_setup(py::module_& m) {
   guarded_class<SimulationSetup>(m, "SimulationSetup",
                                  "Everything one run needs, by name; anmpc.Scenario builds it.")
       .def(py::init(&make_setup), py::kw_only(), py::arg("steps"), py::arg("dt"), py::arg("substeps"),
-           py::arg("plant_params"), py::arg("initial_estimate"), py::arg("controller"), py::arg("sensor"),
+           py::arg("plant_params"), py::arg("initial_estimate"), py::arg("model"), py::arg("controller"),
+           py::arg("sensor"),
            py::arg("effects"), py::arg("desired"), py::arg("param_changes"), py::arg("faults"), py::arg("sensor_faults"),
            py::arg("max_log_bytes"))
       .def_readwrite("steps", &SimulationSetup::steps)

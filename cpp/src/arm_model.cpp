@@ -30,6 +30,13 @@ bool ArmParams::operator==(const ArmParams& o) const noexcept {
   return c1 == o.c1 && c2 == o.c2 && c3 == o.c3 && mu1 == o.mu1 && mu2 == o.mu2;
 }
 
+Issue check(const ArmModel& model) noexcept {
+  if (!(std::isfinite(model.link1_length) && model.link1_length > 0.0)) {
+    return {"link1_length", "must be finite and > 0", model.link1_length};
+  }
+  return {};
+}
+
 Issue check(const ArmParams& p, const ParamNames& names) noexcept {
   const Real values[] = {p.c1, p.c2, p.c3, p.mu1, p.mu2};
   for (int i = 0; i < 5; ++i) {

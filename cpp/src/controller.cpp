@@ -29,20 +29,26 @@ ArmParams usable(const ArmParams& estimate) {
   return refused(check(estimate, initial_estimate_names)) ? ArmParams::nominal() : estimate;
 }
 
+ArmModel usable(const ArmModel& model) { return refused(check(model)) ? ArmModel{} : model; }
+
 }  // namespace
 
-Controller::Controller(const ControllerConfig& config, const ArmParams& initial_estimate)
+Controller::Controller(const ControllerConfig& config, const ArmParams& initial_estimate,
+                       const ArmModel& model)
     : config_(usable(config)),
+      model_(usable(model)),
       initial_estimate_(usable(initial_estimate)),
-      chain_(make_chain(config_, initial_estimate_)),
+      chain_(make_chain(config_, model_, initial_estimate_)),
       supervisor_(config_) {
-  built_invalid_ = static_cast<bool>(check(config)) || static_cast<bool>(check(initial_estimate));
+  built_invalid_ = static_cast<bool>(check(config)) || static_cast<bool>(check(initial_estimate)) ||
+                   static_cast<bool>(check(model));
   reset();
 }
 
-Controller::Chain Controller::make_chain(const ControllerConfig& config, const ArmParams& initial_estimate) {
+Controller::Chain Controller::make_chain(const ControllerConfig& config, const ArmModel& model,
+                                         const ArmParams& initial_estimate) {
   if (config.estimator == Estimator::momentum) {
-    return Chain(std::in_place_type<MomentumChain>, config, initial_estimate);
+    return Chain(std::in_place_type<MomentumChain>, config, model, initial_estimate);
   }
   return Chain(std::in_place_type<PaperChain>, config, initial_estimate);
 }
@@ -68,7 +74,7 @@ Issue Controller::configure(const ControllerConfig& config) {
   const Issue issue = check(config);
   if (!issue) {
     config_ = config;
-    chain_ = make_chain(config_, initial_estimate_);
+    chain_ = make_chain(config_, model_, initial_estimate_);
     supervisor_ = Supervisor(config_);
     built_invalid_ = false;
     reset();

@@ -19,7 +19,7 @@ Vec4 with_armature_projected(Vec4 p2) noexcept {
   return p2;
 }
 
-Vec4 joint1_from_point_mass(const ArmParams& p, const Vec4& p2) noexcept {
+Vec4 joint1_from_point_mass(const ArmParams& p, const Vec4& p2, Real link1_length) noexcept {
   // P1 pins its parameters down more slowly than P2. Until it has, joint 1's
   // model follows P2 as if the change were a point mass m at s on link 2: it
   // adds m s^2 to c2, m l1 s to c3 and m (l1^2 + s^2) = dc2 + dc3^2 / dc2 to c1.
@@ -36,12 +36,12 @@ Vec4 joint1_from_point_mass(const ArmParams& p, const Vec4& p2) noexcept {
 
 }  // namespace
 
-MomentumChain::MomentumChain(const ControllerConfig& config, const ArmParams& p)
+MomentumChain::MomentumChain(const ControllerConfig& config, const ArmModel& model, const ArmParams& p)
     : refit_wait_periods_(std::llround(config.residual.refit_wait / config.dt)),
       velocity_filter_(config.momentum.velocity_bandwidth, config.dt),
       torque_filter_(config.momentum.velocity_bandwidth, config.dt),
       momentum_(config.dt, config.momentum),
-      residual_(config.dt, link1_length, config.residual),
+      residual_(config.dt, model.link1_length, config.residual),
       fitted_p1_(p.c1, p.c2, p.c3, p.mu1),
       fitted_p2_(p.c2, p.c3, p.mu2, 0.0) {
   momentum_.set_prior(fitted_p1_, fitted_p2_);
@@ -99,7 +99,7 @@ void MomentumChain::estimate(const ChainStep& step, StepInfo& info) noexcept {
   refitted_[0] = refitted_[0] || take_p1;
   refitted_[1] = refitted_[1] || take_p2;
   if (refitted_[1] && !refitted_[0] && !info.fault[0]) {
-    const Vec4 follower = joint1_from_point_mass(step.initial_estimate, fitted_p2_);
+    const Vec4 follower = joint1_from_point_mass(step.initial_estimate, fitted_p2_, residual_.link1_length());
     if (physical_row1(follower)) fitted_p1_ = follower;
   }
   if (refitted_[0] && refitted_[1]) refit_wait_ = 0;

@@ -173,6 +173,8 @@ std::string validation_error(const SimulationSetup& s) {
     out << "plant_params." << e;
   } else if (const std::string e = validation_error(s.initial_estimate); !e.empty()) {
     out << "initial_estimate." << e;
+  } else if (const std::string e = validation_error(s.model); !e.empty()) {
+    out << "model." << e;
   }
   if (out.tellp() > 0) return out.str();
 
@@ -222,7 +224,7 @@ SimulationLog simulate(const SimulationSetup& s) {
 
   PhysicalPlant plant(s.plant_params, s.dt, static_cast<int>(s.substeps), s.effects);
   Encoder encoder(s.sensor);
-  Controller controller(s.controller, s.initial_estimate);
+  Controller controller(s.controller, s.initial_estimate, s.model);
   const Trajectory& desired = *s.desired;
   const Real horizon_time = s.controller.horizon_time();
   const bool exact = s.controller.differentiation == Differentiation::exact;

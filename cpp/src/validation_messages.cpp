@@ -14,6 +14,8 @@ std::string message(const Issue& issue) {
 
 std::string validation_error(const ArmParams& params) { return message(check(params)); }
 
+std::string validation_error(const ArmModel& model) { return message(check(model)); }
+
 std::string validation_error(const ControllerConfig& config) { return message(check(config)); }
 
 ANMPC_NAMESPACE_END

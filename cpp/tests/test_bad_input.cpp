@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -113,6 +114,16 @@ void expect_lifecycle_refusals() {
   CHECK(!c.activate(anmpc::ArmParams::nominal()) && c.active() && c.mode() == Mode::anmpc);
   CHECK(c.update(0.0, Vec2(0.1, 0.2), Vec2(0.5, 0.5), Vec2(0.5, 0.5)).allFinite());
   CHECK(c.deactivate().isZero(0.0) && c.reason() == StopReason::inactive && !c.active());
+  // A model with no length to link 1 is refused at construction, naming it.
+  anmpc::ArmModel no_link;
+  no_link.link1_length = 0.0;
+  bool refused_model = false;
+  try {
+    Controller(anmpc::ControllerConfig{}, anmpc::ArmParams::nominal(), no_link);
+  } catch (const std::invalid_argument& e) {
+    refused_model = std::string(e.what()).rfind("link1_length", 0) == 0;
+  }
+  CHECK(refused_model);
 }
 
 int main() {

@@ -50,7 +50,7 @@ struct Outcome {
 Outcome run(Real c1) {
   const ControllerConfig config = momentum_chain_config();
   const ArmParams initial = ArmParams::nominal();
-  MomentumChain chain(config, initial);
+  MomentumChain chain(config, ArmModel{}, initial);
   Vec2 lag1 = Vec2::Zero(), lag2 = Vec2::Zero();
   Outcome out;
   for (int k = 0; k < 6000; ++k) {

@@ -22,6 +22,7 @@ from ._core import (
     regressor_joint2,
 )
 from .animation import animate
+from .arm_model import ArmModel
 from .config import ControllerConfig
 from .controller import Controller
 from .plant import Plant, PlantEffects
@@ -36,6 +37,7 @@ from ._core import __version__
 
 __all__ = [
     "ActuatorFault",
+    "ArmModel",
     "ArmParams",
     "Controller",
     "Encoder",

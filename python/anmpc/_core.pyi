@@ -7,7 +7,30 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'Controller', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnLostTracking', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopCategory', 'StopPhase', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
+__all__: list[str] = ['ArmParams', 'Controller', 'CoreArmModel', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnLostTracking', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopCategory', 'StopPhase', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
+class CoreArmModel:
+    """
+    The arm's fixed part, as the core holds it (anmpc.ArmModel).
+    """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
+    def __init__(self) -> None:
+        ...
+    def __reduce__(self) -> typing.Any:
+        ...
+    def validation_error(self) -> str:
+        """
+        '' when valid, else 'field: rule'.
+        """
+    @property
+    def link1_length(self) -> float:
+        ...
+    @link1_length.setter
+    def link1_length(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class ArmParams:
     """
     Lumped parameters of the two-link arm (docs/design.md §1); immutable.
@@ -852,7 +875,7 @@ class Controller:
         """
         Create and return a new object.  See help(type) for accurate signature.
         """
-    def __init__(self, config: CoreConfig, initial_estimate: ArmParams) -> None:
+    def __init__(self, config: CoreConfig, initial_estimate: ArmParams, model: CoreArmModel = ...) -> None:
         ...
     def __reduce__(self) -> typing.Any:
         ...
@@ -1090,7 +1113,7 @@ class SimulationSetup:
         """
         Create and return a new object.  See help(type) for accurate signature.
         """
-    def __init__(self, *, steps: typing.SupportsInt | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex, plant_params: ArmParams, initial_estimate: ArmParams, controller: CoreConfig, sensor: CoreEncoderConfig, effects: CorePlantEffects, desired: Trajectory, param_changes: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, ArmParams, typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] | None]], faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]], sensor_faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, str]], max_log_bytes: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def __init__(self, *, steps: typing.SupportsInt | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex, plant_params: ArmParams, initial_estimate: ArmParams, model: CoreArmModel, controller: CoreConfig, sensor: CoreEncoderConfig, effects: CorePlantEffects, desired: Trajectory, param_changes: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, ArmParams, typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] | None]], faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex]], sensor_faults: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex, str]], max_log_bytes: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     def __reduce__(self) -> typing.Any:
         ...

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Optional
 
 from . import _core
+from .arm_model import ArmModel
 from .config import ControllerConfig
 
 
@@ -26,14 +27,23 @@ class Controller(_core.Controller):
         self,
         config: Optional[ControllerConfig] = None,
         initial_estimate: Optional[_core.ArmParams] = None,
+        model: Optional[ArmModel] = None,
     ) -> None:
         config = config if config is not None else ControllerConfig()
         if not isinstance(config, ControllerConfig):
             raise ValueError(f"config: needs an anmpc.ControllerConfig, got {type(config).__name__}")
+        model = model if model is not None else ArmModel()
+        if not isinstance(model, ArmModel):
+            raise ValueError(f"model: needs an anmpc.ArmModel, got {type(model).__name__}")
         estimate = initial_estimate if initial_estimate is not None else _core.ArmParams.nominal()
         # The core refuses a second __init__ (TypeError) before the config is replaced.
-        super().__init__(config.to_core(), estimate)
+        super().__init__(config.to_core(), estimate, model.to_core())
         self._config = config
+        self._model = model
+
+    @property
+    def model(self) -> ArmModel:
+        return self._model
 
     @property
     def config(self) -> ControllerConfig:

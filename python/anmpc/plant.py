@@ -15,7 +15,7 @@ G = 9.81  # m/s^2
 
 # The arm of Table II as physical quantities: what PlantEffects.tilted takes
 # by default, and the arm the random payloads are added to.
-TABLE_II = dict(m1=0.990, m2=0.687, l1=0.243, l2=0.266, lc1=0.0404, lc2=0.0911,
+TABLE_II = dict(m1=0.990, m2=0.687, l1=_core.CoreArmModel().link1_length, l2=0.266, lc1=0.0404, lc2=0.0911,
                 I1=0.0116, I2=0.0116, mu1=0.0390, mu2=0.0350)
 
 

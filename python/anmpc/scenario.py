@@ -8,6 +8,7 @@ import math
 from typing import Any, Mapping, Optional, Sequence
 
 from . import _core, scenario_file
+from .arm_model import ArmModel
 from .config import ControllerConfig, _as_int, _is_number
 from .events import ActuatorFault, Event, ParamChange, SensorFault
 from .plant import PlantEffects
@@ -55,7 +56,9 @@ class Scenario:
     `controller=None` means ControllerConfig(dt=dt); `sensor=None` gives the
     controller the exact angle, an `Encoder` what a real encoder would read;
     `effects=None` is the ideal arm (the controller's own model), a
-    `PlantEffects` a real arm's friction, rotor inertia, gravity and actuator.
+    `PlantEffects` a real arm's friction, rotor inertia, gravity and actuator;
+    `model=None` gives the controller Table II's arm model (`ArmModel`: link
+    1's length), which the plant's lumped parameters do not hold.
     Events of one kind must be sorted by time, and two of one kind (same
     joint for faults) may not share a time; a joint's sensor faults may not
     overlap. The rules are the core's (`_core.SimulationSetup.validation_error`).
@@ -73,6 +76,7 @@ class Scenario:
     events: Sequence[Event] = ()
     sensor: Optional[Encoder] = None
     effects: Optional[PlantEffects] = None
+    model: Optional[ArmModel] = None
     meta: Mapping[str, Any] = dataclasses.field(default_factory=dict, hash=False)
 
     def __post_init__(self) -> None:
@@ -94,6 +98,8 @@ class Scenario:
             raise ValueError("sensor: needs an anmpc.Encoder or None")
         if self.effects is not None and not isinstance(self.effects, PlantEffects):
             raise ValueError("effects: needs an anmpc.PlantEffects or None")
+        if self.model is not None and not isinstance(self.model, ArmModel):
+            raise ValueError("model: needs an anmpc.ArmModel or None")
         if not isinstance(self.meta, Mapping):
             raise ValueError("meta: needs a dict")
         object.__setattr__(self, "meta", dict(self.meta))
@@ -143,7 +149,8 @@ def core_setup(scenario: Scenario, steps: int, max_log_bytes: int) -> _core.Simu
     clamp = lambda n: max(-2**62, min(2**62, n))  # noqa: E731
     return _core.SimulationSetup(
         steps=steps, dt=scenario.dt, substeps=clamp(scenario.substeps), plant_params=scenario.plant_params,
-        initial_estimate=scenario.initial_estimate, controller=scenario.controller.to_core(),
+        initial_estimate=scenario.initial_estimate, model=(scenario.model or ArmModel()).to_core(),
+        controller=scenario.controller.to_core(),
         sensor=(scenario.sensor or Encoder()).to_core(), effects=(scenario.effects or PlantEffects()).to_core(),
         desired=scenario.desired, param_changes=changes,
         faults=[(t, clamp(j), g) for t, j, g in faults], sensor_faults=[(t, d, clamp(j), k) for t, d, j, k in sensors],

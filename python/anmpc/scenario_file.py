@@ -21,6 +21,7 @@ from typing import Any, Dict, Mapping
 import numpy as np
 
 from . import _core
+from .arm_model import ArmModel
 from .config import ControllerConfig
 from .events import ActuatorFault, ParamChange, SensorFault
 from .plant import PlantEffects
@@ -39,9 +40,9 @@ EVENTS = {"param_change": ParamChange, "actuator_fault": ActuatorFault, "sensor_
 # Named parameter sets a file may give instead of a table.
 NAMED_PARAMS = {"nominal": _core.ArmParams.nominal, "payload": _core.ArmParams.payload}
 SCENARIO_KEYS = ("duration", "dt", "substeps", "plant_params", "initial_estimate", "desired",
-                 "controller", "sensor", "effects", "events", "meta")
+                 "controller", "sensor", "effects", "model", "events", "meta")
 # The scenario's optional parts that are a dataclass each, a table of its fields.
-OPTIONAL_TABLES = {"sensor": Encoder, "effects": PlantEffects}
+OPTIONAL_TABLES = {"sensor": Encoder, "effects": PlantEffects, "model": ArmModel}
 
 
 # ---------------------------------------------------------------- to a dict

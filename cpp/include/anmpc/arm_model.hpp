@@ -35,10 +35,17 @@ struct ArmParams {
   bool operator!=(const ArmParams& other) const noexcept { return !(*this == other); }
 };
 
-// Table II's link 1 length l1, m: the lumped parameters do not hold it, and
-// the momentum chain's point-mass payload hypothesis needs it (a mass m at s
-// on link 2 adds m s^2 to c2 and m l1 s to c3).
-constexpr Real link1_length = 0.243;
+// The arm's model: what is fixed for a controller's life and not estimated.
+// The lumped parameters (ArmParams) are the estimated part, and the per-step
+// workspace (ElbowAngle, the trig of theta2) is apart from both, as
+// Pinocchio keeps its Model apart from its Data. A chain takes the model; it
+// does not construct it.
+struct ArmModel {
+  // m: link 1's length, Table II's by default. The lumped parameters do not
+  // hold it, and the momentum chain's point-mass payload hypothesis needs it
+  // (a mass m at s on link 2 adds m s^2 to c2 and m l1 s to c3).
+  Real link1_length = 0.243;
+};
 
 // The fields' names in messages, in the order c1, c2, c3, mu1, mu2.
 using ParamNames = const char* const[5];
@@ -46,6 +53,8 @@ constexpr ParamNames param_names = {"c1", "c2", "c3", "mu1", "mu2"};
 
 // No issue when the parameters are physical; `names` name the fields.
 Issue check(const ArmParams& params, const ParamNames& names = param_names) noexcept;
+// No issue when link 1's length is finite and > 0.
+Issue check(const ArmModel& model) noexcept;
 
 // cos and sin of theta2, computed once: every configuration-dependent term of
 // the dynamics and of the regressors needs only these two numbers.

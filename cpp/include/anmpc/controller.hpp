@@ -29,10 +29,12 @@ constexpr Real max_measured_angle = 1e3;
 
 class Controller {
  public:
-  // On an invalid config or estimate, host builds throw std::invalid_argument
-  // naming the field; builds without exceptions build from the defaults and
-  // stay in SAFE_STOP (reason invalid_config), reset() included.
-  Controller(const ControllerConfig& config, const ArmParams& initial_estimate);
+  // On an invalid config, estimate or model, host builds throw
+  // std::invalid_argument naming the field; builds without exceptions build
+  // from the defaults and stay in SAFE_STOP (reason invalid_config), reset()
+  // included. `model`: the arm's fixed part (Table II's by default).
+  Controller(const ControllerConfig& config, const ArmParams& initial_estimate,
+             const ArmModel& model = ArmModel{});
 
   void reset() noexcept;
 
@@ -79,7 +81,8 @@ class Controller {
  private:
   // The chain's own types, one alternative per Estimator (the config fixes which).
   using Chain = std::variant<PaperChain, MomentumChain>;
-  static Chain make_chain(const ControllerConfig& config, const ArmParams& initial_estimate);
+  static Chain make_chain(const ControllerConfig& config, const ArmModel& model,
+                          const ArmParams& initial_estimate);
   // f(the chain), whichever it is: one dispatch, and the calls inside f are
   // direct. Not std::visit: it may throw (abort, without exceptions) on a
   // valueless variant, which a chain that never throws cannot leave.
@@ -134,6 +137,7 @@ class Controller {
   JointLimits limits() const noexcept { return JointLimits(config_); }
 
   ControllerConfig config_;
+  ArmModel model_;
   ArmParams initial_estimate_;
   Chain chain_;
   Supervisor supervisor_;

@@ -95,6 +95,7 @@ class ResidualDetector {
   bool fault(int joint_index) const noexcept { return kind_[joint_index] != FaultKind::none; }
   bool any_fault() const noexcept { return fault(0) || fault(1); }
   FaultKind kind(int joint_index) const noexcept { return kind_[joint_index]; }
+  Real link1_length() const noexcept { return link1_; }  // m, the arm model's
 
  private:
   static constexpr int basis = 3;    // payload directions (l1^2, 0, 0), (1, 1, 0), (0, 0, l1)

@@ -59,6 +59,7 @@ struct SimulationSetup {
   std::int64_t substeps = 4;
   ArmParams plant_params = ArmParams::nominal();
   ArmParams initial_estimate = ArmParams::nominal();
+  ArmModel model{};  // the controller's model of the arm's fixed part
   ControllerConfig controller{};
   EncoderConfig sensor{};  // the default reads the exact angle
   PlantEffects effects{};  // the default is the ideal plant, bit for bit

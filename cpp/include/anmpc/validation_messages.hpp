@@ -13,6 +13,7 @@ ANMPC_NAMESPACE_BEGIN
 
 std::string message(const Issue& issue);
 std::string validation_error(const ArmParams& params);
+std::string validation_error(const ArmModel& model);
 std::string validation_error(const ControllerConfig& config);
 
 ANMPC_NAMESPACE_END
