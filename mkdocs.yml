@@ -45,6 +45,7 @@ nav:
       - On a microcontroller: embedded.md
   - Reference:
       - API: api.md
+      - Settings: settings.md
       - Choices: choices.md
       - Design: design.md
       - Reliability: reliability.md

@@ -1,6 +1,6 @@
 """The fault-detection table over random scenarios, per sensor (README, "Sweeps").
 
-    python bench/sweep_table.py --runs 1000 --out bench/out/sweeps [--chain momentum] [--controller '{"window": 100}']
+    python bench/sweep_table.py --runs 1000 --out bench/out/sweeps [--chain momentum] [--controller '{"mode_window": 100}']
         [--first-seed 1000] [--initial-error 0.3] [--effects realistic] [--sensor "2^16 counts/rev" ...]
 
 For each sensor (ideal, 2^16 and 2^12 counts/rev, sigma = 1e-6 rad of noise) it

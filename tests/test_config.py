@@ -2,17 +2,21 @@
 
 import dataclasses
 import math
+import pathlib
 
 import numpy as np
 import pytest
 
 import anmpc
+import anmpc.settings_page
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 
 def test_defaults_are_spec_values():
     c = anmpc.ControllerConfig()
     assert (c.dt, c.horizon, c.t_max, c.t_min, c.beta) == (0.001, 10, (10, 10), (0, 0), (0.1, 0.1))
-    assert (c.v_threshold, c.window, c.min_fill, c.confirm_steps) == ((1.0, 0.5), 200, 50, 1)
+    assert (c.v_threshold, c.mode_window, c.mode_min_fill, c.confirm_steps) == ((1.0, 0.5), 200, 50, 1)
     assert (c.pairing, c.differentiation, c.sigmoid, c.on_fault) == (
         "average", "backward", "bipolar", "stop_all")
     assert (c.trip_error, c.trip_velocity, c.tau_max) == (0.5, None, None)
@@ -32,7 +36,7 @@ def test_momentum_chain_is_the_cores():
     ("dt", 0.0), ("dt", math.nan), ("dt", "fast"), ("horizon", 0), ("horizon", 2.5),
     ("t_min", (-1.0, 0.0)), ("t_max", (10.0, -1.0)), ("t_max", (1.0,)), ("beta", (0.0, 0.1)),
     ("sigmoid", "relu"), ("differentiation", "central"), ("pairing", "lag2"),
-    ("tau_min", -1.0), ("cond_max", 0.5), ("window", 0), ("window", 1_000_001), ("min_fill", 300), ("min_fill", 0),
+    ("tau_min", -1.0), ("cond_max", 0.5), ("mode_window", 0), ("mode_window", 1_000_001), ("mode_min_fill", 300), ("mode_min_fill", 0),
     ("mode_trim", 0.5), ("mode_bins", 0), ("mode_levels", 0), ("mode_stride", 0), ("mode_stride", 201),
     ("v_threshold", (1.0, 0.0)), ("confirm_steps", 0), ("on_fault", "ignore"),
     ("trip_error", 0.0), ("trip_velocity", -1.0), ("excitation_amplitude", (math.inf, 1.0)),
@@ -51,9 +55,9 @@ def test_controller_rejects_bad_initial_estimate_and_config_type():
 
 def test_numpy_scalars_of_the_right_kind_are_accepted():
     import numpy as np
-    c = anmpc.ControllerConfig(horizon=np.int64(10), window=np.int32(200), tau_max=np.float32(2),
+    c = anmpc.ControllerConfig(horizon=np.int64(10), mode_window=np.int32(200), tau_max=np.float32(2),
                                beta=np.array([0.1, 0.2]))
-    assert (c.horizon, c.window, c.tau_max, c.beta) == (10, 200, 2.0, (0.1, 0.2))
+    assert (c.horizon, c.mode_window, c.tau_max, c.beta) == (10, 200, 2.0, (0.1, 0.2))
     assert type(c.horizon) is int and type(c.tau_max) is float
     assert anmpc.Scenario(duration=np.float32(1.0)).steps == 1000
 
@@ -76,3 +80,36 @@ def test_the_fields_are_the_core_s_one_list_in_its_order():
     core = anmpc._core.CoreConfig()
     for name in anmpc._core.config_fields:
         getattr(core, name)  # every listed setting is a property of the core config
+
+
+def test_renamed_settings_keep_their_old_names_for_a_release_with_a_warning(tmp_path):
+    """config.RENAMED: the old keyword, attribute and scenario-file key still
+    work, each with a DeprecationWarning naming the new one."""
+    fields = {f.name for f in dataclasses.fields(anmpc.ControllerConfig)}
+    assert set(anmpc.config.RENAMED.values()) <= fields and not set(anmpc.config.RENAMED) & fields
+    with pytest.warns(DeprecationWarning, match="^window is now mode_window"):
+        c = anmpc.ControllerConfig(window=100)
+    assert c.mode_window == 100
+    with pytest.warns(DeprecationWarning, match="^min_fill is now mode_min_fill"):
+        assert c.min_fill == c.mode_min_fill
+    with pytest.warns(DeprecationWarning):
+        assert c.replace(min_fill=10).mode_min_fill == 10
+    with pytest.warns(DeprecationWarning):
+        assert anmpc.ControllerConfig.momentum_chain(friction_width=0.1).residual_friction_width == 0.1
+    with pytest.warns(DeprecationWarning), pytest.raises(ValueError, match="^window: given with its new name"):
+        anmpc.ControllerConfig(window=100, mode_window=200)
+    (tmp_path / "old.toml").write_text("duration = 1.0\n[controller]\nwindow = 100\n")
+    with pytest.warns(DeprecationWarning, match="^controller.window is now controller.mode_window"):
+        assert anmpc.Scenario.from_toml(tmp_path / "old.toml").controller.mode_window == 100
+    with pytest.raises(AttributeError):
+        c.no_such_setting  # noqa: B018
+
+
+def test_the_settings_page_is_current_and_covers_every_setting():
+    """docs/settings.md is `anmpc settings`, made from the core's one declaration."""
+    page = anmpc.settings_page.markdown()
+    assert (ROOT / "docs" / "settings.md").read_text() == page
+    documented = [name for name, unit, doc in anmpc._core.config_field_docs if doc]
+    assert documented == list(anmpc._core.config_fields)
+    for name in anmpc._core.config_fields:
+        assert f"| `{name}` |" in page

@@ -54,7 +54,7 @@ PICKLE_CHECK = textwrap.dedent("""
     ctrl.step(0.0, [0.1, 0.2], [0.1, 0.2], [0.1, 0.2])
     values = [anmpc.ArmParams.nominal(), anmpc.Mode.SAFE_STOP, anmpc.StopReason.wrong_step,
               anmpc.EstimateStatus.stopped, anmpc.FaultKind.partial, _core.Sigmoid.logistic,
-              anmpc.CosineTrajectory((0.1, 0.2), (0.3, 0.4)), anmpc.ControllerConfig(window=50),
+              anmpc.CosineTrajectory((0.1, 0.2), (0.3, 0.4)), anmpc.ControllerConfig(mode_window=50),
               anmpc.SampledTrajectory([0.0, 1.0], [[0.0, 0.0], [1.0, 2.0]]),
               anmpc.WaypointTrajectory([0.0, 1.0], [[0.0, 0.0], [1.0, 2.0]]),
               anmpc.SineSumTrajectory([0, 0], [[0.1, 0.1]], [[1, 1]], [[0, 0]]),

@@ -63,7 +63,7 @@ RUNS = _runs()
 # (2026-12-18 morning) with the start treated as a restart of the fits,
 # joint 2's fit 4x4 (a2's column zero unless momentum_armature_sd > 0), its
 # sums in index order, and the residual test's friction hypothesis
-# (friction_width = 0.05), and the torque limited to (10, 6) N m (it binds
+# (residual_friction_width = 0.05), and the torque limited to (10, 6) N m (it binds
 # in momentum_armature_paper_encoder only); momentum_no_prior_random_0, 2, 3
 # and 4 held their hashes of before all of it. The runs that stop moved
 # again with the preset's stop (stop = "hold": the working joint brakes and

@@ -91,7 +91,7 @@ def test_follows_a_step_change_within_the_window(rng):
 
 
 def test_rejects_bad_settings():
-    with pytest.raises(ValueError, match="^min_fill: "):
+    with pytest.raises(ValueError, match="^mode_min_fill: "):
         _core.ModeFilter(window=10, min_fill=20)
     with pytest.raises(ValueError, match="^mode_trim: "):
         _core.ModeFilter(trim=0.5)

@@ -237,10 +237,10 @@ def test_controller_reports_the_chain():
     (dict(detector="residual"), "detector"),
     (dict(estimator="kalman"), "estimator"),
     (dict(estimator="momentum", detector="residual", differentiation="exact"), "differentiation"),
-    (dict(velocity_bandwidth=0.0), "velocity_bandwidth"),
+    (dict(momentum_velocity_bandwidth=0.0), "momentum_velocity_bandwidth"),
     (dict(momentum_span=0.001), "momentum_span"),
-    (dict(partial_threshold=1.0), "partial_threshold"),
-    (dict(total_threshold=0.9), "total_threshold"),
+    (dict(residual_partial_threshold=1.0), "residual_partial_threshold"),
+    (dict(residual_total_threshold=0.9), "residual_total_threshold"),
     (dict(residual_noise=(0.0, 1.0)), "residual_noise"),
     (dict(hold_horizon=-1.0), "hold_horizon"),
     (dict(on_partial="ignore"), "on_partial"),
@@ -311,10 +311,10 @@ def test_the_friction_hypothesis_waits_where_friction_explains_the_residual(seed
     friction hypothesis these runs flag a joint, the friction read as a fault
     of a torque that follows the motion; with it the residual test waits."""
     flagged = {}
-    for width in (0.0, CHAIN.friction_width):
+    for width in (0.0, CHAIN.residual_friction_width):
         scenario = anmpc.scenarios.random(
-            seed, fault="none", duration=15.0, controller=CHAIN.replace(friction_width=width),
+            seed, fault="none", duration=15.0, controller=CHAIN.replace(residual_friction_width=width),
             effects=anmpc.PlantEffects(coulomb=(0.2, 0.2)), sensor=anmpc.Encoder(counts_per_rev=2**16, seed=seed))
         flagged[width] = bool(anmpc.simulate(scenario).fault.any())
-    assert CHAIN.friction_width == 0.05
+    assert CHAIN.residual_friction_width == 0.05
     assert flagged == {0.0: True, 0.05: False}

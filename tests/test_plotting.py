@@ -133,7 +133,7 @@ def test_the_residual_detector_s_view_is_logged(half_fault, result):
     np.testing.assert_allclose(np.nanmedian(r.tested_gain[healthy], axis=0), 1.0, atol=1e-3)
     assert np.all(np.mean(np.abs(r.residual[healthy]) <= 3 * r.residual_spread[healthy], axis=0) > 0.95)
     flagged = np.searchsorted(r.t, r.fault_time(2))
-    assert r.tested_gain[flagged, 1] < r.scenario.controller.partial_threshold
+    assert r.tested_gain[flagged, 1] < r.scenario.controller.residual_partial_threshold
     assert np.all(np.isnan(r.tested_gain[flagged + 1:, 1]))  # a flagged joint is no longer tested
     # The paper's chain has no residual test.
     assert not result.residual_spread.any() and np.isnan(result.tested_gain).all()

@@ -29,11 +29,11 @@ CONFIGS = [
     anmpc.ControllerConfig(),
     anmpc.ControllerConfig(tau_max=(0.3, 0.1)),
     # Small windows so that short sequences reach the estimators and filters.
-    anmpc.ControllerConfig(window=8, min_fill=4, tau_max=1.0, trip_velocity=50.0),
-    anmpc.ControllerConfig(window=8, min_fill=4, mode_stride=3, on_fault="stop_faulted", horizon=1,
+    anmpc.ControllerConfig(mode_window=8, mode_min_fill=4, tau_max=1.0, trip_velocity=50.0),
+    anmpc.ControllerConfig(mode_window=8, mode_min_fill=4, mode_stride=3, on_fault="stop_faulted", horizon=1,
                            mode_method="grid"),
     # A powered stop within limits: its torque may be nonzero in SAFE_STOP.
-    anmpc.ControllerConfig(window=8, min_fill=4, tau_max=(0.5, 0.3), theta_min=(-1.0, -1.0),
+    anmpc.ControllerConfig(mode_window=8, mode_min_fill=4, tau_max=(0.5, 0.3), theta_min=(-1.0, -1.0),
                            theta_max=(1.0, 1.0), velocity_max=2.0, stop="hold"),
 ]
 POWERED = (anmpc.StopPhase.braking, anmpc.StopPhase.holding)

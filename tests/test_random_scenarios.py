@@ -92,7 +92,7 @@ def test_point_mass_payload_matches_the_closed_form():
 
 def test_sensor_and_controller_are_passed_through():
     sensor = anmpc.Encoder(counts_per_rev=2**14, seed=5)
-    config = anmpc.ControllerConfig(window=100)
+    config = anmpc.ControllerConfig(mode_window=100)
     s = scenarios.random(5, sensor=sensor, controller=config, duration=10.0)
     assert s.sensor == sensor and s.controller == config and s.duration == 10.0
 

@@ -6,7 +6,7 @@ import anmpc
 
 
 def test_large_error_enters_excitation_and_returns():
-    cfg = anmpc.ControllerConfig(excitation_duration=0.3, min_fill=50)
+    cfg = anmpc.ControllerConfig(excitation_duration=0.3, mode_min_fill=50)
     ctrl = anmpc.Controller(cfg)
     plant = anmpc.Plant(anmpc.ArmParams.nominal(), cfg.dt)
     plant.reset([0.0, 0.0, 0.0, 0.0])

@@ -189,16 +189,19 @@ void expose_core_config(py::module_& m) {
   auto config = guarded_class<ControllerConfig>(m, "CoreConfig",
                                                 "Plain C++ config; build it with anmpc.ControllerConfig.");
   config.def(py::init<>());
-  py::list field_names;
+  py::list field_names, field_docs;
   // One property per setting, from the one list of them (ANMPC_CONFIG_FIELDS).
-#define ANMPC_CONFIG_PROPERTY(name, member)                                                   \
+#define ANMPC_CONFIG_PROPERTY(name, member, unit, doc)                                        \
   config.def_property(                                                                        \
       #name, [](const ControllerConfig& c) { return c.member; },                              \
-      [](ControllerConfig& c, const std::decay_t<decltype(ControllerConfig{}.member)>& v) { c.member = v; }); \
-  field_names.append(#name);
+      [](ControllerConfig& c, const std::decay_t<decltype(ControllerConfig{}.member)>& v) { c.member = v; }, \
+      doc);                                                                                   \
+  field_names.append(#name);                                                                  \
+  field_docs.append(py::make_tuple(#name, unit, doc));
   ANMPC_CONFIG_FIELDS(ANMPC_CONFIG_PROPERTY)
 #undef ANMPC_CONFIG_PROPERTY
   m.attr("config_fields") = py::tuple(field_names);
+  m.attr("config_field_docs") = py::tuple(field_docs);  // (name, unit, doc) per setting
   config
       .def("validation_error",
            [](const ControllerConfig& c) { return validation_error(c); },

@@ -34,20 +34,20 @@ void check_law(const ControllerConfig& c, Checker& rules) noexcept {
 void check_mode_filter(const ControllerConfig& c, Checker& rules) noexcept {
   const ModeFilterConfig& m = c.mode_filter;
   // The bound keeps a typo from allocating gigabytes (7 filters x 2 x window doubles).
-  rules.require(m.window >= 1 && m.window <= 1000000, "window", "must be in [1, 1000000]",
+  rules.require(m.window >= 1 && m.window <= 1000000, "mode_window", "must be in [1, 1000000]",
                 m.window);
-  rules.require(m.min_fill >= 1 && m.min_fill <= m.window, "min_fill",
-                "must be in [1, window]", m.min_fill);
+  rules.require(m.min_fill >= 1 && m.min_fill <= m.window, "mode_min_fill",
+                "must be in [1, mode_window]", m.min_fill);
   rules.require(m.trim >= 0.0 && m.trim < 0.5, "mode_trim", "must be in [0, 0.5)", m.trim);
   rules.require(m.bins >= 1 && m.bins <= 1024, "mode_bins", "must be in [1, 1024]", m.bins);
   rules.require(m.levels >= 1 && m.levels <= 16, "mode_levels", "must be in [1, 16]", m.levels);
-  rules.require(m.stride >= 1 && m.stride <= m.window, "mode_stride", "must be in [1, window]",
+  rules.require(m.stride >= 1 && m.stride <= m.window, "mode_stride", "must be in [1, mode_window]",
                 m.stride);
 #if defined(ANMPC_STATIC_WINDOW)
   // The buffers' capacities are fixed at build time (storage.hpp); the
   // momentum chain uses no mode filter.
   const bool filtered = c.estimator == Estimator::paper;
-  rules.require(!filtered || m.window <= static_cast<int>(static_window), "window",
+  rules.require(!filtered || m.window <= static_cast<int>(static_window), "mode_window",
                 "must be <= ANMPC_STATIC_WINDOW, the capacity this build was made with", m.window);
   rules.require(!filtered || (m.method == ModeMethod::grid ? m.grid_cells() <= 65536 &&
                                                                 m.grid_counts() <= static_cast<long>(static_grid_counts) &&
@@ -58,7 +58,7 @@ void check_mode_filter(const ControllerConfig& c, Checker& rules) noexcept {
 #endif
   // The grid's counts are 16-bit, and its cells few enough to keep in RAM.
   const bool grid = m.method == ModeMethod::grid;
-  rules.require(!grid || m.window <= std::numeric_limits<GridCount>::max(), "window",
+  rules.require(!grid || m.window <= std::numeric_limits<GridCount>::max(), "mode_window",
                 "must fit the grid's counts with mode_method='grid' (65535; 255 in builds of a smaller capacity)",
                 m.window);
   rules.require(!grid || m.grid_cells() <= 65536, "mode_levels",
@@ -119,7 +119,7 @@ void check_momentum(const ControllerConfig& c, Checker& rules) noexcept {
 #endif
   const MomentumConfig& mo = c.momentum;
   rules.require(finite_positive(mo.velocity_bandwidth) && mo.velocity_bandwidth * c.dt < 20.0,
-                "velocity_bandwidth", "must be finite, > 0 and below 20 / dt", mo.velocity_bandwidth);
+                "momentum_velocity_bandwidth", "must be finite, > 0 and below 20 / dt", mo.velocity_bandwidth);
   rules.require(finite_positive(mo.block) && mo.block >= c.dt, "momentum_block",
                 "must be finite and >= dt", mo.block);
   // The first bound keeps the block count's rounding far from overflow.
@@ -130,21 +130,21 @@ void check_momentum(const ControllerConfig& c, Checker& rules) noexcept {
   rules.require(finite_positive(mo.memory), "momentum_memory", "must be finite and > 0", mo.memory);
   rules.require(mo.min_pivot > 0.0 && mo.min_pivot < 1.0, "momentum_min_pivot", "must be in (0, 1)",
                 mo.min_pivot);
-  rules.require(finite_positive(mo.max_relative_error), "max_relative_error",
+  rules.require(finite_positive(mo.max_relative_error), "momentum_max_relative_error",
                 "must be finite and > 0", mo.max_relative_error);
   rules.require(std::isfinite(mo.min_speed) && mo.min_speed >= 0.0, "momentum_min_speed",
                 "must be finite and >= 0", mo.min_speed);
   rules.require(std::isfinite(mo.min_rows) && mo.min_rows >= 0.0, "momentum_min_rows",
                 "must be finite and >= 0", mo.min_rows);
-  rules.require(finite_positive(mo.change_window), "change_window", "must be finite and > 0",
+  rules.require(finite_positive(mo.change_window), "momentum_change_window", "must be finite and > 0",
                 mo.change_window);
-  rules.require(finite_positive(mo.change_threshold), "change_threshold", "must be finite and > 0",
+  rules.require(finite_positive(mo.change_threshold), "momentum_change_threshold", "must be finite and > 0",
                 mo.change_threshold);
-  rules.require(std::isfinite(mo.change_floor) && mo.change_floor >= 0.0, "change_floor",
+  rules.require(std::isfinite(mo.change_floor) && mo.change_floor >= 0.0, "momentum_change_floor",
                 "must be finite and >= 0", mo.change_floor);
-  rules.require(finite_positive(mo.change_ratio) && mo.change_ratio >= 1.0, "change_ratio",
+  rules.require(finite_positive(mo.change_ratio) && mo.change_ratio >= 1.0, "momentum_change_ratio",
                 "must be finite and >= 1", mo.change_ratio);
-  rules.require(finite_positive(mo.change_history), "change_history", "must be finite and > 0",
+  rules.require(finite_positive(mo.change_history), "momentum_change_history", "must be finite and > 0",
                 mo.change_history);
   rules.require(std::isfinite(mo.prior) && mo.prior >= 0.0, "momentum_prior", "must be finite and >= 0",
                 mo.prior);
@@ -158,33 +158,33 @@ void check_residual(const ControllerConfig& c, Checker& rules) noexcept {
   rules.require(finite_positive(r.bandwidth), "residual_bandwidth", "must be finite and > 0",
                 r.bandwidth);
   rules.require(finite_positive(r.window), "residual_window", "must be finite and > 0", r.window);
-  rules.require(std::isfinite(r.confirm_time) && r.confirm_time >= 0.0, "confirm_time",
+  rules.require(std::isfinite(r.confirm_time) && r.confirm_time >= 0.0, "residual_confirm_time",
                 "must be finite and >= 0", r.confirm_time);
-  rules.require(r.partial_threshold > 0.0 && r.partial_threshold < 1.0, "partial_threshold",
+  rules.require(r.partial_threshold > 0.0 && r.partial_threshold < 1.0, "residual_partial_threshold",
                 "must be in (0, 1)", r.partial_threshold);
   rules.require(r.total_threshold >= 0.0 && r.total_threshold <= r.partial_threshold,
-                "total_threshold", "must be in [0, partial_threshold]", r.total_threshold);
+                "residual_total_threshold", "must be in [0, residual_partial_threshold]", r.total_threshold);
   rules.require(std::isfinite(r.min_torque) && r.min_torque >= 0.0, "residual_min_torque",
                 "must be finite and >= 0", r.min_torque);
   rules.require_pair(finite_positive(r.noise(0)), finite_positive(r.noise(1)), "residual_noise",
                      "must be finite and > 0", r.noise);
-  rules.require(finite_positive(r.noise_time), "noise_time", "must be finite and > 0", r.noise_time);
-  rules.require(std::isfinite(r.model_error) && r.model_error >= 0.0, "model_error",
+  rules.require(finite_positive(r.noise_time), "residual_noise_time", "must be finite and > 0", r.noise_time);
+  rules.require(std::isfinite(r.model_error) && r.model_error >= 0.0, "residual_model_error",
                 "must be finite and >= 0", r.model_error);
   rules.require(std::isfinite(r.significance) && r.significance >= 0.0, "residual_significance",
                 "must be finite and >= 0", r.significance);
   rules.require(r.explained >= 0.0 && r.explained <= 1.0, "residual_explained", "must be in [0, 1]",
                 r.explained);
   rules.require(finite_positive(r.quiet), "residual_quiet", "must be finite and > 0", r.quiet);
-  rules.require(std::isfinite(r.payload_margin) && r.payload_margin >= 1.0, "payload_margin",
+  rules.require(std::isfinite(r.payload_margin) && r.payload_margin >= 1.0, "residual_payload_margin",
                 "must be finite and >= 1", r.payload_margin);
-  rules.require(std::isfinite(r.friction_width) && r.friction_width >= 0.0, "friction_width",
+  rules.require(std::isfinite(r.friction_width) && r.friction_width >= 0.0, "residual_friction_width",
                 "must be finite and >= 0", r.friction_width);
-  rules.require(finite_positive(r.refine_time), "refine_time", "must be finite and > 0",
+  rules.require(finite_positive(r.refine_time), "residual_refine_time", "must be finite and > 0",
                 r.refine_time);
-  rules.require(std::isfinite(r.refit_wait) && r.refit_wait >= 0.0, "refit_wait",
+  rules.require(std::isfinite(r.refit_wait) && r.refit_wait >= 0.0, "residual_refit_wait",
                 "must be finite and >= 0", r.refit_wait);
-  rules.require(finite_positive(r.ratio_agreement), "ratio_agreement", "must be finite and > 0",
+  rules.require(finite_positive(r.ratio_agreement), "residual_ratio_agreement", "must be finite and > 0",
                 r.ratio_agreement);
 }
 

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'Controller', 'CoreArmModel', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnLostTracking', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopCategory', 'StopPhase', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
+__all__: list[str] = ['ArmParams', 'Controller', 'CoreArmModel', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Detector', 'Differentiation', 'EstimateStatus', 'Estimator', 'FaultKind', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnLostTracking', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopCategory', 'StopPhase', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_field_docs', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
 class CoreArmModel:
     """
     The arm's fixed part, as the core holds it (anmpc.ArmModel).
@@ -415,16 +415,6 @@ class CoreConfig:
     """
     Plain C++ config; build it with anmpc.ControllerConfig.
     """
-    detector: Detector
-    differentiation: Differentiation
-    estimator: Estimator
-    mode_method: ModeMethod
-    on_fault: OnFault
-    on_lost_tracking: OnLostTracking
-    on_partial: OnPartial
-    pairing: Pairing
-    sigmoid: Sigmoid
-    stop: StopCategory
     @staticmethod
     def __new__(type, *args, **kwargs):
         """
@@ -440,351 +430,547 @@ class CoreConfig:
         """
     @property
     def beta(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        the sigmoid's width β per joint, (7)
+        """
     @beta.setter
     def beta(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
-    def change_floor(self) -> float:
-        ...
-    @change_floor.setter
-    def change_floor(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def change_history(self) -> float:
-        ...
-    @change_history.setter
-    def change_history(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def change_ratio(self) -> float:
-        ...
-    @change_ratio.setter
-    def change_ratio(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def change_threshold(self) -> float:
-        ...
-    @change_threshold.setter
-    def change_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def change_window(self) -> float:
-        ...
-    @change_window.setter
-    def change_window(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def cond_max(self) -> float:
-        ...
+        """
+        the paper's estimator skips a window whose Hadamard proxy of cond() exceeds this
+        """
     @cond_max.setter
     def cond_max(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def confirm_steps(self) -> int:
-        ...
+        """
+        exceedances of V_i^s in a row before a flag
+        """
     @confirm_steps.setter
     def confirm_steps(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def confirm_time(self) -> float:
+    def detector(self) -> Detector:
+        """
+        its detector: paper (with the paper's estimator) or residual (with momentum)
+        """
+    @detector.setter
+    def detector(self, arg1: Detector) -> None:
         ...
-    @confirm_time.setter
-    def confirm_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    @property
+    def differentiation(self) -> Differentiation:
+        """
+        velocity and acceleration: backward differences (3), (4), or measured (step_exact)
+        """
+    @differentiation.setter
+    def differentiation(self, arg1: Differentiation) -> None:
         ...
     @property
     def dt(self) -> float:
-        ...
+        """
+        control period Δ
+        """
     @dt.setter
     def dt(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def excitation_amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def estimator(self) -> Estimator:
+        """
+        the estimation chain: paper or momentum
+        """
+    @estimator.setter
+    def estimator(self, arg1: Estimator) -> None:
         ...
+    @property
+    def excitation_amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        A_i of the excitation τ_i = −A_i sin ωt, (19)
+        """
     @excitation_amplitude.setter
     def excitation_amplitude(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def excitation_duration(self) -> float:
-        ...
+        """
+        the excitation's least duration
+        """
     @excitation_duration.setter
     def excitation_duration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def excitation_frequency(self) -> float:
-        ...
+        """
+        ω of the excitation
+        """
     @excitation_frequency.setter
     def excitation_frequency(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def friction_width(self) -> float:
-        ...
-    @friction_width.setter
-    def friction_width(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def hold_horizon(self) -> float:
-        ...
+        """
+        the law's horizon while the desired path is still (0: one horizon)
+        """
     @hold_horizon.setter
     def hold_horizon(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def horizon(self) -> int:
-        ...
+        """
+        H: the law's prediction horizon (1 is the paper's, unstable)
+        """
     @horizon.setter
     def horizon(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def max_relative_error(self) -> float:
-        ...
-    @max_relative_error.setter
-    def max_relative_error(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def min_fill(self) -> int:
-        ...
-    @min_fill.setter
-    def min_fill(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
     def mode_bins(self) -> int:
-        ...
+        """
+        bins per level of the mode's histogram
+        """
     @mode_bins.setter
     def mode_bins(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def mode_levels(self) -> int:
-        ...
+        """
+        levels of refinement of the mode's histogram
+        """
     @mode_levels.setter
     def mode_levels(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def mode_stride(self) -> int:
+    def mode_method(self) -> ModeMethod:
+        """
+        exact (the paper's refinement) or grid (incremental counts)
+        """
+    @mode_method.setter
+    def mode_method(self, arg1: ModeMethod) -> None:
         ...
+    @property
+    def mode_min_fill(self) -> int:
+        """
+        estimates a mode filter needs before it reports (until then its prior)
+        """
+    @mode_min_fill.setter
+    def mode_min_fill(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mode_stride(self) -> int:
+        """
+        the mode is recomputed every this many estimates
+        """
     @mode_stride.setter
     def mode_stride(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def mode_trim(self) -> float:
-        ...
+        """
+        quantile cut at each end of the mode filter's window
+        """
     @mode_trim.setter
     def mode_trim(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def model_error(self) -> float:
-        ...
-    @model_error.setter
-    def model_error(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def mode_window(self) -> int:
+        """
+        N: the mode filter's window
+        """
+    @mode_window.setter
+    def mode_window(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def momentum_armature_sd(self) -> float:
-        ...
+        """
+        prior standard deviation of joint 2's rotor inertia (0: not in the model)
+        """
     @momentum_armature_sd.setter
     def momentum_armature_sd(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def momentum_block(self) -> float:
-        ...
+        """
+        the interval's granularity
+        """
     @momentum_block.setter
     def momentum_block(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def momentum_memory(self) -> float:
+    def momentum_change_floor(self) -> float:
+        """
+        a row's torque integral counts as at least this times its span
+        """
+    @momentum_change_floor.setter
+    def momentum_change_floor(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def momentum_change_history(self) -> float:
+        """
+        time constant of the prediction error's usual level
+        """
+    @momentum_change_history.setter
+    def momentum_change_history(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def momentum_change_ratio(self) -> float:
+        """
+        the prediction error must also be this many times its usual level
+        """
+    @momentum_change_ratio.setter
+    def momentum_change_ratio(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def momentum_change_threshold(self) -> float:
+        """
+        relative RMS prediction error, on both joints, that restarts the fits
+        """
+    @momentum_change_threshold.setter
+    def momentum_change_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def momentum_change_window(self) -> float:
+        """
+        time constant of the rows' prediction-error test (a change of the arm)
+        """
+    @momentum_change_window.setter
+    def momentum_change_window(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def momentum_max_relative_error(self) -> float:
+        """
+        largest relative standard error of an accepted parameter
+        """
+    @momentum_max_relative_error.setter
+    def momentum_max_relative_error(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def momentum_memory(self) -> float:
+        """
+        time constant of the least squares' forgetting
+        """
     @momentum_memory.setter
     def momentum_memory(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def momentum_min_pivot(self) -> float:
-        ...
+        """
+        smallest Jacobi-scaled Cholesky pivot accepted
+        """
     @momentum_min_pivot.setter
     def momentum_min_pivot(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def momentum_min_rows(self) -> float:
-        ...
+        """
+        rows a fit needs after a (re)start
+        """
     @momentum_min_rows.setter
     def momentum_min_rows(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def momentum_min_speed(self) -> float:
-        ...
+        """
+        RMS row norm below which a fit is not trusted (a still arm)
+        """
     @momentum_min_speed.setter
     def momentum_min_speed(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def momentum_prior(self) -> float:
-        ...
+        """
+        relative standard deviation of the initial estimate as the fits' prior (0: none)
+        """
     @momentum_prior.setter
     def momentum_prior(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def momentum_span(self) -> float:
-        ...
+        """
+        length of a momentum row's interval
+        """
     @momentum_span.setter
     def momentum_span(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def noise_time(self) -> float:
-        ...
-    @noise_time.setter
-    def noise_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def partial_threshold(self) -> float:
-        ...
-    @partial_threshold.setter
-    def partial_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def momentum_velocity_bandwidth(self) -> float:
+        """
+        the kinematic filter's triple pole
+        """
+    @momentum_velocity_bandwidth.setter
+    def momentum_velocity_bandwidth(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def payload_margin(self) -> float:
-        ...
-    @payload_margin.setter
-    def payload_margin(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def ratio_agreement(self) -> float:
-        ...
-    @ratio_agreement.setter
-    def ratio_agreement(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def on_fault(self) -> OnFault:
+        """
+        after a flag: stop_all (the stop `stop` says) or stop_faulted (the others hold)
+        """
+    @on_fault.setter
+    def on_fault(self, arg1: OnFault) -> None:
         ...
     @property
-    def refine_time(self) -> float:
-        ...
-    @refine_time.setter
-    def refine_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def on_lost_tracking(self) -> OnLostTracking:
+        """
+        lost tracking: excite (the paper's fallback) or stop (reason tracking_lost)
+        """
+    @on_lost_tracking.setter
+    def on_lost_tracking(self, arg1: OnLostTracking) -> None:
         ...
     @property
-    def refit_wait(self) -> float:
+    def on_partial(self) -> OnPartial:
+        """
+        a partial fault (residual detector): compensate (τ / ĥ) or stop
+        """
+    @on_partial.setter
+    def on_partial(self, arg1: OnPartial) -> None:
         ...
-    @refit_wait.setter
-    def refit_wait(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    @property
+    def pairing(self) -> Pairing:
+        """
+        which torque a window row is paired with (docs/design.md §5)
+        """
+    @pairing.setter
+    def pairing(self, arg1: Pairing) -> None:
         ...
     @property
     def residual_bandwidth(self) -> float:
-        ...
+        """
+        the momentum observer's gain K
+        """
     @residual_bandwidth.setter
     def residual_bandwidth(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def residual_explained(self) -> float:
+    def residual_confirm_time(self) -> float:
+        """
+        how long the test must hold before a flag
+        """
+    @residual_confirm_time.setter
+    def residual_confirm_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def residual_explained(self) -> float:
+        """
+        share of the joint's residual energy the fault must explain
+        """
     @residual_explained.setter
     def residual_explained(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def residual_min_torque(self) -> float:
+    def residual_friction_width(self) -> float:
+        """
+        the friction hypothesis' smooth-sign width (0: no such hypothesis)
+        """
+    @residual_friction_width.setter
+    def residual_friction_width(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def residual_min_torque(self) -> float:
+        """
+        filtered torque below which a joint is not tested
+        """
     @residual_min_torque.setter
     def residual_min_torque(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def residual_noise(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def residual_model_error(self) -> float:
+        """
+        the residual's expected spread grows by this times |τ|
+        """
+    @residual_model_error.setter
+    def residual_model_error(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def residual_noise(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        the residual's noise floor per joint
+        """
     @residual_noise.setter
     def residual_noise(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
-    def residual_quiet(self) -> float:
+    def residual_noise_time(self) -> float:
+        """
+        time constant of the residual's measured noise level
+        """
+    @residual_noise_time.setter
+    def residual_noise_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def residual_partial_threshold(self) -> float:
+        """
+        a fitted gain below it is a fault
+        """
+    @residual_partial_threshold.setter
+    def residual_partial_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def residual_payload_margin(self) -> float:
+        """
+        the fault fit must leave this many times less energy than a payload or a friction change
+        """
+    @residual_payload_margin.setter
+    def residual_payload_margin(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def residual_quiet(self) -> float:
+        """
+        the other joint's residual mean square allowed, in units of its noise
+        """
     @residual_quiet.setter
     def residual_quiet(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def residual_significance(self) -> float:
+    def residual_ratio_agreement(self) -> float:
+        """
+        structural test: relative agreement of the fits' c2 and c3 ratios
+        """
+    @residual_ratio_agreement.setter
+    def residual_ratio_agreement(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def residual_refine_time(self) -> float:
+        """
+        time constant of the fault-size fit after a flag
+        """
+    @residual_refine_time.setter
+    def residual_refine_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def residual_refit_wait(self) -> float:
+        """
+        the longest the test waits for both re-fits after a restart of the fits
+        """
+    @residual_refit_wait.setter
+    def residual_refit_wait(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def residual_significance(self) -> float:
+        """
+        the fault fit's least mean square, in units of the noise
+        """
     @residual_significance.setter
     def residual_significance(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def residual_window(self) -> float:
+    def residual_total_threshold(self) -> float:
+        """
+        a fitted gain below it is a total fault
+        """
+    @residual_total_threshold.setter
+    def residual_total_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def residual_window(self) -> float:
+        """
+        time constant of the hypothesis test's weighting
+        """
     @residual_window.setter
     def residual_window(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def stop_deceleration(self) -> float:
+    def sigmoid(self) -> Sigmoid:
+        """
+        the sigmoid of (7): bipolar (0 at zero error) or logistic
+        """
+    @sigmoid.setter
+    def sigmoid(self, arg1: Sigmoid) -> None:
         ...
+    @property
+    def stop(self) -> StopCategory:
+        """
+        how a safe stop stops the working joints: torque_off, controlled or hold
+        """
+    @stop.setter
+    def stop(self, arg1: StopCategory) -> None:
+        ...
+    @property
+    def stop_deceleration(self) -> float:
+        """
+        a powered stop's deceleration to rest
+        """
     @stop_deceleration.setter
     def stop_deceleration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def t_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        the time coefficient's largest value per joint, (7)
+        """
     @t_max.setter
     def t_max(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def t_min(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        the time coefficient's smallest value per joint, (7)
+        """
     @t_min.setter
     def t_min(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def tau_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        torque limit per joint (inf: none)
+        """
     @tau_max.setter
     def tau_max(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def tau_min(self) -> float:
-        ...
+        """
+        the paper's estimator skips a window whose torques are all below this
+        """
     @tau_min.setter
     def tau_min(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def theta_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        upper position limit per joint (inf: none)
+        """
     @theta_max.setter
     def theta_max(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def theta_min(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        lower position limit per joint (−inf: none)
+        """
     @theta_min.setter
     def theta_min(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
-    def total_threshold(self) -> float:
-        ...
-    @total_threshold.setter
-    def total_threshold(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def trip_error(self) -> float:
-        ...
+        """
+        tracking lost when any error exceeds it
+        """
     @trip_error.setter
     def trip_error(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def trip_velocity(self) -> float:
-        ...
+        """
+        tracking lost when any velocity exceeds it (inf: off)
+        """
     @trip_velocity.setter
     def trip_velocity(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def v_threshold(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        V_i^s: the paper's detector flags joint i when V_i exceeds it, (21)-(23)
+        """
     @v_threshold.setter
     def v_threshold(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
-    def velocity_bandwidth(self) -> float:
-        ...
-    @velocity_bandwidth.setter
-    def velocity_bandwidth(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def velocity_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        velocity limit of the law's reference per joint (inf: none)
+        """
     @velocity_max.setter
     def velocity_max(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
-        ...
-    @property
-    def window(self) -> int:
-        ...
-    @window.setter
-    def window(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 class StepInfo:
     """
@@ -1167,7 +1353,8 @@ def simulate(setup: SimulationSetup) -> dict:
     Low-level; use anmpc.simulate(Scenario).
     """
 __version__: str = '0.2.0'
-config_fields: tuple = ('dt', 'horizon', 't_max', 't_min', 'beta', 'sigmoid', 'differentiation', 'pairing', 'tau_min', 'cond_max', 'window', 'min_fill', 'mode_trim', 'mode_bins', 'mode_levels', 'mode_stride', 'mode_method', 'v_threshold', 'confirm_steps', 'on_fault', 'trip_error', 'trip_velocity', 'excitation_amplitude', 'excitation_frequency', 'excitation_duration', 'on_lost_tracking', 'tau_max', 'theta_min', 'theta_max', 'velocity_max', 'stop', 'stop_deceleration', 'hold_horizon', 'estimator', 'detector', 'on_partial', 'velocity_bandwidth', 'momentum_span', 'momentum_block', 'momentum_memory', 'momentum_min_pivot', 'max_relative_error', 'momentum_min_speed', 'momentum_min_rows', 'change_window', 'change_threshold', 'change_floor', 'change_ratio', 'change_history', 'momentum_prior', 'momentum_armature_sd', 'residual_bandwidth', 'residual_window', 'confirm_time', 'partial_threshold', 'total_threshold', 'residual_min_torque', 'residual_noise', 'noise_time', 'model_error', 'residual_significance', 'residual_explained', 'residual_quiet', 'payload_margin', 'friction_width', 'refine_time', 'refit_wait', 'ratio_agreement')
+config_field_docs: tuple = (('dt', 's', 'control period Δ'), ('horizon', 'periods', "H: the law's prediction horizon (1 is the paper's, unstable)"), ('t_max', 's', "the time coefficient's largest value per joint, (7)"), ('t_min', 's', "the time coefficient's smallest value per joint, (7)"), ('beta', 'rad', "the sigmoid's width β per joint, (7)"), ('sigmoid', '', 'the sigmoid of (7): bipolar (0 at zero error) or logistic'), ('differentiation', '', 'velocity and acceleration: backward differences (3), (4), or measured (step_exact)'), ('pairing', '', 'which torque a window row is paired with (docs/design.md §5)'), ('tau_min', 'N m', "the paper's estimator skips a window whose torques are all below this"), ('cond_max', '', "the paper's estimator skips a window whose Hadamard proxy of cond() exceeds this"), ('mode_window', 'estimates', "N: the mode filter's window"), ('mode_min_fill', 'estimates', 'estimates a mode filter needs before it reports (until then its prior)'), ('mode_trim', '', "quantile cut at each end of the mode filter's window"), ('mode_bins', '', "bins per level of the mode's histogram"), ('mode_levels', '', "levels of refinement of the mode's histogram"), ('mode_stride', 'estimates', 'the mode is recomputed every this many estimates'), ('mode_method', '', "exact (the paper's refinement) or grid (incremental counts)"), ('v_threshold', '', "V_i^s: the paper's detector flags joint i when V_i exceeds it, (21)-(23)"), ('confirm_steps', 'periods', 'exceedances of V_i^s in a row before a flag'), ('on_fault', '', 'after a flag: stop_all (the stop `stop` says) or stop_faulted (the others hold)'), ('trip_error', 'rad', 'tracking lost when any error exceeds it'), ('trip_velocity', 'rad/s', 'tracking lost when any velocity exceeds it (inf: off)'), ('excitation_amplitude', 'N m', 'A_i of the excitation τ_i = −A_i sin ωt, (19)'), ('excitation_frequency', 'rad/s', 'ω of the excitation'), ('excitation_duration', 's', "the excitation's least duration"), ('on_lost_tracking', '', "lost tracking: excite (the paper's fallback) or stop (reason tracking_lost)"), ('tau_max', 'N m', 'torque limit per joint (inf: none)'), ('theta_min', 'rad', 'lower position limit per joint (−inf: none)'), ('theta_max', 'rad', 'upper position limit per joint (inf: none)'), ('velocity_max', 'rad/s', "velocity limit of the law's reference per joint (inf: none)"), ('stop', '', 'how a safe stop stops the working joints: torque_off, controlled or hold'), ('stop_deceleration', 'rad/s²', "a powered stop's deceleration to rest"), ('hold_horizon', 's', "the law's horizon while the desired path is still (0: one horizon)"), ('estimator', '', 'the estimation chain: paper or momentum'), ('detector', '', "its detector: paper (with the paper's estimator) or residual (with momentum)"), ('on_partial', '', 'a partial fault (residual detector): compensate (τ / ĥ) or stop'), ('momentum_velocity_bandwidth', 'rad/s', "the kinematic filter's triple pole"), ('momentum_span', 's', "length of a momentum row's interval"), ('momentum_block', 's', "the interval's granularity"), ('momentum_memory', 's', "time constant of the least squares' forgetting"), ('momentum_min_pivot', '', 'smallest Jacobi-scaled Cholesky pivot accepted'), ('momentum_max_relative_error', '', 'largest relative standard error of an accepted parameter'), ('momentum_min_speed', 'rad/s', 'RMS row norm below which a fit is not trusted (a still arm)'), ('momentum_min_rows', 's', 'rows a fit needs after a (re)start'), ('momentum_change_window', 's', "time constant of the rows' prediction-error test (a change of the arm)"), ('momentum_change_threshold', '', 'relative RMS prediction error, on both joints, that restarts the fits'), ('momentum_change_floor', 'N m', "a row's torque integral counts as at least this times its span"), ('momentum_change_ratio', '', 'the prediction error must also be this many times its usual level'), ('momentum_change_history', 's', "time constant of the prediction error's usual level"), ('momentum_prior', '', "relative standard deviation of the initial estimate as the fits' prior (0: none)"), ('momentum_armature_sd', 'kg m²', "prior standard deviation of joint 2's rotor inertia (0: not in the model)"), ('residual_bandwidth', '1/s', "the momentum observer's gain K"), ('residual_window', 's', "time constant of the hypothesis test's weighting"), ('residual_confirm_time', 's', 'how long the test must hold before a flag'), ('residual_partial_threshold', '', 'a fitted gain below it is a fault'), ('residual_total_threshold', '', 'a fitted gain below it is a total fault'), ('residual_min_torque', 'N m', 'filtered torque below which a joint is not tested'), ('residual_noise', 'N m', "the residual's noise floor per joint"), ('residual_noise_time', 's', "time constant of the residual's measured noise level"), ('residual_model_error', '', "the residual's expected spread grows by this times |τ|"), ('residual_significance', '', "the fault fit's least mean square, in units of the noise"), ('residual_explained', '', "share of the joint's residual energy the fault must explain"), ('residual_quiet', '', "the other joint's residual mean square allowed, in units of its noise"), ('residual_payload_margin', '', 'the fault fit must leave this many times less energy than a payload or a friction change'), ('residual_friction_width', 'rad/s', "the friction hypothesis' smooth-sign width (0: no such hypothesis)"), ('residual_refine_time', 's', 'time constant of the fault-size fit after a flag'), ('residual_refit_wait', 's', 'the longest the test waits for both re-fits after a restart of the fits'), ('residual_ratio_agreement', '', "structural test: relative agreement of the fits' c2 and c3 ratios"))
+config_fields: tuple = ('dt', 'horizon', 't_max', 't_min', 'beta', 'sigmoid', 'differentiation', 'pairing', 'tau_min', 'cond_max', 'mode_window', 'mode_min_fill', 'mode_trim', 'mode_bins', 'mode_levels', 'mode_stride', 'mode_method', 'v_threshold', 'confirm_steps', 'on_fault', 'trip_error', 'trip_velocity', 'excitation_amplitude', 'excitation_frequency', 'excitation_duration', 'on_lost_tracking', 'tau_max', 'theta_min', 'theta_max', 'velocity_max', 'stop', 'stop_deceleration', 'hold_horizon', 'estimator', 'detector', 'on_partial', 'momentum_velocity_bandwidth', 'momentum_span', 'momentum_block', 'momentum_memory', 'momentum_min_pivot', 'momentum_max_relative_error', 'momentum_min_speed', 'momentum_min_rows', 'momentum_change_window', 'momentum_change_threshold', 'momentum_change_floor', 'momentum_change_ratio', 'momentum_change_history', 'momentum_prior', 'momentum_armature_sd', 'residual_bandwidth', 'residual_window', 'residual_confirm_time', 'residual_partial_threshold', 'residual_total_threshold', 'residual_min_torque', 'residual_noise', 'residual_noise_time', 'residual_model_error', 'residual_significance', 'residual_explained', 'residual_quiet', 'residual_payload_margin', 'residual_friction_width', 'residual_refine_time', 'residual_refit_wait', 'residual_ratio_agreement')
 default_max_log_bytes: int = 4294967296
 log_columns: tuple = (('t', 1), ('theta', 2), ('theta_measured', 2), ('theta_des', 2), ('velocity', 2), ('tau', 2), ('tau_applied', 2), ('estimate', 5), ('armature2', 1), ('true_params', 5), ('gains', 2), ('v', 2), ('raw_p1', 4), ('raw_p2', 3), ('statistic', 2), ('h_hat', 2), ('residual', 2), ('residual_spread', 2), ('tested_gain', 2), ('fault', 2), ('fault_kind', 2), ('mode', 1), ('reason', 1))
 max_substeps: int = 10000

@@ -11,7 +11,7 @@ import pathlib
 import sys
 from typing import Dict, List, Optional, Tuple
 
-from . import extras, scenarios, sweep_store, sweeps
+from . import extras, scenarios, settings_page, sweep_store, sweeps
 from ._core import __version__
 from .config import ControllerConfig
 from .output_folder import check_target, replaced_folder
@@ -107,7 +107,8 @@ def _parser() -> Tuple[_Parser, Dict[str, _Parser]]:
     sweep.add_argument("--out", required=True, type=pathlib.Path, help="output directory")
     sweep.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     sweep.add_argument("--no-progress", action="store_true", help="no progress bar")
-    return parser, {"run": run, "sweep": sweep}
+    settings = commands.add_parser("settings", help="print every controller setting (docs/settings.md)")
+    return parser, {"run": run, "sweep": sweep, "settings": settings}
 
 
 def _positive_int(text: str) -> int:
@@ -237,6 +238,9 @@ def main(argv: Optional[List[str]] = None) -> int:
     if at < len(tokens):
         commands[tokens[at]].check_options(tokens[at + 1:])
     args = parser.parse_args(tokens)
+    if args.command == "settings":
+        print(settings_page.markdown(), end="")
+        return 0
     return _sweep(args) if args.command == "sweep" else _run(args)
 
 

@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import numbers
-from typing import Optional, Tuple, Union
+import warnings
+from typing import Any, Dict, Mapping, Optional, Tuple, Union
 
 import numpy as np
 
@@ -32,8 +34,50 @@ _PAIRS = ("t_max", "t_min", "beta", "v_threshold", "excitation_amplitude", "thet
           "residual_noise")
 # Bounds per joint that None leaves off (the core's inf) and a number sets for both joints.
 _BOUNDS = ("tau_max", "velocity_max")
-_INTS = ("horizon", "window", "min_fill", "mode_bins", "mode_levels", "mode_stride",
+_INTS = ("horizon", "mode_window", "mode_min_fill", "mode_bins", "mode_levels", "mode_stride",
          "confirm_steps")
+
+
+# Settings renamed on 2026-12-18 so that each name says its stage (mode_*,
+# momentum_*, residual_*): until the next release the old keywords, attributes
+# and scenario-file keys still work, with a DeprecationWarning naming the new one.
+RENAMED = {
+    "window": "mode_window",
+    "min_fill": "mode_min_fill",
+    "velocity_bandwidth": "momentum_velocity_bandwidth",
+    "max_relative_error": "momentum_max_relative_error",
+    "change_window": "momentum_change_window",
+    "change_threshold": "momentum_change_threshold",
+    "change_floor": "momentum_change_floor",
+    "change_ratio": "momentum_change_ratio",
+    "change_history": "momentum_change_history",
+    "confirm_time": "residual_confirm_time",
+    "partial_threshold": "residual_partial_threshold",
+    "total_threshold": "residual_total_threshold",
+    "noise_time": "residual_noise_time",
+    "model_error": "residual_model_error",
+    "payload_margin": "residual_payload_margin",
+    "friction_width": "residual_friction_width",
+    "refine_time": "residual_refine_time",
+    "refit_wait": "residual_refit_wait",
+    "ratio_agreement": "residual_ratio_agreement",
+}
+
+
+def renamed(settings: Mapping[str, Any], where: str = "") -> Dict[str, Any]:
+    """`settings` with every old name replaced by its new one (a DeprecationWarning
+    each); an old name given with its new one too is a ValueError."""
+    out: Dict[str, Any] = {}
+    for key, value in settings.items():
+        new = RENAMED.get(key)
+        if new is not None:
+            warnings.warn(f"{where}{key} is now {where}{new}; the old name goes in the next release",
+                          DeprecationWarning, stacklevel=3)
+            if new in settings:
+                raise ValueError(f"{where}{key}: given with its new name {new} too")
+            key = new
+        out[key] = value
+    return out
 
 
 def _is_number(value) -> bool:
@@ -63,7 +107,8 @@ def _as_int(name: str, value) -> int:
 
 @dataclasses.dataclass(frozen=True)
 class ControllerConfig:
-    """Controller parameters (docs/design.md §2-§9, Table III). Keyword-constructed, immutable.
+    """Controller parameters (docs/design.md §2-§9, Table III; each with its unit
+    and meaning in docs/settings.md). Keyword-constructed, immutable.
     Every default is the C++ core's (`anmpc._core.CoreConfig()`).
 
     `horizon=None` is the core's 10 periods of 1 ms as periods of this `dt`
@@ -84,8 +129,8 @@ class ControllerConfig:
     pairing: str = _CORE.pairing.name
     tau_min: float = _CORE.tau_min
     cond_max: float = _CORE.cond_max
-    window: int = _CORE.window
-    min_fill: int = _CORE.min_fill
+    mode_window: int = _CORE.mode_window
+    mode_min_fill: int = _CORE.mode_min_fill
     mode_trim: float = _CORE.mode_trim
     mode_bins: int = _CORE.mode_bins
     mode_levels: int = _CORE.mode_levels
@@ -114,38 +159,38 @@ class ControllerConfig:
     estimator: str = _CORE.estimator.name
     detector: str = _CORE.detector.name
     on_partial: str = _CORE.on_partial.name
-    velocity_bandwidth: float = _CORE.velocity_bandwidth
+    momentum_velocity_bandwidth: float = _CORE.momentum_velocity_bandwidth
     momentum_span: float = _CORE.momentum_span
     momentum_block: float = _CORE.momentum_block
     momentum_memory: float = _CORE.momentum_memory
     momentum_min_pivot: float = _CORE.momentum_min_pivot
-    max_relative_error: float = _CORE.max_relative_error
+    momentum_max_relative_error: float = _CORE.momentum_max_relative_error
     momentum_min_speed: float = _CORE.momentum_min_speed
     momentum_min_rows: float = _CORE.momentum_min_rows
-    change_window: float = _CORE.change_window
-    change_threshold: float = _CORE.change_threshold
-    change_floor: float = _CORE.change_floor
-    change_ratio: float = _CORE.change_ratio
-    change_history: float = _CORE.change_history
+    momentum_change_window: float = _CORE.momentum_change_window
+    momentum_change_threshold: float = _CORE.momentum_change_threshold
+    momentum_change_floor: float = _CORE.momentum_change_floor
+    momentum_change_ratio: float = _CORE.momentum_change_ratio
+    momentum_change_history: float = _CORE.momentum_change_history
     momentum_prior: float = _CORE.momentum_prior
     momentum_armature_sd: float = _CORE.momentum_armature_sd
     residual_bandwidth: float = _CORE.residual_bandwidth
     residual_window: float = _CORE.residual_window
-    confirm_time: float = _CORE.confirm_time
-    partial_threshold: float = _CORE.partial_threshold
-    total_threshold: float = _CORE.total_threshold
+    residual_confirm_time: float = _CORE.residual_confirm_time
+    residual_partial_threshold: float = _CORE.residual_partial_threshold
+    residual_total_threshold: float = _CORE.residual_total_threshold
     residual_min_torque: float = _CORE.residual_min_torque
     residual_noise: Pair = tuple(_CORE.residual_noise)  # type: ignore[assignment]
-    noise_time: float = _CORE.noise_time
-    model_error: float = _CORE.model_error
+    residual_noise_time: float = _CORE.residual_noise_time
+    residual_model_error: float = _CORE.residual_model_error
     residual_significance: float = _CORE.residual_significance
     residual_explained: float = _CORE.residual_explained
     residual_quiet: float = _CORE.residual_quiet
-    payload_margin: float = _CORE.payload_margin
-    friction_width: float = _CORE.friction_width
-    refine_time: float = _CORE.refine_time
-    refit_wait: float = _CORE.refit_wait
-    ratio_agreement: float = _CORE.ratio_agreement
+    residual_payload_margin: float = _CORE.residual_payload_margin
+    residual_friction_width: float = _CORE.residual_friction_width
+    residual_refine_time: float = _CORE.residual_refine_time
+    residual_refit_wait: float = _CORE.residual_refit_wait
+    residual_ratio_agreement: float = _CORE.residual_ratio_agreement
 
     def __post_init__(self) -> None:
         if self.horizon is None:
@@ -191,15 +236,34 @@ class ControllerConfig:
                 raise ValueError(f"{field.name}: needs a number, got {value!r}") from None
         return core
 
+    def __getattr__(self, name: str):
+        # Only for names that are not fields: the renamed ones, for one release.
+        if name not in RENAMED:
+            raise AttributeError(f"'ControllerConfig' has no attribute {name!r}")
+        warnings.warn(f"{name} is now {RENAMED[name]}; the old name goes in the next release",
+                      DeprecationWarning, stacklevel=2)
+        return getattr(self, RENAMED[name])
+
     def replace(self, **changes) -> "ControllerConfig":
-        return dataclasses.replace(self, **changes)
+        return dataclasses.replace(self, **renamed(changes))
 
     @classmethod
     def momentum_chain(cls, **changes) -> "ControllerConfig":
         """The momentum estimator with the residual detector, for real encoders,
         with a softer hold at standstill (MOMENTUM_CHAIN; docs/design.md). Every
         setting is in seconds, the horizon too (unless given), so it holds at any `dt`."""
-        return cls(**{**MOMENTUM_CHAIN, **changes})
+        return cls(**{**MOMENTUM_CHAIN, **renamed(changes)})
+
+
+def _accepting_old_names(init):
+    """The dataclass's __init__, taking the renamed settings' old keywords too."""
+    @functools.wraps(init)
+    def __init__(self, *args, **kwargs):
+        init(self, *args, **renamed(kwargs))
+    return __init__
+
+
+ControllerConfig.__init__ = _accepting_old_names(ControllerConfig.__init__)  # type: ignore[method-assign]
 
 
 def _settings_apart(core: _core.CoreConfig) -> dict:

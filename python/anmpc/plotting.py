@@ -217,8 +217,8 @@ def plot_fault_hypothesis(result: SimResult, ax=None):
                 label=f"fault fit, joint {i + 1}")
         ax.plot(result.t, result.h_hat[:, i], color=color, lw=1.2, label=f"ĥ{i + 1} (believed)")
     if config is not None:
-        ax.axhline(config.partial_threshold, color="k", lw=0.8, ls="--", label="partial threshold")
-        ax.axhline(config.total_threshold, color="k", lw=0.8, ls=":", label="total threshold")
+        ax.axhline(config.residual_partial_threshold, color="k", lw=0.8, ls="--", label="partial threshold")
+        ax.axhline(config.residual_total_threshold, color="k", lw=0.8, ls=":", label="total threshold")
     ax.set_ylim(-0.55, 2.05)
     mark_events(ax, result)
     ax.set_ylabel("gain h [1]")

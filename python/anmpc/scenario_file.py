@@ -22,7 +22,7 @@ import numpy as np
 
 from . import _core
 from .arm_model import ArmModel
-from .config import ControllerConfig
+from .config import ControllerConfig, renamed
 from .events import ActuatorFault, ParamChange, SensorFault
 from .plant import PlantEffects
 from .sensor import Encoder
@@ -174,7 +174,7 @@ def scenario_arguments(data: Mapping[str, Any]) -> Dict[str, Any]:
             kwargs[key] = params_from_dict(data[key], key)
     if "desired" in data:
         kwargs["desired"] = trajectory_from_dict(data["desired"])
-    controller = dict(_table(data.get("controller", {}), "controller"))
+    controller = renamed(_table(data.get("controller", {}), "controller"), "controller.")
     _known(controller, [f.name for f in dataclasses.fields(ControllerConfig)], "controller")
     controller.setdefault("dt", kwargs.get("dt", ControllerConfig.dt))
     kwargs["controller"] = _build("controller", ControllerConfig, **controller)

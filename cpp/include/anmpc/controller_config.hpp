@@ -47,11 +47,12 @@ constexpr const char* on_lost_tracking_names[] = {"excite", "stop"};
 enum class StopCategory { torque_off, controlled, hold };
 constexpr const char* stop_category_names[] = {"torque_off", "controlled", "hold"};
 
+// Each member's unit and meaning: ANMPC_CONFIG_FIELDS, below.
 struct ControllerConfig {
   static constexpr Real unbounded = std::numeric_limits<Real>::infinity();
 
   Real dt = 1e-3;
-  int horizon = 10;  // H, in control periods; 1 is the paper's (unstable) law
+  int horizon = 10;
   Vec2 t_max{10.0, 10.0};
   Vec2 t_min{0.0, 0.0};
   Vec2 beta{0.1, 0.1};
@@ -59,33 +60,29 @@ struct ControllerConfig {
   Differentiation differentiation = Differentiation::backward;
 
   Pairing pairing = Pairing::average;
-  Real tau_min = 1e-9;   // skip a window whose torques are all below this
-  Real cond_max = 1e18;  // skip a window whose Hadamard proxy of cond() exceeds this
+  Real tau_min = 1e-9;
+  Real cond_max = 1e18;
   ModeFilterConfig mode_filter{};
 
   Vec2 v_threshold{1.0, 0.5};
   int confirm_steps = 1;
   OnFault on_fault = OnFault::stop_all;
 
-  Real trip_error = 0.5;           // rad; any |eps_i| above it starts excitation
-  Real trip_velocity = unbounded;  // rad/s; off by default
+  Real trip_error = 0.5;
+  Real trip_velocity = unbounded;
   Vec2 excitation_amplitude{10.0, 6.0};
-  Real excitation_frequency = 5.0;  // rad/s: tau_i = -A_i sin(w t)
-  Real excitation_duration = 1.0;   // s
+  Real excitation_frequency = 5.0;
+  Real excitation_duration = 1.0;
   OnLostTracking on_lost_tracking = OnLostTracking::excite;
 
-  Vec2 tau_max{unbounded, unbounded};  // per-joint saturation; unbounded = none
-  // Joint limits, rad and rad/s (docs/design.md §7, "Limits"): the law
-  // follows the desired path clipped to [theta_min, theta_max] and moving no
-  // faster than velocity_max; unbounded = none.
+  Vec2 tau_max{unbounded, unbounded};
+  // Joint limits (docs/design.md §7, "Limits"); unbounded = none.
   Vec2 theta_min{-unbounded, -unbounded};
   Vec2 theta_max{unbounded, unbounded};
   Vec2 velocity_max{unbounded, unbounded};
   StopCategory stop = StopCategory::torque_off;
-  Real stop_deceleration = 40.0;  // rad/s^2: a powered stop's deceleration to rest
+  Real stop_deceleration = 40.0;
 
-  // s; > 0: while the desired path is still, the law's horizon is this long
-  // instead of horizon * dt. 0 (the paper's law) keeps one horizon.
   Real hold_horizon = 0.0;
 
   Estimator estimator = Estimator::paper;
@@ -97,79 +94,82 @@ struct ControllerConfig {
   Real horizon_time() const noexcept { return horizon * dt; }
 };
 
-// Every setting as Python, scenario files and validation messages name it,
-// with where it lives in ControllerConfig: X(name, member). Python's
-// ControllerConfig has these fields in this order (a test holds it to that),
-// and the bindings' properties are made from this list.
-#define ANMPC_CONFIG_FIELDS(X)                                  \
-  X(dt, dt)                                                     \
-  X(horizon, horizon)                                           \
-  X(t_max, t_max)                                               \
-  X(t_min, t_min)                                               \
-  X(beta, beta)                                                 \
-  X(sigmoid, sigmoid)                                           \
-  X(differentiation, differentiation)                           \
-  X(pairing, pairing)                                           \
-  X(tau_min, tau_min)                                           \
-  X(cond_max, cond_max)                                         \
-  X(window, mode_filter.window)                                 \
-  X(min_fill, mode_filter.min_fill)                             \
-  X(mode_trim, mode_filter.trim)                                \
-  X(mode_bins, mode_filter.bins)                                \
-  X(mode_levels, mode_filter.levels)                            \
-  X(mode_stride, mode_filter.stride)                            \
-  X(mode_method, mode_filter.method)                            \
-  X(v_threshold, v_threshold)                                   \
-  X(confirm_steps, confirm_steps)                               \
-  X(on_fault, on_fault)                                         \
-  X(trip_error, trip_error)                                     \
-  X(trip_velocity, trip_velocity)                               \
-  X(excitation_amplitude, excitation_amplitude)                 \
-  X(excitation_frequency, excitation_frequency)                 \
-  X(excitation_duration, excitation_duration)                   \
-  X(on_lost_tracking, on_lost_tracking)                         \
-  X(tau_max, tau_max)                                           \
-  X(theta_min, theta_min)                                       \
-  X(theta_max, theta_max)                                       \
-  X(velocity_max, velocity_max)                                 \
-  X(stop, stop)                                                 \
-  X(stop_deceleration, stop_deceleration)                       \
-  X(hold_horizon, hold_horizon)                                 \
-  X(estimator, estimator)                                       \
-  X(detector, detector)                                         \
-  X(on_partial, on_partial)                                     \
-  X(velocity_bandwidth, momentum.velocity_bandwidth)            \
-  X(momentum_span, momentum.span)                               \
-  X(momentum_block, momentum.block)                             \
-  X(momentum_memory, momentum.memory)                           \
-  X(momentum_min_pivot, momentum.min_pivot)                     \
-  X(max_relative_error, momentum.max_relative_error)            \
-  X(momentum_min_speed, momentum.min_speed)                     \
-  X(momentum_min_rows, momentum.min_rows)                       \
-  X(change_window, momentum.change_window)                      \
-  X(change_threshold, momentum.change_threshold)                \
-  X(change_floor, momentum.change_floor)                        \
-  X(change_ratio, momentum.change_ratio)                        \
-  X(change_history, momentum.change_history)                    \
-  X(momentum_prior, momentum.prior)                             \
-  X(momentum_armature_sd, momentum.armature_sd)                 \
-  X(residual_bandwidth, residual.bandwidth)                     \
-  X(residual_window, residual.window)                           \
-  X(confirm_time, residual.confirm_time)                        \
-  X(partial_threshold, residual.partial_threshold)              \
-  X(total_threshold, residual.total_threshold)                  \
-  X(residual_min_torque, residual.min_torque)                   \
-  X(residual_noise, residual.noise)                             \
-  X(noise_time, residual.noise_time)                            \
-  X(model_error, residual.model_error)                          \
-  X(residual_significance, residual.significance)               \
-  X(residual_explained, residual.explained)                     \
-  X(residual_quiet, residual.quiet)                             \
-  X(payload_margin, residual.payload_margin)                    \
-  X(friction_width, residual.friction_width)                    \
-  X(refine_time, residual.refine_time)                          \
-  X(refit_wait, residual.refit_wait)                            \
-  X(ratio_agreement, residual.ratio_agreement)
+// Every setting, declared here once with its name (as Python, scenario
+// files and validation messages spell it), where it lives in
+// ControllerConfig, its unit and one line of doc: X(name, member, unit, doc).
+// Python's ControllerConfig has these fields in this order (a test holds it
+// to that); the bindings' properties, the core's field docs and the
+// settings page (docs/settings.md, `anmpc settings`) are made from this
+// list. Types and defaults are the structs' members, the rules check()'s.
+#define ANMPC_CONFIG_FIELDS(X) \
+  X(dt, dt, "s", "control period Δ") \
+  X(horizon, horizon, "periods", "H: the law's prediction horizon (1 is the paper's, unstable)") \
+  X(t_max, t_max, "s", "the time coefficient's largest value per joint, (7)") \
+  X(t_min, t_min, "s", "the time coefficient's smallest value per joint, (7)") \
+  X(beta, beta, "rad", "the sigmoid's width β per joint, (7)") \
+  X(sigmoid, sigmoid, "", "the sigmoid of (7): bipolar (0 at zero error) or logistic") \
+  X(differentiation, differentiation, "", "velocity and acceleration: backward differences (3), (4), or measured (step_exact)") \
+  X(pairing, pairing, "", "which torque a window row is paired with (docs/design.md §5)") \
+  X(tau_min, tau_min, "N m", "the paper's estimator skips a window whose torques are all below this") \
+  X(cond_max, cond_max, "", "the paper's estimator skips a window whose Hadamard proxy of cond() exceeds this") \
+  X(mode_window, mode_filter.window, "estimates", "N: the mode filter's window") \
+  X(mode_min_fill, mode_filter.min_fill, "estimates", "estimates a mode filter needs before it reports (until then its prior)") \
+  X(mode_trim, mode_filter.trim, "", "quantile cut at each end of the mode filter's window") \
+  X(mode_bins, mode_filter.bins, "", "bins per level of the mode's histogram") \
+  X(mode_levels, mode_filter.levels, "", "levels of refinement of the mode's histogram") \
+  X(mode_stride, mode_filter.stride, "estimates", "the mode is recomputed every this many estimates") \
+  X(mode_method, mode_filter.method, "", "exact (the paper's refinement) or grid (incremental counts)") \
+  X(v_threshold, v_threshold, "", "V_i^s: the paper's detector flags joint i when V_i exceeds it, (21)-(23)") \
+  X(confirm_steps, confirm_steps, "periods", "exceedances of V_i^s in a row before a flag") \
+  X(on_fault, on_fault, "", "after a flag: stop_all (the stop `stop` says) or stop_faulted (the others hold)") \
+  X(trip_error, trip_error, "rad", "tracking lost when any error exceeds it") \
+  X(trip_velocity, trip_velocity, "rad/s", "tracking lost when any velocity exceeds it (inf: off)") \
+  X(excitation_amplitude, excitation_amplitude, "N m", "A_i of the excitation τ_i = −A_i sin ωt, (19)") \
+  X(excitation_frequency, excitation_frequency, "rad/s", "ω of the excitation") \
+  X(excitation_duration, excitation_duration, "s", "the excitation's least duration") \
+  X(on_lost_tracking, on_lost_tracking, "", "lost tracking: excite (the paper's fallback) or stop (reason tracking_lost)") \
+  X(tau_max, tau_max, "N m", "torque limit per joint (inf: none)") \
+  X(theta_min, theta_min, "rad", "lower position limit per joint (−inf: none)") \
+  X(theta_max, theta_max, "rad", "upper position limit per joint (inf: none)") \
+  X(velocity_max, velocity_max, "rad/s", "velocity limit of the law's reference per joint (inf: none)") \
+  X(stop, stop, "", "how a safe stop stops the working joints: torque_off, controlled or hold") \
+  X(stop_deceleration, stop_deceleration, "rad/s²", "a powered stop's deceleration to rest") \
+  X(hold_horizon, hold_horizon, "s", "the law's horizon while the desired path is still (0: one horizon)") \
+  X(estimator, estimator, "", "the estimation chain: paper or momentum") \
+  X(detector, detector, "", "its detector: paper (with the paper's estimator) or residual (with momentum)") \
+  X(on_partial, on_partial, "", "a partial fault (residual detector): compensate (τ / ĥ) or stop") \
+  X(momentum_velocity_bandwidth, momentum.velocity_bandwidth, "rad/s", "the kinematic filter's triple pole") \
+  X(momentum_span, momentum.span, "s", "length of a momentum row's interval") \
+  X(momentum_block, momentum.block, "s", "the interval's granularity") \
+  X(momentum_memory, momentum.memory, "s", "time constant of the least squares' forgetting") \
+  X(momentum_min_pivot, momentum.min_pivot, "", "smallest Jacobi-scaled Cholesky pivot accepted") \
+  X(momentum_max_relative_error, momentum.max_relative_error, "", "largest relative standard error of an accepted parameter") \
+  X(momentum_min_speed, momentum.min_speed, "rad/s", "RMS row norm below which a fit is not trusted (a still arm)") \
+  X(momentum_min_rows, momentum.min_rows, "s", "rows a fit needs after a (re)start") \
+  X(momentum_change_window, momentum.change_window, "s", "time constant of the rows' prediction-error test (a change of the arm)") \
+  X(momentum_change_threshold, momentum.change_threshold, "", "relative RMS prediction error, on both joints, that restarts the fits") \
+  X(momentum_change_floor, momentum.change_floor, "N m", "a row's torque integral counts as at least this times its span") \
+  X(momentum_change_ratio, momentum.change_ratio, "", "the prediction error must also be this many times its usual level") \
+  X(momentum_change_history, momentum.change_history, "s", "time constant of the prediction error's usual level") \
+  X(momentum_prior, momentum.prior, "", "relative standard deviation of the initial estimate as the fits' prior (0: none)") \
+  X(momentum_armature_sd, momentum.armature_sd, "kg m²", "prior standard deviation of joint 2's rotor inertia (0: not in the model)") \
+  X(residual_bandwidth, residual.bandwidth, "1/s", "the momentum observer's gain K") \
+  X(residual_window, residual.window, "s", "time constant of the hypothesis test's weighting") \
+  X(residual_confirm_time, residual.confirm_time, "s", "how long the test must hold before a flag") \
+  X(residual_partial_threshold, residual.partial_threshold, "", "a fitted gain below it is a fault") \
+  X(residual_total_threshold, residual.total_threshold, "", "a fitted gain below it is a total fault") \
+  X(residual_min_torque, residual.min_torque, "N m", "filtered torque below which a joint is not tested") \
+  X(residual_noise, residual.noise, "N m", "the residual's noise floor per joint") \
+  X(residual_noise_time, residual.noise_time, "s", "time constant of the residual's measured noise level") \
+  X(residual_model_error, residual.model_error, "", "the residual's expected spread grows by this times |τ|") \
+  X(residual_significance, residual.significance, "", "the fault fit's least mean square, in units of the noise") \
+  X(residual_explained, residual.explained, "", "share of the joint's residual energy the fault must explain") \
+  X(residual_quiet, residual.quiet, "", "the other joint's residual mean square allowed, in units of its noise") \
+  X(residual_payload_margin, residual.payload_margin, "", "the fault fit must leave this many times less energy than a payload or a friction change") \
+  X(residual_friction_width, residual.friction_width, "rad/s", "the friction hypothesis' smooth-sign width (0: no such hypothesis)") \
+  X(residual_refine_time, residual.refine_time, "s", "time constant of the fault-size fit after a flag") \
+  X(residual_refit_wait, residual.refit_wait, "s", "the longest the test waits for both re-fits after a restart of the fits") \
+  X(residual_ratio_agreement, residual.ratio_agreement, "", "structural test: relative agreement of the fits' c2 and c3 ratios")
 
 // The momentum chain: the momentum estimator with the residual detector, for
 // real encoders, and a softer hold at standstill; every other setting at its

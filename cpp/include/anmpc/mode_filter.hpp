@@ -34,13 +34,14 @@ ANMPC_NAMESPACE_BEGIN
 enum class ModeMethod : std::uint8_t { exact, grid };
 constexpr const char* mode_method_names[] = {"exact", "grid"};
 
+// Each member's unit and meaning: ANMPC_CONFIG_FIELDS (controller_config.hpp).
 struct ModeFilterConfig {
-  int window = 200;     // N: the last N produced estimates
-  int min_fill = 50;    // until then the filter reports its prior
-  Real trim = 0.1;    // quantile cut at each end of the window
+  int window = 200;
+  int min_fill = 50;
+  Real trim = 0.1;
   int bins = 8;
   int levels = 3;
-  int stride = 1;       // recompute the mode every `stride` samples; 1 = every sample
+  int stride = 1;
   ModeMethod method = ModeMethod::exact;
 
   // bins^levels, the grid method's finest cells; saturates above 65536 (too many for it).

@@ -42,6 +42,7 @@
 
 ANMPC_NAMESPACE_BEGIN
 
+// Each member's unit and meaning: ANMPC_CONFIG_FIELDS (controller_config.hpp).
 struct MomentumConfig {
 #if defined(ANMPC_STATIC_MOMENTUM_BLOCKS)
   static constexpr int max_blocks = ANMPC_STATIC_MOMENTUM_BLOCKS;  // a microcontroller build's RAM
@@ -49,19 +50,19 @@ struct MomentumConfig {
   static constexpr int max_blocks = 64;
 #endif
 
-  Real velocity_bandwidth = 250.0;  // rad/s, the kinematic filter's poles
-  Real span = 0.2;                  // s, the length of a row's interval
-  Real block = 0.01;                // s, the interval's granularity
-  Real memory = 1.0;                // s, time constant of the least-squares forgetting
-  Real min_pivot = 1e-4;            // smallest Jacobi-scaled Cholesky pivot accepted
-  Real max_relative_error = 0.1;    // largest standard error of an accepted parameter, relative
-  Real min_speed = 0.05;            // rad/s: RMS row norm below which a fit is not trusted (rows of a still arm)
-  Real min_rows = 0.1;              // s of rows a fit needs after a (re)start
-  Real change_window = 0.05;        // s, time constant of the rows' prediction-error test
-  Real change_threshold = 0.2;      // relative RMS prediction error, on both joints, that restarts the fits
-  Real change_ratio = 10.0;         // and how many times its usual (slow) mean square it must be
-  Real change_history = 2.0;        // s, time constant of that usual level
-  Real change_floor = 0.05;         // N m: a row's torque integral counts as at least this times its span
+  Real velocity_bandwidth = 250.0;
+  Real span = 0.2;
+  Real block = 0.01;
+  Real memory = 1.0;
+  Real min_pivot = 1e-4;
+  Real max_relative_error = 0.1;
+  Real min_speed = 0.05;
+  Real min_rows = 0.1;
+  Real change_window = 0.05;
+  Real change_threshold = 0.2;
+  Real change_ratio = 10.0;
+  Real change_history = 2.0;
+  Real change_floor = 0.05;
   // Relative standard deviation of the initial estimate as a prior of the
   // fits, until the first change of the arm; 0: no prior (every parameter
   // must be pinned down by the rows alone, or the fit is not taken).

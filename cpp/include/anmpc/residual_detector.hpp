@@ -35,24 +35,25 @@ ANMPC_NAMESPACE_BEGIN
 enum class FaultKind : std::uint8_t { none, partial, total };
 constexpr const char* fault_kind_names[] = {"none", "partial", "total"};
 
+// Each member's unit and meaning: ANMPC_CONFIG_FIELDS (controller_config.hpp).
 struct ResidualConfig {
-  Real bandwidth = 100.0;        // 1/s, the observer gain K
-  Real window = 0.03;            // s, time constant of the hypothesis test's weighting
-  Real confirm_time = 0.005;     // s the test must hold before a flag
-  Real partial_threshold = 0.8;  // a fitted gain below it is a fault
-  Real total_threshold = 0.3;    // and below this one a total fault (compensating it would need over 3x the torque)
-  Real min_torque = 0.1;         // N m, filtered torque below which a joint is not tested
-  Vec2 noise{0.01, 0.004};         // N m, the residual's noise floor per joint (see docs/design.md)
-  Real noise_time = 2.0;         // s, time constant of the residual's measured noise level
-  Real model_error = 0.03;       // relative model error: the residual's expected spread grows by this times |tau|
-  Real significance = 6.0;       // fault fit's mean square, in units of the noise
-  Real explained = 0.6;          // share of the joint's residual energy the fault must explain
-  Real quiet = 16.0;             // the other joint's residual mean square allowed, in units of its noise
-  Real payload_margin = 3.0;     // the fault fit must leave this many times less energy than a payload (or a friction change)
-  Real friction_width = 0.0;     // rad/s, the smooth sign's width of the friction hypothesis; 0: no such hypothesis
-  Real refine_time = 0.5;        // s, time constant of the fault-size fit after a flag
-  Real refit_wait = 1.0;         // s the test waits at most, after a restart of the fits, for both re-fits
-  Real ratio_agreement = 0.05;   // structural test: c2 and c3 ratios must agree within this, relative
+  Real bandwidth = 100.0;
+  Real window = 0.03;
+  Real confirm_time = 0.005;
+  Real partial_threshold = 0.8;
+  Real total_threshold = 0.3;
+  Real min_torque = 0.1;
+  Vec2 noise{0.01, 0.004};
+  Real noise_time = 2.0;
+  Real model_error = 0.03;
+  Real significance = 6.0;
+  Real explained = 0.6;
+  Real quiet = 16.0;
+  Real payload_margin = 3.0;
+  Real friction_width = 0.0;
+  Real refine_time = 0.5;
+  Real refit_wait = 1.0;
+  Real ratio_agreement = 0.05;
 };
 
 class ResidualDetector {
