@@ -50,7 +50,7 @@ def test_config_run_writes_a_folder_that_repeats_itself(tmp_path):
     a = anmpc.SimResult.from_npz(tmp_path / "a" / "result.npz")
     b = anmpc.SimResult.from_npz(tmp_path / "b" / "result.npz")
     np.testing.assert_array_equal(a.tau, b.tau)
-    assert a.scenario.controller.estimator == "momentum" and a.scenario.sensor.counts_per_rev == 65536
+    assert a.scenario.controller.chain == "momentum" and a.scenario.sensor.counts_per_rev == 65536
     assert (tmp_path / "a" / "metrics.json").read_text() == (tmp_path / "b" / "metrics.json").read_text()
 
 

@@ -26,7 +26,8 @@ def test_defaults_are_spec_values():
 def test_momentum_chain_is_the_cores():
     # Every field of the Python preset, converted, equals the C++ momentum_chain_config().
     python_side = anmpc.ControllerConfig.momentum_chain()
-    assert (python_side.estimator, python_side.detector, python_side.hold_horizon) == ("momentum", "residual", 0.15)
+    assert (python_side.chain, python_side.hold_horizon) == ("momentum", 0.15)
+    assert python_side == anmpc.ControllerConfig(chain="momentum")  # one way to build it
     core, converted = anmpc._core.momentum_chain_config(), python_side.to_core()
     for field in dataclasses.fields(anmpc.ControllerConfig):
         assert np.array_equal(np.asarray(getattr(converted, field.name)), np.asarray(getattr(core, field.name))), field.name
@@ -113,3 +114,24 @@ def test_the_settings_page_is_current_and_covers_every_setting():
     assert documented == list(anmpc._core.config_fields)
     for name in anmpc._core.config_fields:
         assert f"| `{name}` |" in page
+
+
+def test_the_chain_is_chosen_once_and_the_old_pair_still_works_for_a_release():
+    """`chain` replaces estimator and detector, which had to agree; a config of
+    the momentum chain takes that chain's defaults (config.CHAIN_DEFAULTS)."""
+    by_chain = {f.name for f in dataclasses.fields(anmpc.ControllerConfig) if f.default is anmpc.config.BY_CHAIN}
+    assert by_chain == set(anmpc.config.CHAIN_DEFAULTS["paper"]) == set(anmpc.config.CHAIN_DEFAULTS["momentum"])
+    paper = anmpc.ControllerConfig()
+    assert {name: getattr(paper, name) for name in by_chain} == anmpc.config.CHAIN_DEFAULTS["paper"]
+    assert anmpc.ControllerConfig(chain="momentum", hold_horizon=0.3).hold_horizon == 0.3  # given beats the chain's
+    with pytest.warns(DeprecationWarning) as warned:
+        old = anmpc.ControllerConfig(estimator="momentum", detector="residual")
+    assert [str(w.message).split(";")[0] for w in warned] == ["estimator is now chain", "detector is now chain"]
+    assert old == anmpc.ControllerConfig.momentum_chain()
+    with pytest.warns(DeprecationWarning, match="^detector is now chain"):
+        assert old.detector == "residual"
+    with pytest.warns(DeprecationWarning) as warned, pytest.raises(ValueError, match="^detector: 'paper' does not go"):
+        anmpc.ControllerConfig(estimator="momentum", detector="paper")
+    assert len(warned) == 2
+    with pytest.warns(DeprecationWarning), pytest.raises(ValueError, match="^estimator: must be one of"):
+        anmpc.ControllerConfig(estimator="kalman")

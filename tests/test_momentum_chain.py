@@ -233,10 +233,8 @@ def test_controller_reports_the_chain():
 
 
 @pytest.mark.parametrize("kwargs, field", [
-    (dict(estimator="momentum"), "detector"),
-    (dict(detector="residual"), "detector"),
-    (dict(estimator="kalman"), "estimator"),
-    (dict(estimator="momentum", detector="residual", differentiation="exact"), "differentiation"),
+    (dict(chain="kalman"), "chain"),
+    (dict(chain="momentum", differentiation="exact"), "differentiation"),
     (dict(momentum_velocity_bandwidth=0.0), "momentum_velocity_bandwidth"),
     (dict(momentum_span=0.001), "momentum_span"),
     (dict(residual_partial_threshold=1.0), "residual_partial_threshold"),

@@ -119,8 +119,7 @@ void expose_enums(py::module_& m) {
   expose_enum<FaultKind>(m, "FaultKind", fault_kind_names, "enum.IntEnum");
   expose_enum<Sigmoid>(m, "Sigmoid", sigmoid_names, "enum.Enum");
   expose_enum<Differentiation>(m, "Differentiation", differentiation_names, "enum.Enum");
-  expose_enum<Estimator>(m, "Estimator", estimator_names, "enum.Enum");
-  expose_enum<Detector>(m, "Detector", detector_names, "enum.Enum");
+  expose_enum<ChainKind>(m, "ChainKind", chain_kind_names, "enum.Enum");
   expose_enum<OnPartial>(m, "OnPartial", on_partial_names, "enum.Enum");
   expose_enum<OnLostTracking>(m, "OnLostTracking", on_lost_tracking_names, "enum.Enum");
   expose_enum<Pairing>(m, "Pairing", pairing_names, "enum.Enum");

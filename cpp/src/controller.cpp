@@ -47,7 +47,7 @@ Controller::Controller(const ControllerConfig& config, const ArmParams& initial_
 
 Controller::Chain Controller::make_chain(const ControllerConfig& config, const ArmModel& model,
                                          const ArmParams& initial_estimate) {
-  if (config.estimator == Estimator::momentum) {
+  if (config.chain == ChainKind::momentum) {
     return Chain(std::in_place_type<MomentumChain>, config, model, initial_estimate);
   }
   return Chain(std::in_place_type<PaperChain>, config, initial_estimate);

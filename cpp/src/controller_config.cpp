@@ -46,7 +46,7 @@ void check_mode_filter(const ControllerConfig& c, Checker& rules) noexcept {
 #if defined(ANMPC_STATIC_WINDOW)
   // The buffers' capacities are fixed at build time (storage.hpp); the
   // momentum chain uses no mode filter.
-  const bool filtered = c.estimator == Estimator::paper;
+  const bool filtered = c.chain == ChainKind::paper;
   rules.require(!filtered || m.window <= static_cast<int>(static_window), "mode_window",
                 "must be <= ANMPC_STATIC_WINDOW, the capacity this build was made with", m.window);
   rules.require(!filtered || (m.method == ModeMethod::grid ? m.grid_cells() <= 65536 &&
@@ -99,13 +99,9 @@ void check_limits(const ControllerConfig& c, Checker& rules) noexcept {
                 c.stop_deceleration);
 }
 
-// The chain: estimator and detector go together.
+// The chain's own needs.
 void check_chain(const ControllerConfig& c, Checker& rules) noexcept {
-  const bool momentum_chain = c.estimator == Estimator::momentum;
-  rules.require(momentum_chain == (c.detector == Detector::residual), "detector",
-                "'residual' goes with estimator='momentum', 'paper' with estimator='paper'",
-                static_cast<Real>(c.detector));
-  rules.require(!momentum_chain || c.differentiation == Differentiation::backward,
+  rules.require(c.chain != ChainKind::momentum || c.differentiation == Differentiation::backward,
                 "differentiation", "the momentum chain estimates velocity itself: needs 'backward'",
                 static_cast<Real>(c.differentiation));
 }
@@ -113,7 +109,7 @@ void check_chain(const ControllerConfig& c, Checker& rules) noexcept {
 void check_momentum(const ControllerConfig& c, Checker& rules) noexcept {
 #if defined(ANMPC_STATIC_MOMENTUM_BLOCKS)
   // A build's block ring bounds only the chain that uses it.
-  const bool ring_used = c.estimator == Estimator::momentum;
+  const bool ring_used = c.chain == ChainKind::momentum;
 #else
   const bool ring_used = true;
 #endif
@@ -204,8 +200,7 @@ Issue check(const ControllerConfig& c) noexcept {
 
 ControllerConfig momentum_chain_config() noexcept {
   ControllerConfig config;
-  config.estimator = Estimator::momentum;
-  config.detector = Detector::residual;
+  config.chain = ChainKind::momentum;
   config.hold_horizon = 0.15;  // s
   config.on_lost_tracking = OnLostTracking::stop;
   // The initial estimate as the fits' prior, 20 % per parameter: about the

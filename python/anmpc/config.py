@@ -22,8 +22,7 @@ _CORE_ENUMS = {
     "differentiation": _core.Differentiation,
     "sigmoid": _core.Sigmoid,
     "on_fault": _core.OnFault,
-    "estimator": _core.Estimator,
-    "detector": _core.Detector,
+    "chain": _core.ChainKind,
     "on_partial": _core.OnPartial,
     "on_lost_tracking": _core.OnLostTracking,
     "mode_method": _core.ModeMethod,
@@ -64,11 +63,32 @@ RENAMED = {
 }
 
 
+# The chain was chosen by two settings that had to agree; it is `chain` now.
+# Their values, and the chain each chose:
+CHAIN_SETTINGS = {"estimator": {"paper": "paper", "momentum": "momentum"},
+                  "detector": {"paper": "paper", "residual": "momentum"}}
+
+
+def _chain_from(key: str, value, settings: Mapping[str, Any], chosen: Dict[str, Any], where: str) -> None:
+    """An old chain setting into `chosen["chain"]`, checked against the chain given otherwise."""
+    warnings.warn(f"{where}{key} is now {where}chain; the old name goes in the next release",
+                  DeprecationWarning, stacklevel=4)
+    if value not in CHAIN_SETTINGS[key]:
+        raise ValueError(f"{where}{key}: must be one of {tuple(CHAIN_SETTINGS[key])}, got {value!r}")
+    chain = CHAIN_SETTINGS[key][value]
+    if chosen.get("chain", settings.get("chain", chain)) != chain:
+        raise ValueError(f"{where}{key}: {value!r} does not go with chain {chosen.get('chain', settings.get('chain'))!r}")
+    chosen["chain"] = chain
+
+
 def renamed(settings: Mapping[str, Any], where: str = "") -> Dict[str, Any]:
     """`settings` with every old name replaced by its new one (a DeprecationWarning
     each); an old name given with its new one too is a ValueError."""
     out: Dict[str, Any] = {}
     for key, value in settings.items():
+        if key in CHAIN_SETTINGS:
+            _chain_from(key, value, settings, out, where)
+            continue
         new = RENAMED.get(key)
         if new is not None:
             warnings.warn(f"{where}{key} is now {where}{new}; the old name goes in the next release",
@@ -103,6 +123,16 @@ def _as_int(name: str, value) -> int:
     ):
         raise ValueError(f"{name}: needs a whole number, got {value!r}")
     return int(value)
+
+
+class _ByChain:
+    """The default of a setting whose default is the chain's (CHAIN_DEFAULTS)."""
+
+    def __repr__(self) -> str:
+        return "<the chain's default>"
+
+
+BY_CHAIN: Any = _ByChain()
 
 
 @dataclasses.dataclass(frozen=True)
@@ -144,20 +174,19 @@ class ControllerConfig:
     excitation_amplitude: Pair = tuple(_CORE.excitation_amplitude)  # type: ignore[assignment]
     excitation_frequency: float = _CORE.excitation_frequency
     excitation_duration: float = _CORE.excitation_duration
-    on_lost_tracking: str = _CORE.on_lost_tracking.name
-    tau_max: Union[None, float, Pair] = None  # the core's (inf, inf)
-    theta_min: Pair = tuple(_CORE.theta_min)  # type: ignore[assignment]
-    theta_max: Pair = tuple(_CORE.theta_max)  # type: ignore[assignment]
-    velocity_max: Union[None, float, Pair] = None  # the core's (inf, inf)
-    stop: str = _CORE.stop.name
+    on_lost_tracking: str = BY_CHAIN  # type: ignore[assignment]
+    tau_max: Union[None, float, Pair] = BY_CHAIN  # type: ignore[assignment]
+    theta_min: Pair = BY_CHAIN  # type: ignore[assignment]
+    theta_max: Pair = BY_CHAIN  # type: ignore[assignment]
+    velocity_max: Union[None, float, Pair] = BY_CHAIN  # type: ignore[assignment]
+    stop: str = BY_CHAIN  # type: ignore[assignment]
     stop_deceleration: float = _CORE.stop_deceleration
 
     # The estimation and detection chain: ("paper", "paper") or ("momentum",
     # "residual"); docs/design.md describes both. The momentum chain's times
     # are in seconds, so they hold for any dt.
-    hold_horizon: float = _CORE.hold_horizon
-    estimator: str = _CORE.estimator.name
-    detector: str = _CORE.detector.name
+    hold_horizon: float = BY_CHAIN  # type: ignore[assignment]
+    chain: str = _CORE.chain.name
     on_partial: str = _CORE.on_partial.name
     momentum_velocity_bandwidth: float = _CORE.momentum_velocity_bandwidth
     momentum_span: float = _CORE.momentum_span
@@ -172,7 +201,7 @@ class ControllerConfig:
     momentum_change_floor: float = _CORE.momentum_change_floor
     momentum_change_ratio: float = _CORE.momentum_change_ratio
     momentum_change_history: float = _CORE.momentum_change_history
-    momentum_prior: float = _CORE.momentum_prior
+    momentum_prior: float = BY_CHAIN  # type: ignore[assignment]
     momentum_armature_sd: float = _CORE.momentum_armature_sd
     residual_bandwidth: float = _CORE.residual_bandwidth
     residual_window: float = _CORE.residual_window
@@ -187,12 +216,17 @@ class ControllerConfig:
     residual_explained: float = _CORE.residual_explained
     residual_quiet: float = _CORE.residual_quiet
     residual_payload_margin: float = _CORE.residual_payload_margin
-    residual_friction_width: float = _CORE.residual_friction_width
+    residual_friction_width: float = BY_CHAIN  # type: ignore[assignment]
     residual_refine_time: float = _CORE.residual_refine_time
     residual_refit_wait: float = _CORE.residual_refit_wait
     residual_ratio_agreement: float = _CORE.residual_ratio_agreement
 
     def __post_init__(self) -> None:
+        if self.chain not in _CHOICES["chain"]:
+            raise ValueError(f"chain: must be one of {_CHOICES['chain']}, got {self.chain!r}")
+        for name, value in CHAIN_DEFAULTS[self.chain].items():
+            if getattr(self, name) is BY_CHAIN:
+                object.__setattr__(self, name, value)
         if self.horizon is None:
             # What scales with the period: the law looks as far ahead in time at any dt.
             horizon_time = _CORE.horizon * _CORE.dt
@@ -238,6 +272,10 @@ class ControllerConfig:
 
     def __getattr__(self, name: str):
         # Only for names that are not fields: the renamed ones, for one release.
+        if name in CHAIN_SETTINGS:
+            warnings.warn(f"{name} is now chain; the old name goes in the next release",
+                          DeprecationWarning, stacklevel=2)
+            return next(v for v, chain in CHAIN_SETTINGS[name].items() if chain == self.chain)
         if name not in RENAMED:
             raise AttributeError(f"'ControllerConfig' has no attribute {name!r}")
         warnings.warn(f"{name} is now {RENAMED[name]}; the old name goes in the next release",
@@ -249,10 +287,10 @@ class ControllerConfig:
 
     @classmethod
     def momentum_chain(cls, **changes) -> "ControllerConfig":
-        """The momentum estimator with the residual detector, for real encoders,
-        with a softer hold at standstill (MOMENTUM_CHAIN; docs/design.md). Every
-        setting is in seconds, the horizon too (unless given), so it holds at any `dt`."""
-        return cls(**{**MOMENTUM_CHAIN, **renamed(changes)})
+        """`ControllerConfig(chain="momentum", **changes)`: the momentum chain
+        for real encoders, with its own defaults (CHAIN_DEFAULTS; docs/design.md).
+        Every setting is in seconds, the horizon too (unless given), so it holds at any `dt`."""
+        return cls(**{"chain": "momentum", **renamed(changes)})
 
 
 def _accepting_old_names(init):
@@ -266,21 +304,30 @@ def _accepting_old_names(init):
 ControllerConfig.__init__ = _accepting_old_names(ControllerConfig.__init__)  # type: ignore[method-assign]
 
 
-def _settings_apart(core: _core.CoreConfig) -> dict:
-    """The fields where `core` differs from the core's defaults, as ControllerConfig takes them."""
-    settings = {}
-    for field in dataclasses.fields(ControllerConfig):
-        value = getattr(core, field.name)
-        if np.array_equal(np.asarray(value), np.asarray(getattr(_CORE, field.name))):
-            continue
-        if field.name in _CORE_ENUMS:
-            value = value.name
-        elif field.name in _PAIRS or field.name in _BOUNDS:
-            value = tuple(float(v) for v in value)
-        settings[field.name] = value
-    return settings
+def _python_value(name: str, value):
+    """A core setting's value as ControllerConfig holds it."""
+    if name in _CORE_ENUMS:
+        return value.name
+    if name in _BOUNDS:
+        return None if np.isinf(value).all() else tuple(float(v) for v in value)
+    if name in _PAIRS:
+        return tuple(float(v) for v in value)
+    return value
 
 
-# The settings that make the momentum chain (its estimator and detector, and the
-# law's horizon while holding still), as the core's momentum_chain_config() sets them.
-MOMENTUM_CHAIN = _settings_apart(_core.momentum_chain_config())
+def _chain_defaults() -> Dict[str, Dict[str, Any]]:
+    """Per chain, the defaults of the settings the core's momentum_chain_config()
+    sets apart from the paper's: the real-sensor chain's own defaults."""
+    momentum = _core.momentum_chain_config()
+    apart = [name for name in _core.config_fields if name != "chain"
+             and not np.array_equal(np.asarray(getattr(momentum, name)), np.asarray(getattr(_CORE, name)))]
+    return {"paper": {name: _python_value(name, getattr(_CORE, name)) for name in apart},
+            "momentum": {name: _python_value(name, getattr(momentum, name)) for name in apart}}
+
+
+# The settings whose default is the chain's (their fields default to BY_CHAIN):
+# ControllerConfig(chain="momentum") is the real-sensor preset, and so is
+# ControllerConfig.momentum_chain().
+CHAIN_DEFAULTS = _chain_defaults()
+# What the momentum chain sets apart from the paper's defaults.
+MOMENTUM_CHAIN = {"chain": "momentum", **CHAIN_DEFAULTS["momentum"]}

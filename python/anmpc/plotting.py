@@ -148,7 +148,7 @@ def plot_estimate(result: SimResult, param: str, ax=None, joint: Optional[int] =
 
 
 def _is_paper_detector(result: SimResult) -> bool:
-    return result.scenario is None or result.scenario.controller.detector == "paper"
+    return result.scenario is None or result.scenario.controller.chain == "paper"
 
 
 def plot_statistic(result: SimResult, joint: int, ax=None):

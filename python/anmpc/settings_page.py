@@ -6,7 +6,7 @@ declaration of them (ANMPC_CONFIG_FIELDS, cpp/include/anmpc/controller_config.hp
 from __future__ import annotations
 
 from . import _core
-from .config import MOMENTUM_CHAIN, RENAMED, ControllerConfig
+from .config import CHAIN_SETTINGS, MOMENTUM_CHAIN, RENAMED, ControllerConfig
 
 HEADER = """# Settings
 
@@ -38,7 +38,8 @@ def markdown() -> str:
     for name, unit, doc in _core.config_field_docs:
         preset = _cell(MOMENTUM_CHAIN[name]) if name in MOMENTUM_CHAIN else ""
         rows.append(f"| `{name}` | {unit} | {_cell(getattr(defaults, name))} | {preset} | {doc} |")
-    renamed = ", ".join(f"`{old}` → `{new}`" for old, new in RENAMED.items())
+    renamed = ", ".join([f"`{old}` → `{new}`" for old, new in RENAMED.items()]
+                        + [f"`{old}` → `chain`" for old in CHAIN_SETTINGS])
     footer = (f"\nRenamed on 2026-12-18 (the old names still work until the next release, with a "
               f"DeprecationWarning): {renamed}.\n")
     return HEADER + "\n".join(rows) + "\n" + footer

@@ -23,13 +23,11 @@ constexpr const char* pairing_names[] = {"average", "lag1"};
 // joints as `stop` says, stop_faulted brings them to rest and holds the pose.
 enum class OnFault { stop_all, stop_faulted };
 constexpr const char* on_fault_names[] = {"stop_all", "stop_faulted"};
-// The two estimation and detection chains (docs/design.md): the paper's
-// (backward differences, window solve, mode filter, V test) and the momentum
-// chain (kinematic filter, momentum regressor, residual test).
-enum class Estimator { paper, momentum };
-constexpr const char* estimator_names[] = {"paper", "momentum"};
-enum class Detector { paper, residual };
-constexpr const char* detector_names[] = {"paper", "residual"};
+// The estimation and detection chain, chosen once (docs/design.md): the
+// paper's (backward differences, window solve, mode filter, V test) or the
+// momentum chain (kinematic filter, momentum regressor, residual test).
+enum class ChainKind { paper, momentum };
+constexpr const char* chain_kind_names[] = {"paper", "momentum"};
 // What a partial fault (residual detector) leads to.
 enum class OnPartial { compensate, stop };
 constexpr const char* on_partial_names[] = {"compensate", "stop"};
@@ -85,8 +83,7 @@ struct ControllerConfig {
 
   Real hold_horizon = 0.0;
 
-  Estimator estimator = Estimator::paper;
-  Detector detector = Detector::paper;
+  ChainKind chain = ChainKind::paper;
   OnPartial on_partial = OnPartial::compensate;
   MomentumConfig momentum{};
   ResidualConfig residual{};
@@ -135,8 +132,7 @@ struct ControllerConfig {
   X(stop, stop, "", "how a safe stop stops the working joints: torque_off, controlled or hold") \
   X(stop_deceleration, stop_deceleration, "rad/s²", "a powered stop's deceleration to rest") \
   X(hold_horizon, hold_horizon, "s", "the law's horizon while the desired path is still (0: one horizon)") \
-  X(estimator, estimator, "", "the estimation chain: paper or momentum") \
-  X(detector, detector, "", "its detector: paper (with the paper's estimator) or residual (with momentum)") \
+  X(chain, chain, "", "the estimation and detection chain: paper or momentum (the real-sensor chain)") \
   X(on_partial, on_partial, "", "a partial fault (residual detector): compensate (τ / ĥ) or stop") \
   X(momentum_velocity_bandwidth, momentum.velocity_bandwidth, "rad/s", "the kinematic filter's triple pole") \
   X(momentum_span, momentum.span, "s", "length of a momentum row's interval") \
