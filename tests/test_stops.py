@@ -154,3 +154,15 @@ def test_the_real_time_step_clips_a_desired_angle_beyond_the_limits_and_stops():
 def test_bad_limits_are_refused_naming_the_field(settings, match):
     with pytest.raises(ValueError, match=f"^{match}"):
         anmpc.ControllerConfig(**settings)
+
+
+def test_deactivate_ends_a_powered_stop():
+    """The host takes the arm: a hold under way gives zero torque from there on."""
+    controller = anmpc.Controller(anmpc.ControllerConfig(theta_min=(-1.0, -1.0), theta_max=(1.0, 1.0), stop="hold"))
+    for k in range(50):
+        controller.step(k * 1e-3, [0.0, 0.0], [0.0, 0.0], [0.0, 0.0])
+    controller.step(0.05, [0.01, 0.0], [2.0, 0.0], [2.0, 0.0])  # beyond the limits: a held stop
+    assert controller.info.stop_phase[0] in (anmpc.StopPhase.braking, anmpc.StopPhase.holding)
+    np.testing.assert_array_equal(controller.deactivate(), 0.0)
+    np.testing.assert_array_equal(controller.step(0.051, [0.02, 0.0], [0.0, 0.0], [0.0, 0.0]), 0.0)
+    assert controller.reason == anmpc.StopReason.inactive

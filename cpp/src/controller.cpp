@@ -64,7 +64,6 @@ void Controller::reset() noexcept {
   torque_lag2_.setZero();
   last_time_ = 0.0;
   has_stepped_ = false;
-  stop_begun_ = false;
   if (built_invalid_) supervisor_.stop(StopReason::invalid_config);  // latched for good
   info_.mode = supervisor_.mode();
   info_.reason = supervisor_.reason();
@@ -93,6 +92,7 @@ Issue Controller::activate(const ArmParams& initial_estimate) noexcept {
 
 Vec2 Controller::deactivate() noexcept {
   supervisor_.deactivate();
+  end_powered_stop();  // the host has taken the arm: nothing drives it from here
   info_.mode = supervisor_.mode();
   info_.reason = supervisor_.reason();
   return Vec2::Zero();
@@ -111,7 +111,7 @@ bool Controller::accept_input(Real t, const Vec2& theta, const Vec2& desired,
   const bool stopped = supervisor_.mode() == Mode::safe_stop;
   // A stop latched outside a step (deactivate, an invalid config, the last
   // step's torque) has no trusted measurement to brake by: torque off.
-  if (stopped && !stop_begun_) end_powered_stop();
+  if (stopped && !stop_begun()) end_powered_stop();
   StopReason bad_measurement = StopReason::none;
   if (stopped && !powered_stop()) {
     // Nothing below runs: no estimate is produced, so none is reported.
@@ -137,7 +137,7 @@ bool Controller::accept_input(Real t, const Vec2& theta, const Vec2& desired,
   if (supervisor_.mode() != Mode::safe_stop) return true;
   info_.status_p1 = info_.status_p2 = EstimateStatus::stopped;
   // A stop latched just now by the desired path's checks begins this step.
-  if (!stop_begun_ || powered_stop()) return true;
+  if (!stop_begun() || powered_stop()) return true;
   info_.reference.setConstant(std::numeric_limits<Real>::quiet_NaN());
   return false;
 }

@@ -37,7 +37,6 @@ bool measurement_trusted(StopReason reason) noexcept {
 }  // namespace
 
 void Controller::begin_stop(Real t) noexcept {
-  stop_begun_ = true;
   // stop_faulted keeps the healthy joint's actuator on: it comes to rest and
   // holds the pose instead of tracking a path the limp link makes impossible.
   const bool faulted_only = supervisor_.reason() == StopReason::actuator_fault &&
@@ -68,7 +67,6 @@ void Controller::settle_stop(Real t) noexcept {
 }
 
 bool Controller::powered_stop() const noexcept {
-  if (!stop_begun_) return false;
   for (const StopPhase phase : info_.stop_phase) {
     if (phase == StopPhase::braking || phase == StopPhase::holding) return true;
   }
@@ -76,12 +74,11 @@ bool Controller::powered_stop() const noexcept {
 }
 
 void Controller::end_powered_stop() noexcept {
-  stop_begun_ = true;
   info_.stop_phase = {StopPhase::off, StopPhase::off};
 }
 
 Vec2 Controller::stop_torque(Real t, const ElbowAngle& elbow) noexcept {
-  if (!stop_begun_) begin_stop(t);
+  if (!stop_begun()) begin_stop(t);
   settle_stop(t);
   const bool off0 = info_.stop_phase[0] == StopPhase::off;
   const bool off1 = info_.stop_phase[1] == StopPhase::off;

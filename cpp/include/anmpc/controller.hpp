@@ -132,6 +132,9 @@ class Controller {
   void settle_stop(Real t) noexcept;
   // A stop under way with a joint still driven: the measurement is still read.
   bool powered_stop() const noexcept;
+  // Whether this SAFE_STOP's stop has begun (its joints' phases are set): a
+  // stop latched outside a step has not.
+  bool stop_begun() const noexcept { return info_.stop_phase[0] != StopPhase::none; }
   void end_powered_stop() noexcept;
   Vec2 finish(Vec2 torque) noexcept;
   JointLimits limits() const noexcept { return JointLimits(config_); }
@@ -144,7 +147,6 @@ class Controller {
   ReferenceGovernor governor_;
   StopPath stop_path_;
   StopCategory stop_category_ = StopCategory::torque_off;  // the stop under way's
-  bool stop_begun_ = false;
   Real last_moving_ = 0.0;  // the stop's last step with a joint faster than its rest speed
 
   Measurement measurement_;

@@ -51,11 +51,9 @@ class Supervisor {
   // Chooses the mode of this step. `estimates_produced` counts, since reset,
   // the steps in which both estimators produced an estimate.
   // `fault_stop`: a flagged fault that stops the arm. `fault_flagged`: a joint
-  // is flagged but the arm goes on (the other joint tracks, or a partial
-  // fault is compensated); then lost tracking stops the arm instead of
-  // exciting it: excitation needs both joints' estimators, and would drive
-  // the healthy joint for ever. The caller leaves out of `error` and
-  // `velocity` the joints whose torque it has switched off.
+  // is flagged but the arm goes on (a partial fault is compensated); then
+  // lost tracking stops the arm instead of exciting it: excitation needs both
+  // joints' estimators, and would drive the arm on a joint it cannot trust.
   Mode update(Real t, const Vec2& error, const Vec2& velocity, bool fault_stop,
               bool fault_flagged, std::int64_t estimates_produced) noexcept;
 
