@@ -228,7 +228,7 @@ bool Controller::excitation_keeps_to_limits() const noexcept {
   // Where each joint would come to rest if braked now at stop_deceleration.
   const Vec2& v = measurement_.velocity;
   const Vec2 rest = measurement_.theta + v.cwiseProduct(v.cwiseAbs()) / (2.0 * config_.stop_deceleration);
-  return limits().inside(rest) && (v.cwiseAbs().array() <= config_.velocity_max.array()).all();
+  return limits().inside(rest) && (v.cwiseAbs().array() <= limits().velocity_max.array()).all();
 }
 
 Vec2 Controller::law_torque(const Vec2& desired, const Vec2& desired_ahead, const ElbowAngle& elbow,

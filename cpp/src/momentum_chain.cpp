@@ -8,9 +8,10 @@ namespace {
 
 // Joint 1's row describes a whole arm (c1, c2, c3 and mu1): physical when that
 // arm is, whatever mu2. Joint 2's row (c2, c3, mu2) fits some physical arm
-// whenever c2 > 0 and mu2 >= 0 (any c3 with a large enough c1), and a2 >= 0.
+// whenever c2 > 0 and mu2 >= 0 (any c3 with a large enough c1); its a2 is
+// projected onto a2 >= 0 before (with_armature_projected).
 bool physical_row1(const Vec4& p1) noexcept { return ArmParams{p1(0), p1(1), p1(2), p1(3), 0.0}.is_physical(); }
-bool physical_row2(const Vec4& p2) noexcept { return p2.allFinite() && p2(0) > 0.0 && p2(2) >= 0.0 && p2(3) >= 0.0; }
+bool physical_row2(const Vec4& p2) noexcept { return p2.allFinite() && p2(0) > 0.0 && p2(2) >= 0.0; }
 
 // Joint 2's fit with a2 projected onto the physical set: a negative rotor
 // inertia (the noise about a zero prior mean) is zero.
