@@ -86,6 +86,7 @@ set(ANMPC_REALTIME_SOURCES
   cpp/src/stop_path.cpp
   cpp/src/supervisor.cpp
   cpp/src/paper_chain.cpp
+  cpp/src/delivered_torque.cpp
   cpp/src/momentum_chain.cpp
   cpp/src/controller.cpp
   cpp/src/controller_stop.cpp

@@ -3,8 +3,8 @@
     python bench/real_arm_targets.py --runs 10000 --first-seed 30000 --out bench/out/targets
 
 Sweeps seeds first-seed..first-seed+runs-1 of scenarios.random(family="mixed",
-fault="any", effects="realistic", initial_error=0.3, sensor=Encoder(2^16, seed))
-with ControllerConfig.momentum_chain(), keeping the rows in OUT/chunks as they
+fault="any", effects="realistic", initial_error=0.3, sensor=Encoder(2^16, seed),
+known_actuator=1) with ControllerConfig.momentum_chain(), keeping the rows in OUT/chunks as they
 finish (an interrupted run resumes there), then prints one Markdown table:
 each target, what was measured, and whether it is met (by how much if not).
 The paper scenario's two targets are measured on their own runs.
@@ -80,10 +80,13 @@ def main():
     parser.add_argument("--runs", type=int, default=10000)
     parser.add_argument("--first-seed", type=int, default=30000, help="the first scenario seed")
     parser.add_argument("--out", type=pathlib.Path, required=True)
+    parser.add_argument("--known-actuator", type=float, default=1.0, metavar="F",
+                        help="the model holds the drawn torque delay and F times the drawn lag "
+                             "(default 1: the actuator identified, as a user configures it)")
     args = parser.parse_args()
     chain = anmpc.ControllerConfig.momentum_chain()
     runs = [anmpc.scenarios.random(seed, controller=chain, effects="realistic", initial_error=0.3,
-                                   sensor=anmpc.Encoder(counts_per_rev=2**16, seed=seed))
+                                   known_actuator=args.known_actuator, sensor=anmpc.Encoder(counts_per_rev=2**16, seed=seed))
             for seed in range(args.first_seed, args.first_seed + args.runs)]
     table = sweeps.sweep(runs, progress=False, checkpoint=args.out / "chunks")
     sweeps.write(table, args.out, figures=False)

@@ -1,7 +1,8 @@
 """The fault-detection table over random scenarios, per sensor (README, "Sweeps").
 
     python bench/sweep_table.py --runs 1000 --out bench/out/sweeps [--chain momentum] [--controller '{"mode_window": 100}']
-        [--first-seed 1000] [--initial-error 0.3] [--effects realistic] [--sensor "2^16 counts/rev" ...]
+        [--first-seed 1000] [--initial-error 0.3] [--effects realistic] [--known-actuator 1]
+        [--sensor "2^16 counts/rev" ...]
 
 For each sensor (ideal, 2^16 and 2^12 counts/rev, sigma = 1e-6 rad of noise) it
 sweeps seeds first-seed..first-seed+runs-1 of scenarios.random(family="mixed",
@@ -48,6 +49,8 @@ def main():
     parser.add_argument("--sensor", action="append", choices=list(SENSORS), help="these sensors only")
     parser.add_argument("--effects", choices=anmpc.scenarios.EFFECTS, default="none",
                         help="the arm: ideal, or a real arm's effects drawn per run")
+    parser.add_argument("--known-actuator", type=float, default=None, metavar="F",
+                        help="the model holds the drawn torque delay and F times the drawn lag (1: known)")
     args = parser.parse_args()
     chain = anmpc.config.MOMENTUM_CHAIN if args.chain == "momentum" else {}
     config = anmpc.ControllerConfig(**{**chain, **json.loads(args.controller)})
@@ -55,7 +58,7 @@ def main():
     print(RULE)
     for name in args.sensor or SENSORS:
         runs = [anmpc.scenarios.random(seed, controller=config, initial_error=args.initial_error, effects=args.effects,
-                                       sensor=anmpc.Encoder(seed=seed, **SENSORS[name]))
+                                       known_actuator=args.known_actuator, sensor=anmpc.Encoder(seed=seed, **SENSORS[name]))
                 for seed in range(args.first_seed, args.first_seed + args.runs)]
         table = sweeps.sweep(runs, progress=False)
         sweeps.write(table, args.out / folder_name(name))

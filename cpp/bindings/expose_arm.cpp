@@ -53,6 +53,9 @@ void expose_model(py::module_& m) {
   guarded_class<ArmModel>(m, "CoreArmModel", "The arm's fixed part, as the core holds it (anmpc.ArmModel).")
       .def(py::init<>())
       .def_readwrite("link1_length", &ArmModel::link1_length)
+      .def_readwrite("actuator_lag", &ArmModel::actuator_lag)
+      .def_readwrite("torque_delay", &ArmModel::torque_delay)
+      .def_readonly_static("max_torque_delay", &ArmModel::max_torque_delay)
       .def("validation_error", [](const ArmModel& model) { return validation_error(model); },
            "'' when valid, else 'field: rule'.")
       .def("__reduce__", refuse_pickle("pickle the anmpc.ArmModel it was built from"));

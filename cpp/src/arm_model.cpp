@@ -34,6 +34,12 @@ Issue check(const ArmModel& model) noexcept {
   if (!(std::isfinite(model.link1_length) && model.link1_length > 0.0)) {
     return {"link1_length", "must be finite and > 0", model.link1_length};
   }
+  if (!(std::isfinite(model.actuator_lag) && model.actuator_lag >= 0.0)) {
+    return {"actuator_lag", "must be finite and >= 0", model.actuator_lag};
+  }
+  if (model.torque_delay < 0 || model.torque_delay > ArmModel::max_torque_delay) {
+    return {"torque_delay", "must be in [0, 4] periods", Real(model.torque_delay)};
+  }
   return {};
 }
 

@@ -8,6 +8,7 @@ from typing import Optional, Tuple, Union
 import numpy as np
 
 from . import _core
+from .arm_model import ArmModel
 from .config import ControllerConfig, Pair, _as_int, _is_number
 from .metrics import PARAM_NAMES
 from .scenario import ActuatorFault, ParamChange, Scenario
@@ -121,6 +122,7 @@ def random(
     controller: Optional[ControllerConfig] = None,
     initial_error: float = 0.0,
     effects: Union[str, PlantEffects] = "none",
+    known_actuator: Optional[float] = None,
 ) -> Scenario:
     """A random scenario, a pure function of its arguments; `scenario.meta`
     records what was drawn.
@@ -142,7 +144,11 @@ def random(
     inertia 0-0.02 kg m^2 per joint, a base tilted 0-3 degrees in a uniform
     direction (Table II's masses, and a payload's weight while it is held), an
     actuator lag of 0-3 ms, a delay of 0 or 1 period and torque noise of
-    0-0.02 N m; the draws in meta (effect_*).
+    0-0.02 N m; the draws in meta (effect_*). known_actuator: None (the
+    controller's model holds an ideal actuator), or f >= 0: its model
+    (`ArmModel`) holds the plant's torque delay and f times its actuator lag,
+    1 for an actuator identified right, 2 or 0.5 for a lag misjudged 2x; in
+    meta (model_actuator_lag, model_torque_delay).
     """
     seed = _as_int("seed", seed)
     if seed < 0:
@@ -154,9 +160,12 @@ def random(
         raise ValueError(f"duration: a fault needs duration > {earliest + margin} s (got {duration})")
     if not (_is_number(initial_error) and 0.0 <= initial_error <= 0.9):
         raise ValueError(f"initial_error: must be in [0, 0.9] (got {initial_error!r})")
+    if known_actuator is not None and not (_is_number(known_actuator) and known_actuator >= 0.0):
+        raise ValueError(f"known_actuator: needs None or a number >= 0 (got {known_actuator!r})")
     config = controller if controller is not None else ControllerConfig()
     initial = _initial_estimate(seed, float(initial_error))
     plant_effects, pull = _plant_effects(seed, effects)
+    model = _model_of(plant_effects, known_actuator)
     rng = np.random.default_rng(seed)
     if family == "mixed":
         family = FAMILIES[rng.integers(len(FAMILIES))]
@@ -166,6 +175,7 @@ def random(
                 fault="none", fault_joint=0, fault_time=None, fault_gain=1.0,
                 initial_error=float(initial_error), effects=effects if isinstance(effects, str) else "given",
                 **{f"effect_{k}": v for k, v in _effect_draws(plant_effects).items()},
+                model_actuator_lag=model.actuator_lag, model_torque_delay=model.torque_delay,
                 **{f"initial_{name}": float(v) for name, v in zip(PARAM_NAMES, initial.to_array())})
 
     events = _payload_events(rng, duration, meta, lambda m, r: _payload_gravity(plant_effects, pull, m, r))
@@ -179,7 +189,16 @@ def random(
     events.sort(key=lambda e: e.t)
     return Scenario(duration=duration, dt=config.dt, controller=config, desired=desired,
                     events=tuple(events), sensor=sensor, initial_estimate=initial,
-                    effects=None if plant_effects == PlantEffects() else plant_effects, meta=meta)
+                    effects=None if plant_effects == PlantEffects() else plant_effects,
+                    model=None if model == ArmModel() else model, meta=meta)
+
+
+def _model_of(effects: PlantEffects, known_actuator: Optional[float]) -> ArmModel:
+    """The controller's arm model: Table II's, with the plant's actuator
+    (its lag times `known_actuator`) where it is known."""
+    if known_actuator is None:
+        return ArmModel()
+    return ArmModel(actuator_lag=known_actuator * effects.actuator_lag, torque_delay=effects.torque_delay)
 
 
 def _initial_estimate(seed: int, error: float) -> ArmParams:

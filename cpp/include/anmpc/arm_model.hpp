@@ -45,6 +45,14 @@ struct ArmModel {
   // hold it, and the momentum chain's point-mass payload hypothesis needs it
   // (a mass m at s on link 2 adds m s^2 to c2 and m l1 s to c3).
   Real link1_length = 0.243;
+  // The actuator between the command and the joint (docs/design.md §12, "The
+  // actuator in the model"): s, a first-order lag from the command to the
+  // delivered torque, and periods, a whole-period delay (the command emitted
+  // at k acts over period k + torque_delay). Zero: the paper's ideal actuator.
+  Real actuator_lag = 0.0;
+  int torque_delay = 0;
+  // The longest delay a controller's model holds (its delay line is static).
+  static constexpr int max_torque_delay = 4;
 };
 
 // The fields' names in messages, in the order c1, c2, c3, mu1, mu2.
@@ -53,7 +61,8 @@ constexpr ParamNames param_names = {"c1", "c2", "c3", "mu1", "mu2"};
 
 // No issue when the parameters are physical; `names` name the fields.
 Issue check(const ArmParams& params, const ParamNames& names = param_names) noexcept;
-// No issue when link 1's length is finite and > 0.
+// No issue when link 1's length is finite and > 0, the lag finite and >= 0
+// and the delay within [0, max_torque_delay].
 Issue check(const ArmModel& model) noexcept;
 
 // cos and sin of theta2, computed once: every configuration-dependent term of
