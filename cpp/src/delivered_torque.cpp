@@ -22,6 +22,7 @@ DeliveredTorque::DeliveredTorque(const ArmModel& model, Real dt) noexcept : dela
   const LagOverPeriod lag = lag_over_period(model.actuator_lag, dt);
   decay_ = lag.decay;
   mean_weight_ = lag.mean_weight;
+  reset();
 }
 
 void DeliveredTorque::reset() noexcept {

@@ -29,7 +29,7 @@ class DeliveredTorque {
   // is u + (d - u) mean_weight_.
   Real decay_;
   Real mean_weight_;
-  std::array<Vec2, ArmModel::max_torque_delay> pending_{};  // the commands not yet acting, oldest at next_
+  std::array<Vec2, ArmModel::max_torque_delay> pending_;  // the commands not yet acting, oldest at next_
   int next_ = 0;
   Vec2 delivered_ = Vec2::Zero();  // the lag's state at the start of the next period
 };
