@@ -31,10 +31,10 @@ bool ArmParams::operator==(const ArmParams& o) const noexcept {
 }
 
 Issue check(const ArmModel& model) noexcept {
-  if (!(std::isfinite(model.link1_length) && model.link1_length > 0.0)) {
+  if (!finite_positive(model.link1_length)) {
     return {"link1_length", "must be finite and > 0", model.link1_length};
   }
-  if (!(std::isfinite(model.actuator_lag) && model.actuator_lag >= 0.0)) {
+  if (!finite_non_negative(model.actuator_lag)) {
     return {"actuator_lag", "must be finite and >= 0", model.actuator_lag};
   }
   if (model.torque_delay < 0 || model.torque_delay > ArmModel::max_torque_delay) {

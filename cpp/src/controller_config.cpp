@@ -9,8 +9,6 @@ namespace {
 
 constexpr Real pi = 3.14159265358979323846;
 
-bool finite_positive(Real x) noexcept { return std::isfinite(x) && x > 0.0; }
-bool positive_or_unbounded(Real x) noexcept { return x > 0.0 && !std::isnan(x); }
 
 // The rules by part of the config, in the order check() applies them (the
 // first rule broken is the one reported).
@@ -176,6 +174,8 @@ void check_residual(const ControllerConfig& c, Checker& rules) noexcept {
                 "must be finite and >= 1", r.payload_margin);
   rules.require(std::isfinite(r.friction_width) && r.friction_width >= 0.0, "residual_friction_width",
                 "must be finite and >= 0", r.friction_width);
+  rules.require_pair(finite_non_negative(r.static_torque(0)), finite_non_negative(r.static_torque(1)),
+                     "residual_static_torque", "must be finite and >= 0", r.static_torque);
   rules.require(finite_positive(r.refine_time), "residual_refine_time", "must be finite and > 0",
                 r.refine_time);
   rules.require(std::isfinite(r.refit_wait) && r.refit_wait >= 0.0, "residual_refit_wait",
@@ -213,6 +213,14 @@ ControllerConfig momentum_chain_config() noexcept {
   // missed (0-999: 24 more of 592; docs/momentum.md). 0.05 rad/s: a few times the velocity estimate's
   // noise at rest at 2^16 counts/rev; 0.01 and 0.2 did as well on 0-199.
   config.residual.friction_width = 0.05;
+  // Static friction and a tilted base's weight hold a joint with a torque
+  // the model lacks, and a joint that does not move under it reads as a
+  // total fault (r = -tau): a residual within 0.3 N m, the realistic draws'
+  // largest static friction (0.2) and hold against a 3-degree tilt (0.1), is
+  // no fault (docs/design.md §12, "Static forces"). Realistic arms from
+  // +-30 %, held-out seeds 10000-10999: 235 -> 142 false alarms in 1,000;
+  // the ideal arm pays 24 of 582 partial faults more missed.
+  config.residual.static_torque = Vec2(0.3, 0.3);
   // The torque limited to the excitation's amplitude, the largest the
   // supervisor drives the arm with: a law made unstable by a wrong model and
   // a lag commanded thousands of N m before the stop on lost tracking

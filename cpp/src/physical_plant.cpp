@@ -11,8 +11,6 @@ namespace {
 
 constexpr std::uint64_t plant_stream = std::uint64_t{1} << 63;  // the noise counters' top bit
 
-bool finite_non_negative(Real x) noexcept { return std::isfinite(x) && x >= 0.0; }
-bool positive_or_unbounded(Real x) noexcept { return x > 0.0 && !std::isnan(x); }
 
 Real sign(Real x) noexcept { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 

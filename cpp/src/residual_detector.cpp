@@ -175,7 +175,11 @@ void ResidualDetector::test(int j) noexcept {
   const Sums& other = sums_[1 - i];
   statistic_(j) = 0.0;
   bool holds = false;
-  if (std::fabs(filtered_torque_(j)) >= config_.min_torque && own.tt > 0.0) {
+  // A residual within what unmodelled static forces can hold a joint with
+  // (static friction, a tilted base's weight) is no evidence of a fault: a
+  // joint they hold still under its torque reads as a total fault.
+  const bool beyond_static = std::fabs(residual_(j)) >= config_.static_torque(j);
+  if (beyond_static && std::fabs(filtered_torque_(j)) >= config_.min_torque && own.tt > 0.0) {
     const Real g = own.rt / own.tt;
     const Real explained = own.rt * g;  // energy the fault fit removes, noise units
     const bool significant = explained >= config_.significance * own.weight;  // mean square

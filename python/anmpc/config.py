@@ -30,7 +30,7 @@ _CORE_ENUMS = {
 }
 _CHOICES = {name: tuple(enum.__members__) for name, enum in _CORE_ENUMS.items()}
 _PAIRS = ("t_max", "t_min", "beta", "v_threshold", "excitation_amplitude", "theta_min", "theta_max",
-          "residual_noise")
+          "residual_noise", "residual_static_torque")
 # Bounds per joint that None leaves off (the core's inf) and a number sets for both joints.
 _BOUNDS = ("tau_max", "velocity_max")
 _INTS = ("horizon", "mode_window", "mode_min_fill", "mode_bins", "mode_levels", "mode_stride",
@@ -217,6 +217,7 @@ class ControllerConfig:
     residual_quiet: float = _CORE.residual_quiet
     residual_payload_margin: float = _CORE.residual_payload_margin
     residual_friction_width: float = BY_CHAIN  # type: ignore[assignment]
+    residual_static_torque: Pair = BY_CHAIN  # type: ignore[assignment]
     residual_refine_time: float = _CORE.residual_refine_time
     residual_refit_wait: float = _CORE.residual_refit_wait
     residual_ratio_agreement: float = _CORE.residual_ratio_agreement

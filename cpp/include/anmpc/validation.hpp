@@ -3,10 +3,17 @@
 // (validation_messages.hpp); microcontroller builds read the fields.
 #pragma once
 
+#include <cmath>
+
 #include "anmpc/precision.hpp"
 #include "anmpc/types.hpp"
 
 ANMPC_NAMESPACE_BEGIN
+
+// The rules' common tests.
+inline bool finite_positive(Real x) noexcept { return std::isfinite(x) && x > 0.0; }
+inline bool finite_non_negative(Real x) noexcept { return std::isfinite(x) && x >= 0.0; }
+inline bool positive_or_unbounded(Real x) noexcept { return x > 0.0 && !std::isnan(x); }
 
 struct Issue {
   const char* field = nullptr;  // as Python names it, e.g. "mode_bins"; nullptr: no issue
