@@ -155,7 +155,7 @@ Vec2 Controller::advance(Real t, const Vec2& desired, const Vec2& desired_ahead)
 
 template <class C>
 void Controller::estimate_and_detect(C& chain, const ElbowAngle& elbow) noexcept {
-  const ChainStep step{initial_estimate_, measurement_, elbow, torque_lag1_, torque_lag2_};
+  const ChainStep step{config_, initial_estimate_, measurement_, elbow, torque_lag1_, torque_lag2_};
   chain.estimate(step, info_);
   if (info_.status_p1 == EstimateStatus::ok && info_.status_p2 == EstimateStatus::ok) ++estimates_produced_;
   const Vec4 p1 = chain.law_p1();

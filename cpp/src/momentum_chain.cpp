@@ -112,12 +112,13 @@ void MomentumChain::estimate(const ChainStep& step, StepInfo& info) noexcept {
 
 void MomentumChain::detect(const ChainStep& step, const Vec4&, const Vec3&, StepInfo& info) noexcept {
   residual_.update(step.measurement, step.elbow, law_p1(), law_p2(), fitted_terms(), torque_filter_.estimate().theta,
-                   refit_wait_ == 0);
+                   refit_wait_ == 0, step.config.residual);
   // Only fits of this arm, not P2 standing in for P1 after a restart.
   if (refit_wait_ == 0 && refitted_[0] && refitted_[1]) {
     // A fit that has absorbed its joint's fault holds c / h: scaled back by
     // h it is the arm's model again, for the residual and the law.
-    const int flagged = residual_.compare_fits(fitted_p1_.segment<2>(1), fitted_p2_.head<2>());
+    const int flagged = residual_.compare_fits(fitted_p1_.segment<2>(1), fitted_p2_.head<2>(),
+                                                   step.config.residual);
     // (A gain of zero would scale it to no arm at all: then it stays.)
     if (flagged == 0 && residual_.h_hat()(0) > 0.0) fitted_p1_ *= residual_.h_hat()(0);
     if (flagged == 1 && residual_.h_hat()(1) > 0.0) fitted_p2_ *= residual_.h_hat()(1);

@@ -31,7 +31,6 @@ ResidualDetector::ResidualDetector(Real dt, Real link1_length, const ResidualCon
       refine_decay_(std::exp(-dt / c.refine_time)),
       noise_decay_(std::exp(-dt / c.noise_time)),
       confirm_steps_(std::max(1, static_cast<int>(std::lround(c.confirm_time / dt)))),
-      config_(c),
       link1_(link1_length) {}
 
 void ResidualDetector::reset() noexcept {
@@ -54,9 +53,9 @@ void ResidualDetector::reset() noexcept {
   noise_weight_ = 0.0;
 }
 
-Vec2 ResidualDetector::noise() const noexcept {
-  if (!(noise_weight_ > 0.0)) return config_.noise;
-  return (noise_energy_ / noise_weight_).cwiseSqrt().cwiseMax(config_.noise);
+Vec2 ResidualDetector::noise(const ResidualConfig& config) const noexcept {
+  if (!(noise_weight_ > 0.0)) return config.noise;
+  return (noise_energy_ / noise_weight_).cwiseSqrt().cwiseMax(config.noise);
 }
 
 auto ResidualDetector::direction_momenta(const ElbowAngle& elbow, const Vec2& v) const noexcept
@@ -76,7 +75,7 @@ auto ResidualDetector::direction_momenta(const ElbowAngle& elbow, const Vec2& v)
 
 void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, const Vec4& p1,
                               const Vec3& p2, const JointTerms& terms, const Vec2& commanded,
-                              bool models_current) noexcept {
+                              bool models_current, const ResidualConfig& config) noexcept {
   const std::array<Momentum, basis> directions = direction_momenta(elbow, m.velocity);
   if (!primed_) {
     previous_ = m;
@@ -97,9 +96,9 @@ void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, con
   const Vec2 rate(rate_of(model1)(0), rate_of(model2)(1) + armature_rate);
   residual_ = decay_ * residual_ + gain * (rate - commanded);
   filtered_torque_ = decay_ * filtered_torque_ + gain * commanded;
-  if (config_.friction_width > 0.0) {
+  if (config.friction_width > 0.0) {
     // The friction's torque over the period, by the trapezoidal rule as beta.
-    const Real w = config_.friction_width;
+    const Real w = config.friction_width;
     const Vec2 sign(smooth_sign(previous_.velocity(0), w) + smooth_sign(m.velocity(0), w),
                     smooth_sign(previous_.velocity(1), w) + smooth_sign(m.velocity(1), w));
     filtered_sign_ = decay_ * filtered_sign_ + (0.5 * gain) * sign;
@@ -113,12 +112,12 @@ void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, con
   previous_elbow_ = elbow;
   previous_directions_ = directions;
 
-  accumulate();
+  accumulate(config);
   tested_gain_.setConstant(std::numeric_limits<Real>::quiet_NaN());
   for (int j = 0; j < 2; ++j) {
     if (kind_[static_cast<std::size_t>(j)] == FaultKind::none) {
       if (models_current) {
-        test(j);
+        test(j, config);
       } else {
         statistic_(j) = 0.0;
         streak_[static_cast<std::size_t>(j)] = 0;
@@ -132,15 +131,15 @@ void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, con
       }
       // A partial fault whose refined size falls below the total threshold
       // becomes total (never the other way: a stop is not undone).
-      if (h_hat_(j) < config_.total_threshold) kind_[static_cast<std::size_t>(j)] = FaultKind::total;
+      if (h_hat_(j) < config.total_threshold) kind_[static_cast<std::size_t>(j)] = FaultKind::total;
     }
   }
 }
 
-void ResidualDetector::accumulate() noexcept {
+void ResidualDetector::accumulate(const ResidualConfig& config) noexcept {
   // The residual's usual level, measured while no joint is flagged; the test
   // reads everything in its units, so a coarser encoder needs no retuning.
-  const Vec2 noise_level = noise();
+  const Vec2 noise_level = noise(config);
   if (!any_fault()) {
     // Winsorized at 4 sigma: a fault's residual may raise the level by
     // under 1 % per period, while a noisier sensor is learned within seconds.
@@ -151,7 +150,7 @@ void ResidualDetector::accumulate() noexcept {
   for (int j = 0; j < 2; ++j) {
     Sums& s = sums_[static_cast<std::size_t>(j)];
     // The expected spread: sensor noise, and a model error that grows with the torque.
-    const Real spread = hypotenuse(noise_level(j), config_.model_error * std::fabs(filtered_torque_(j)));
+    const Real spread = hypotenuse(noise_level(j), config.model_error * std::fabs(filtered_torque_(j)));
     spread_(j) = spread;
     const Real inv_noise = 1.0 / spread;
     const Real r = residual_(j) * inv_noise;
@@ -169,7 +168,7 @@ void ResidualDetector::accumulate() noexcept {
   }
 }
 
-void ResidualDetector::test(int j) noexcept {
+void ResidualDetector::test(int j, const ResidualConfig& config) noexcept {
   const auto i = static_cast<std::size_t>(j);
   const Sums& own = sums_[i];
   const Sums& other = sums_[1 - i];
@@ -178,27 +177,28 @@ void ResidualDetector::test(int j) noexcept {
   // A residual within what unmodelled static forces can hold a joint with
   // (static friction, a tilted base's weight) is no evidence of a fault: a
   // joint they hold still under its torque reads as a total fault.
-  const bool beyond_static = std::fabs(residual_(j)) >= config_.static_torque(j);
-  if (beyond_static && std::fabs(filtered_torque_(j)) >= config_.min_torque && own.tt > 0.0) {
+  const bool beyond_static = std::fabs(residual_(j)) >= config.static_torque(j);
+  if (beyond_static && std::fabs(filtered_torque_(j)) >= config.min_torque && own.tt > 0.0) {
     const Real g = own.rt / own.tt;
     const Real explained = own.rt * g;  // energy the fault fit removes, noise units
-    const bool significant = explained >= config_.significance * own.weight;  // mean square
-    const bool explains = explained >= config_.explained * own.rr;
-    const bool quiet = other.rr <= config_.quiet * other.weight;
+    const bool significant = explained >= config.significance * own.weight;  // mean square
+    const bool explains = explained >= config.explained * own.rr;
+    const bool quiet = other.rr <= config.quiet * other.weight;
     const Real h = 1.0 + g;
     tested_gain_(j) = h;
     // The payload fits, the test's costliest part, only when the rest holds.
-    if (significant && explains && quiet && beats_friction(own, explained) &&
-        beats_every_payload(own, other, explained)) {
-      statistic_(j) = (1.0 - h) / (1.0 - config_.partial_threshold);
-      holds = h < config_.partial_threshold;
+    if (significant && explains && quiet && beats_friction(own, explained, config) &&
+        beats_every_payload(own, other, explained, config)) {
+      statistic_(j) = (1.0 - h) / (1.0 - config.partial_threshold);
+      holds = h < config.partial_threshold;
     }
   }
   streak_[i] = holds ? saturating_increment(streak_[i]) : 0;
-  if (streak_[i] >= confirm_steps_) flag(j, 1.0 + own.rt / own.tt);
+  if (streak_[i] >= confirm_steps_) flag(j, 1.0 + own.rt / own.tt, config);
 }
 
-bool ResidualDetector::beats_every_payload(const Sums& own, const Sums& other, Real explained) const noexcept {
+bool ResidualDetector::beats_every_payload(const Sums& own, const Sums& other, Real explained,
+                                           const ResidualConfig& config) const noexcept {
   const Real total = own.rr + other.rr;
   Real payload_best = 0.0;
   const Vec3 rw = own.rw + other.rw;
@@ -210,43 +210,43 @@ bool ResidualDetector::beats_every_payload(const Sums& own, const Sums& other, R
     const Real den = alpha.dot(ww * alpha);
     if (den > 0.0) payload_best = std::max(payload_best, alpha.dot(rw) * alpha.dot(rw) / den);
   }
-  return total - payload_best >= config_.payload_margin * (total - explained);
+  return total - payload_best >= config.payload_margin * (total - explained);
 }
 
-bool ResidualDetector::beats_friction(const Sums& own, Real explained) const noexcept {
-  if (!(config_.friction_width > 0.0) || !(own.ss > 0.0)) return true;
+bool ResidualDetector::beats_friction(const Sums& own, Real explained, const ResidualConfig& config) const noexcept {
+  if (!(config.friction_width > 0.0) || !(own.ss > 0.0)) return true;
   const Real friction_explained = own.rs * own.rs / own.ss;
-  return own.rr - friction_explained >= config_.payload_margin * (own.rr - explained);
+  return own.rr - friction_explained >= config.payload_margin * (own.rr - explained);
 }
 
-void ResidualDetector::flag(int j, Real h) noexcept {
+void ResidualDetector::flag(int j, Real h, const ResidualConfig& config) noexcept {
   const auto i = static_cast<std::size_t>(j);
   h_hat_(j) = std::clamp(h, 0.0, 1.0);
-  kind_[i] = h_hat_(j) < config_.total_threshold ? FaultKind::total : FaultKind::partial;
+  kind_[i] = h_hat_(j) < config.total_threshold ? FaultKind::total : FaultKind::partial;
   // The refinement starts from the flag's estimate, weighted as a test
   // window of samples at the smallest tested torque. Started from the flag's
   // single sample r tau instead, a flag near a torque reversal is refined
   // from a few noisy ratios, which can swing below total_threshold and stop
   // the arm for good.
-  const Real prior = config_.min_torque * config_.min_torque / (1.0 - window_decay_);
+  const Real prior = config.min_torque * config.min_torque / (1.0 - window_decay_);
   refine_tt_[i] = prior;
   refine_rt_[i] = (h_hat_(j) - 1.0) * prior;
 }
 
-int ResidualDetector::compare_fits(const Vec2& shared1, const Vec2& shared2) noexcept {
+int ResidualDetector::compare_fits(const Vec2& shared1, const Vec2& shared2, const ResidualConfig& config) noexcept {
   if (!(shared1.minCoeff() > 0.0 && shared2.minCoeff() > 0.0)) return -1;
   // ratio > 1: joint 2's fit is the larger, so joint 2 lost torque (and vice versa).
   const Vec2 ratio = shared2.cwiseQuotient(shared1);
   const Real mean = 0.5 * (ratio(0) + ratio(1));
-  const bool agree = std::fabs(ratio(0) - ratio(1)) <= config_.ratio_agreement * mean;
+  const bool agree = std::fabs(ratio(0) - ratio(1)) <= config.ratio_agreement * mean;
   for (int j = 0; j < 2; ++j) {
     const auto i = static_cast<std::size_t>(j);
     const Real h = j == 1 ? 1.0 / mean : mean;
-    const bool holds = agree && h < config_.partial_threshold && kind_[i] == FaultKind::none &&
+    const bool holds = agree && h < config.partial_threshold && kind_[i] == FaultKind::none &&
                        kind_[1 - i] == FaultKind::none;
     structural_streak_[i] = holds ? saturating_increment(structural_streak_[i]) : 0;
     if (structural_streak_[i] >= confirm_steps_) {
-      flag(j, h);
+      flag(j, h, config);
       return j;
     }
   }

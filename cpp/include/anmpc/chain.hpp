@@ -64,6 +64,7 @@ struct StepInfo {
 
 // The step's inputs a chain reads.
 struct ChainStep {
+  const ControllerConfig& config;  // the controller's settings, held once
   const ArmParams& initial_estimate;  // the controller's, which a chain restarts from
   const Measurement& measurement;
   const ElbowAngle& elbow;

@@ -35,20 +35,19 @@ class KinematicFilter {
   const Measurement& update(const Vec2& theta) noexcept {
     if (!primed_) {
       // At rest at the first reading.
-      angle_ = theta;
+      estimate_.theta = theta;
       step_velocity_.setZero();
       half_step_acceleration_.setZero();
       primed_ = true;
     } else {
       // Predict one period ahead, in units of the angle: x = (theta, v dt, a dt^2 / 2).
-      const Vec2 predicted = angle_ + step_velocity_ + half_step_acceleration_;
+      const Vec2 predicted = estimate_.theta + step_velocity_ + half_step_acceleration_;
       const Vec2 predicted_velocity = step_velocity_ + 2.0 * half_step_acceleration_;
       const Vec2 innovation = theta - predicted;
-      angle_ = predicted + gain_angle_ * innovation;
+      estimate_.theta = predicted + gain_angle_ * innovation;
       step_velocity_ = predicted_velocity + gain_velocity_ * innovation;
       half_step_acceleration_ += gain_acceleration_ * innovation;
     }
-    estimate_.theta = angle_;
     estimate_.velocity = step_velocity_ / dt_;
     estimate_.acceleration = 2.0 * half_step_acceleration_ / (dt_ * dt_);
     return estimate_;
@@ -60,7 +59,7 @@ class KinematicFilter {
   Real dt_;
   Real gain_angle_, gain_velocity_, gain_acceleration_;
   bool primed_ = false;
-  Vec2 angle_ = Vec2::Zero();
+  // The state (theta, v dt, a dt^2 / 2): the filtered angle is the estimate's.
   Vec2 step_velocity_ = Vec2::Zero();
   Vec2 half_step_acceleration_ = Vec2::Zero();
   Measurement estimate_;

@@ -59,6 +59,9 @@ struct ResidualConfig {
 
 class ResidualDetector {
  public:
+  // `config` gives the detector its time constants; its thresholds are read
+  // from the config each call passes (the controller's, held once: a copy
+  // here would cost the microcontroller image 160 B of its 8 KB).
   ResidualDetector(Real dt, Real link1_length, const ResidualConfig& config) noexcept;
 
   void reset() noexcept;
@@ -71,7 +74,8 @@ class ResidualDetector {
   // re-fitted both joints) suspends the test: a residual on a stale model
   // reads the change itself as a fault. `elbow` is the trig of estimate.theta(1).
   void update(const Measurement& estimate, const ElbowAngle& elbow, const Vec4& p1, const Vec3& p2,
-              const JointTerms& terms, const Vec2& commanded, bool models_current) noexcept;
+              const JointTerms& terms, const Vec2& commanded, bool models_current,
+              const ResidualConfig& config) noexcept;
 
   // The slow, structural test: both joints' fits estimate c2 and c3, and a
   // fault on joint i scales joint i's fit by 1 / h_i, while a payload moves
@@ -79,7 +83,7 @@ class ResidualDetector {
   // current; flags joint 2 (1) when its (c2, c3) exceed joint 1's (2's) by
   // the same ratio 1 / h, with h below partial_threshold, for confirm_time.
   // Returns the index of the joint it flagged, or -1.
-  int compare_fits(const Vec2& shared1, const Vec2& shared2) noexcept;
+  int compare_fits(const Vec2& shared1, const Vec2& shared2, const ResidualConfig& config) noexcept;
 
   const Vec2& residual() const noexcept { return residual_; }
   const Vec2& h_hat() const noexcept { return h_hat_; }
@@ -92,8 +96,6 @@ class ResidualDetector {
   // models not current, or already flagged).
   const Vec2& spread() const noexcept { return spread_; }
   const Vec2& tested_gain() const noexcept { return tested_gain_; }
-  // The residual's noise level per joint used to scale the test (N m).
-  Vec2 noise() const noexcept;
   bool fault(int joint_index) const noexcept { return kind_[joint_index] != FaultKind::none; }
   bool any_fault() const noexcept { return fault(0) || fault(1); }
   FaultKind kind(int joint_index) const noexcept { return kind_[joint_index]; }
@@ -113,15 +115,18 @@ class ResidualDetector {
   };
 
   // The residual's noise level and the test window's sums, this sample's.
-  void accumulate() noexcept;
-  void test(int joint) noexcept;
+  void accumulate(const ResidualConfig& config) noexcept;
+  void test(int joint, const ResidualConfig& config) noexcept;
+  // The residual's noise level per joint used to scale the test (N m).
+  Vec2 noise(const ResidualConfig& config) const noexcept;
   // Whether the fault fit on `own`'s joint leaves payload_margin times less
   // residual energy than a point mass at the best of the grid's positions.
-  bool beats_every_payload(const Sums& own, const Sums& other, Real explained) const noexcept;
+  bool beats_every_payload(const Sums& own, const Sums& other, Real explained,
+                           const ResidualConfig& config) const noexcept;
   // Whether it leaves payload_margin times less than a change of the joint's
   // friction (always, without the friction hypothesis).
-  bool beats_friction(const Sums& own, Real explained) const noexcept;
-  void flag(int joint, Real h) noexcept;
+  bool beats_friction(const Sums& own, Real explained, const ResidualConfig& config) const noexcept;
+  void flag(int joint, Real h, const ResidualConfig& config) noexcept;
   // Row i of M(theta) dtheta, and the non-torque terms beta of dp/dt = h tau - beta.
   struct Momentum {
     Vec2 p = Vec2::Zero();
@@ -147,7 +152,6 @@ class ResidualDetector {
   Real refine_decay_;
   Real noise_decay_;
   int confirm_steps_;
-  ResidualConfig config_;
   Real link1_;
 
   bool primed_ = false;
