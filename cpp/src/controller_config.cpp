@@ -176,6 +176,8 @@ void check_residual(const ControllerConfig& c, Checker& rules) noexcept {
                 "must be finite and >= 0", r.friction_width);
   rules.require_pair(finite_non_negative(r.static_torque(0)), finite_non_negative(r.static_torque(1)),
                      "residual_static_torque", "must be finite and >= 0", r.static_torque);
+  rules.require(finite_non_negative(r.static_speed), "residual_static_speed", "must be finite and >= 0",
+                r.static_speed);
   rules.require(finite_positive(r.refine_time), "residual_refine_time", "must be finite and > 0",
                 r.refine_time);
   rules.require(std::isfinite(r.refit_wait) && r.refit_wait >= 0.0, "residual_refit_wait",
@@ -213,13 +215,12 @@ ControllerConfig momentum_chain_config() noexcept {
   // missed (0-999: 24 more of 592; docs/momentum.md). 0.05 rad/s: a few times the velocity estimate's
   // noise at rest at 2^16 counts/rev; 0.01 and 0.2 did as well on 0-199.
   config.residual.friction_width = 0.05;
-  // Static friction and a tilted base's weight hold a joint with a torque
-  // the model lacks, and a joint that does not move under it reads as a
-  // total fault (r = -tau): a residual within 0.3 N m, the realistic draws'
-  // largest static friction (0.2) and hold against a 3-degree tilt (0.1), is
-  // no fault (docs/design.md §12, "Static forces"). Realistic arms from
-  // +-30 %, held-out seeds 10000-10999: 235 -> 142 false alarms in 1,000;
-  // the ideal arm pays 24 of 582 partial faults more missed.
+  // Static friction and a tilted base's weight hold a joint at rest with a
+  // torque the model lacks, and a joint that does not move under it reads as
+  // a total fault (r = -tau): on a joint slower than residual_static_speed a
+  // residual within 0.3 N m, the realistic draws' largest static friction
+  // (0.2) and hold against a 3-degree tilt (0.1), is no fault (docs/design.md
+  // §12, "Static forces"; measured in docs/momentum.md).
   config.residual.static_torque = Vec2(0.3, 0.3);
   // The torque limited to the excitation's amplitude, the largest the
   // supervisor drives the arm with: a law made unstable by a wrong model and

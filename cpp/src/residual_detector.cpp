@@ -174,10 +174,12 @@ void ResidualDetector::test(int j, const ResidualConfig& config) noexcept {
   const Sums& other = sums_[1 - i];
   statistic_(j) = 0.0;
   bool holds = false;
-  // A residual within what unmodelled static forces can hold a joint with
-  // (static friction, a tilted base's weight) is no evidence of a fault: a
-  // joint they hold still under its torque reads as a total fault.
-  const bool beyond_static = std::fabs(residual_(j)) >= config.static_torque(j);
+  // On a joint at rest (or all but), a residual within what unmodelled static
+  // forces can hold it with (static friction, a tilted base's weight) is no
+  // evidence of a fault: a joint they hold still under its torque reads as a
+  // total fault. A moving joint's friction is the friction hypothesis'.
+  const bool at_rest = std::fabs(previous_.velocity(j)) < config.static_speed;
+  const bool beyond_static = !at_rest || std::fabs(residual_(j)) >= config.static_torque(j);
   if (beyond_static && std::fabs(filtered_torque_(j)) >= config.min_torque && own.tt > 0.0) {
     const Real g = own.rt / own.tt;
     const Real explained = own.rt * g;  // energy the fault fit removes, noise units

@@ -218,6 +218,7 @@ class ControllerConfig:
     residual_payload_margin: float = _CORE.residual_payload_margin
     residual_friction_width: float = BY_CHAIN  # type: ignore[assignment]
     residual_static_torque: Pair = BY_CHAIN  # type: ignore[assignment]
+    residual_static_speed: float = _CORE.residual_static_speed
     residual_refine_time: float = _CORE.residual_refine_time
     residual_refit_wait: float = _CORE.residual_refit_wait
     residual_ratio_agreement: float = _CORE.residual_ratio_agreement

@@ -163,7 +163,8 @@ struct ControllerConfig {
   X(residual_quiet, residual.quiet, "", "the other joint's residual mean square allowed, in units of its noise") \
   X(residual_payload_margin, residual.payload_margin, "", "the fault fit must leave this many times less energy than a payload or a friction change") \
   X(residual_friction_width, residual.friction_width, "rad/s", "the friction hypothesis' smooth-sign width (0: no such hypothesis)") \
-  X(residual_static_torque, residual.static_torque, "N m", "per joint: the most unmodelled static forces (static friction, a tilted base's weight) may hold a joint with; a residual within it is no fault (0: none)") \
+  X(residual_static_torque, residual.static_torque, "N m", "per joint: the most unmodelled static forces (static friction, a tilted base's weight) may hold a joint at rest with; a residual within it is no fault there (0: none)") \
+  X(residual_static_speed, residual.static_speed, "rad/s", "a joint slower than this is at rest for residual_static_torque") \
   X(residual_refine_time, residual.refine_time, "s", "time constant of the fault-size fit after a flag") \
   X(residual_refit_wait, residual.refit_wait, "s", "the longest the test waits for both re-fits after a restart of the fits") \
   X(residual_ratio_agreement, residual.ratio_agreement, "", "structural test: relative agreement of the fits' c2 and c3 ratios")

@@ -52,6 +52,7 @@ struct ResidualConfig {
   Real payload_margin = 3.0;
   Real friction_width = 0.0;
   Vec2 static_torque{0.0, 0.0};
+  Real static_speed = 0.3;
   Real refine_time = 0.5;
   Real refit_wait = 1.0;
   Real ratio_agreement = 0.05;
