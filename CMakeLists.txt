@@ -168,6 +168,7 @@ if(ANMPC_BUILD_TESTS)
   anmpc_add_core_test(physical_fits)
   anmpc_add_core_test(prior_fit)
   anmpc_add_core_test(delivered_torque)
+  anmpc_add_core_test(residual_static)
   # Both factorizations compiled alike: no fused multiply-adds in either.
   target_compile_options(test_small_lu PRIVATE ${ANMPC_FLOAT_OPTIONS})
   anmpc_add_core_test(elbow_shift)

@@ -1,5 +1,5 @@
-// libFuzzer harness: a ControllerConfig and a sequence of Controller::step
-// inputs, both from raw bytes. Invalid configs must be rejected by
+// libFuzzer harness: a ControllerConfig (either chain), an ArmModel and a
+// sequence of Controller::step inputs, all from raw bytes. Invalid configs must be rejected by
 // validation_error (never by a crash); for valid ones, every torque must be
 // finite and within tau_max, and SAFE_STOP must latch. Both step kinds are
 // called on both differentiation modes: the wrong kind must stop the arm.
@@ -38,8 +38,22 @@ void check(bool ok) {
   if (!ok) __builtin_trap();
 }
 
+// The arm's fixed part, its actuator included.
+ArmModel make_model(FuzzedDataProvider& in) {
+  ArmModel model;
+  model.link1_length = value(in, -0.1, 0.5);
+  model.actuator_lag = value(in, -1e-3, 5e-3);
+  model.torque_delay = in.ConsumeIntegralInRange(-1, ArmModel::max_torque_delay + 1);
+  return model;
+}
+
 ControllerConfig make_config(FuzzedDataProvider& in) {
-  ControllerConfig c;
+  // Either chain: the momentum chain with its static-force allowance drawn too.
+  ControllerConfig c = in.ConsumeBool() ? momentum_chain_config() : ControllerConfig{};
+  if (c.chain == ChainKind::momentum) {
+    c.residual.static_torque = pair(in, -0.1, 0.5);
+    c.residual.static_speed = value(in, -0.1, 1.0);
+  }
   c.horizon = in.ConsumeIntegralInRange(-2, 40);
   c.t_max = pair(in, -1.0, 20.0);
   c.t_min = pair(in, -1.0, 5.0);
@@ -82,9 +96,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const ControllerConfig config = make_config(in);
   const ArmParams estimate{value(in, -0.1, 0.2), value(in, -0.1, 0.1), value(in, -0.1, 0.1),
                            value(in, -0.1, 0.1), value(in, -0.1, 0.1)};
-  if (!validation_error(config).empty() || !validation_error(estimate).empty()) return 0;
+  const ArmModel model = make_model(in);
+  if (!validation_error(config).empty() || !validation_error(estimate).empty() || !validation_error(model).empty()) {
+    return 0;
+  }
 
-  Controller controller(config, estimate);
+  Controller controller(config, estimate, model);
   double t = 0.0;
   bool stopped = false;
   while (in.remaining_bytes() > 0) {
