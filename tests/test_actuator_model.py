@@ -4,8 +4,10 @@ naming the field, carried by scenario files and by scenarios.random's
 known_actuator. Its torque model is checked in C++ against the physical
 plant's actuator and the lag's closed form (cpp/tests/test_delivered_torque.cpp)."""
 
+import dataclasses
 import math
 
+import numpy as np
 import pytest
 
 import anmpc
@@ -45,3 +47,24 @@ def test_random_scenarios_give_the_model_the_plants_actuator_when_known():
         assert known.events == drawn.events and known.effects == drawn.effects  # the same run otherwise
     with pytest.raises(ValueError, match="^known_actuator: "):
         anmpc.scenarios.random(7, known_actuator=-1.0)
+
+
+def _residual_rms(effects=None, model=None):
+    # A 20 ms horizon: with the preset's 10 ms the law chatters under this lag,
+    # and the chatter, not the actuator, then sets the residual (docs/design.md
+    # §12, "The actuator in the model").
+    scenario = anmpc.scenarios.paper(controller=anmpc.ControllerConfig.momentum_chain(horizon=20),
+                                     fault_time=None, payload_interval=None, duration=4.0)
+    r = anmpc.simulate(dataclasses.replace(scenario, effects=effects, model=model))
+    return np.sqrt(np.mean(r.residual[r.t > 1.0] ** 2, axis=0))
+
+
+def test_a_known_actuator_leaves_the_residual_as_clean_as_on_the_ideal_arm():
+    """A 3 ms lag and a period of delay: with the model holding them the
+    healthy residual is within 1.5x the ideal arm's (measured 1.1x); without
+    them, or with the lag misjudged 2x, it is over 10x (measured 18-47x)."""
+    lagged = anmpc.PlantEffects(actuator_lag=0.003, torque_delay=1)
+    ideal = _residual_rms()
+    assert np.all(_residual_rms(lagged, anmpc.ArmModel(actuator_lag=0.003, torque_delay=1)) < 1.5 * ideal)
+    assert np.all(_residual_rms(lagged) > 10 * ideal)
+    assert np.all(_residual_rms(lagged, anmpc.ArmModel(actuator_lag=0.006, torque_delay=1)) > 10 * ideal)
