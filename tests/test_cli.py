@@ -138,6 +138,28 @@ def test_unknown_options_are_named_with_the_closest_known_one(args, message, tmp
     assert not (tmp_path / "x").exists()
 
 
+@pytest.mark.parametrize("flag, value, field", [("--known-actuator", "-1", "known_actuator"),
+                                               ("--initial-error", "2", "initial_error")])
+def test_a_bad_real_arm_flag_is_refused_naming_the_field(flag, value, field, tmp_path):
+    done = run("sweep", "--runs", "2", flag, value, "--out", tmp_path / "x", "--no-figures", "--no-progress")
+    assert done.returncode == 2 and f"anmpc: error: {field}: " in done.stderr, done.stderr
+    assert not (tmp_path / "x").exists()
+
+
+def test_a_real_arm_sweep_records_the_model_it_was_given(tmp_path):
+    pytest.importorskip("dask")
+    pytest.importorskip("pyarrow")
+    done = run("sweep", "--runs", "2", "--duration", "2", "--fault", "none", "--chain", "momentum",
+               "--effects", "realistic", "--initial-error", "0.3", "--known-actuator", "1",
+               "--out", tmp_path / "x", "--no-figures", "--no-progress")
+    assert done.returncode == 0, done.stderr
+    import pandas as pd
+    rows = pd.read_parquet(tmp_path / "x" / "runs.parquet")
+    assert (rows["initial_error"] == 0.3).all()
+    assert (rows["model_actuator_lag"] == rows["effect_actuator_lag"]).all()
+    assert (rows["model_torque_delay"] == rows["effect_torque_delay"]).all()
+
+
 def test_animate_writes_the_gif(tmp_path):
     pytest.importorskip("matplotlib")
     done = run("run", "paper", "--duration", "2", "--out", tmp_path / "o", "--no-figures", "--animate")

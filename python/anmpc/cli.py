@@ -102,6 +102,10 @@ def _parser() -> Tuple[_Parser, Dict[str, _Parser]]:
     sweep.add_argument("--delay", type=_non_negative_int, default=0, help="measurement delay, periods")
     sweep.add_argument("--effects", default="none", choices=scenarios.EFFECTS,
                        help="the arm: ideal, or a real arm's effects drawn per run")
+    sweep.add_argument("--initial-error", type=float, default=0.0,
+                       help="the controller's initial model off by up to this share, per parameter")
+    sweep.add_argument("--known-actuator", type=float, default=None, metavar="F",
+                       help="the model holds the drawn torque delay and F times the drawn lag (1: known)")
     sweep.add_argument("--scheduler", default=None,
                        help="address of a Dask scheduler (default: this machine's cores)")
     sweep.add_argument("--out", required=True, type=pathlib.Path, help="output directory")
@@ -151,6 +155,7 @@ def _sweep(args) -> int:
         scenario_list = [
             scenarios.random(args.seed + i, family=args.family, fault=args.fault, duration=args.duration,
                              controller=controller, effects=args.effects,
+                             initial_error=args.initial_error, known_actuator=args.known_actuator,
                              sensor=Encoder(counts_per_rev=args.counts_per_rev, noise_std=args.noise_std,
                                             delay_periods=args.delay, seed=args.seed + i))
             for i in range(args.runs)]
