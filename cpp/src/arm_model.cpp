@@ -37,6 +37,7 @@ Issue check(const ArmModel& model) noexcept {
   if (!finite_non_negative(model.actuator_lag)) {
     return {"actuator_lag", "must be finite and >= 0", model.actuator_lag};
   }
+  static_assert(ArmModel::max_torque_delay == 4, "the rule's text below names the bound");
   if (model.torque_delay < 0 || model.torque_delay > ArmModel::max_torque_delay) {
     return {"torque_delay", "must be in [0, 4] periods", Real(model.torque_delay)};
   }

@@ -17,7 +17,10 @@
 // set, it must also beat "the joint's friction is not what the model holds"
 // (r_i = phi s(dtheta_i) filtered, s a smooth sign): Coulomb friction the
 // model lacks reads as a fault while the torque follows the motion, and
-// where the two cannot be told apart the test waits. See docs/design.md.
+// where the two cannot be told apart the test waits. With static_torque set,
+// a joint at rest (slower than static_speed) whose residual stays within it
+// is not tested: static friction or a tilted base's weight may be holding it
+// still under its torque, which reads as a total fault. See docs/design.md.
 #pragma once
 
 #include <array>
