@@ -1,14 +1,14 @@
 """How much model error, actuator lag and delay the real-sensor chain's law
 tolerates (docs/momentum.md, "The law's margins").
 
-    python bench/law_margins.py --runs 20 --out bench/out/law_margins
+    python bench/law_margins.py --runs 20 --out bench/out/law_margins [--controller '{"law_actuator": "predict"}']
 
 For each initial model (the truth scaled by 1 + s e per parameter, s = (+1,
 -1, +1, -1, +1) and its opposite: inertias over and frictions under, then the
 reverse), each actuator lag and each whole-period delay, it runs seeds
 0..runs-1 of scenarios.random(family="mixed", fault="none") on the ideal arm
 with that actuator (the model knows it) at 2^16 counts/rev with
-ControllerConfig.momentum_chain(), and prints per cell the runs that lost
+ControllerConfig.momentum_chain() (with --controller's changes), and prints per cell the runs that lost
 the path (tracking error over 0.5 rad), those the supervisor stopped for it
 (`on_lost_tracking="stop"`: the arm held, not spun) and the median tracking
 RMS [rad]. The table lands in OUT/margins.csv as well.
@@ -17,6 +17,7 @@ RMS [rad]. The table lands in OUT/margins.csv as well.
 import argparse
 import dataclasses
 import itertools
+import json
 import pathlib
 
 import numpy as np
@@ -30,9 +31,10 @@ LAGS = (0.0, 0.001, 0.002, 0.003, 0.005)  # s
 DELAYS = (0, 1, 2)  # periods
 
 
-def _scenario(seed: int, scale: np.ndarray, lag: float, delay: int) -> anmpc.Scenario:
+def _scenario(seed: int, config: anmpc.ControllerConfig, scale: np.ndarray, lag: float,
+              delay: int) -> anmpc.Scenario:
     effects = anmpc.PlantEffects(actuator_lag=lag, torque_delay=delay)
-    scenario = anmpc.scenarios.random(seed, fault="none", controller=anmpc.ControllerConfig.momentum_chain(),
+    scenario = anmpc.scenarios.random(seed, fault="none", controller=config,
                                       effects=effects, known_actuator=1.0,
                                       sensor=anmpc.Encoder(counts_per_rev=2**16, seed=seed))
     initial = anmpc.ArmParams(*(anmpc.ArmParams.nominal().to_array() * scale))
@@ -51,9 +53,11 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--runs", type=int, default=20)
     parser.add_argument("--out", type=pathlib.Path, required=True)
+    parser.add_argument("--controller", default="{}", help="the preset's fields to change, as JSON")
     args = parser.parse_args()
+    config = anmpc.ControllerConfig.momentum_chain(**json.loads(args.controller))
     cells = [(label, scale, lag, delay) for (label, scale), lag, delay in itertools.product(_models(), LAGS, DELAYS)]
-    runs = [_scenario(seed, scale, lag, delay) for _, scale, lag, delay in cells for seed in range(args.runs)]
+    runs = [_scenario(seed, config, scale, lag, delay) for _, scale, lag, delay in cells for seed in range(args.runs)]
     table = sweeps.sweep(runs, progress=False)
     table["model"] = np.repeat([label for label, *_ in cells], args.runs)
     table["lost"] = table["max_error_healthy"] > anmpc.metrics.LOST_PATH

@@ -121,6 +121,7 @@ void expose_enums(py::module_& m) {
   expose_enum<Differentiation>(m, "Differentiation", differentiation_names, "enum.Enum");
   expose_enum<ChainKind>(m, "ChainKind", chain_kind_names, "enum.Enum");
   expose_enum<OnPartial>(m, "OnPartial", on_partial_names, "enum.Enum");
+  expose_enum<LawActuator>(m, "LawActuator", law_actuator_names, "enum.Enum");
   expose_enum<OnLostTracking>(m, "OnLostTracking", on_lost_tracking_names, "enum.Enum");
   expose_enum<Pairing>(m, "Pairing", pairing_names, "enum.Enum");
   expose_enum<OnFault>(m, "OnFault", on_fault_names, "enum.Enum");

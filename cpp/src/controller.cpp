@@ -39,7 +39,8 @@ Controller::Controller(const ControllerConfig& config, const ArmParams& initial_
       model_(usable(model)),
       initial_estimate_(usable(initial_estimate)),
       chain_(make_chain(config_, model_, initial_estimate_)),
-      supervisor_(config_) {
+      supervisor_(config_),
+      actuator_(model_, config_.dt) {
   built_invalid_ = static_cast<bool>(check(config)) || static_cast<bool>(check(initial_estimate)) ||
                    static_cast<bool>(check(model));
   reset();
@@ -56,6 +57,7 @@ Controller::Chain Controller::make_chain(const ControllerConfig& config, const A
 void Controller::reset() noexcept {
   with_chain([this](auto& chain) { chain.reset(initial_estimate_); });
   supervisor_.reset();
+  actuator_.reset();
   measurement_ = Measurement{};
   info_ = StepInfo{};
   info_.estimate = initial_estimate_;
@@ -74,6 +76,7 @@ Issue Controller::configure(const ControllerConfig& config) {
   if (!issue) {
     config_ = config;
     chain_ = make_chain(config_, model_, initial_estimate_);
+    actuator_ = DeliveredTorque(model_, config_.dt);
     supervisor_ = Supervisor(config_);
     built_invalid_ = false;
     reset();
@@ -147,15 +150,18 @@ Vec2 Controller::advance(Real t, const Vec2& desired, const Vec2& desired_ahead)
   has_stepped_ = true;
   last_time_ = t;
   const ElbowAngle elbow(measurement_.theta(1));
+  // Every period the arm received a command, stops included: the actuator's
+  // delay line keeps time with the arm.
+  const Vec2 delivered = actuator_.over_period(torque_lag1_);
   if (supervisor_.mode() == Mode::safe_stop) return finish(stop_torque(t, elbow));
-  with_chain([&](auto& chain) { estimate_and_detect(chain, elbow); });
+  with_chain([&](auto& chain) { estimate_and_detect(chain, elbow, delivered); });
   governor_.follow(limits(), config_.dt, config_.horizon_time(), desired, desired_ahead);
   return steer(t, elbow);
 }
 
 template <class C>
-void Controller::estimate_and_detect(C& chain, const ElbowAngle& elbow) noexcept {
-  const ChainStep step{config_, initial_estimate_, measurement_, elbow, torque_lag1_, torque_lag2_};
+void Controller::estimate_and_detect(C& chain, const ElbowAngle& elbow, const Vec2& delivered) noexcept {
+  const ChainStep step{config_, initial_estimate_, measurement_, elbow, torque_lag1_, torque_lag2_, delivered};
   chain.estimate(step, info_);
   if (info_.status_p1 == EstimateStatus::ok && info_.status_p2 == EstimateStatus::ok) ++estimates_produced_;
   const Vec4 p1 = chain.law_p1();
@@ -233,6 +239,37 @@ bool Controller::excitation_keeps_to_limits() const noexcept {
 
 Vec2 Controller::law_torque(const Vec2& desired, const Vec2& desired_ahead, const ElbowAngle& elbow,
                             int free_joint, bool shaped) const noexcept {
+  const int periods = config_.law_actuator == LawActuator::predict ? actuator_periods() : 0;
+  if (periods == 0) return law_torque_from(measurement_, elbow, desired, desired_ahead, free_joint, shaped);
+  // The torque computed now acts `periods` later: steer from the state the arm
+  // will be in then, toward the path as far on (extrapolated along the step
+  // from desired to desired_ahead, one horizon long).
+  const Measurement then = through_actuator(periods);
+  const Vec2 on = (static_cast<Real>(periods) * config_.dt / config_.horizon_time()) * (desired_ahead - desired);
+  return law_torque_from(then, ElbowAngle(then.theta(1)), desired + on, desired_ahead + on, free_joint, shaped);
+}
+
+int Controller::actuator_periods() const noexcept {
+  return model_.torque_delay + static_cast<int>(std::lround(model_.actuator_lag / config_.dt));
+}
+
+Measurement Controller::through_actuator(int periods) const noexcept {
+  // The torques already sent, as the actuator will deliver them, and beyond
+  // them the last command held; the law's model integrates the motion.
+  DeliveredTorque future = actuator_;
+  Measurement m = measurement_;
+  const Real dt = config_.dt;
+  for (int j = 0; j < periods; ++j) {
+    const Vec2 torque = future.over_period(torque_lag1_);
+    const Vec2 acceleration = forward_dynamics(info_.estimate, ElbowAngle(m.theta(1)), m.velocity, torque);
+    m.theta += dt * m.velocity + (0.5 * dt * dt) * acceleration;
+    m.velocity += dt * acceleration;
+  }
+  return m;
+}
+
+Vec2 Controller::law_torque_from(const Measurement& m, const ElbowAngle& elbow, const Vec2& desired,
+                                 const Vec2& desired_ahead, int free_joint, bool shaped) const noexcept {
   // Holding still, the law may look further ahead: a softer hold does not
   // hunt between encoder counts (docs/design.md, "Holding still").
   const bool holding = config_.hold_horizon > 0.0 &&
@@ -240,7 +277,7 @@ Vec2 Controller::law_torque(const Vec2& desired, const Vec2& desired_ahead, cons
   const Real horizon_time = holding ? config_.hold_horizon : config_.horizon_time();
   Vec2 reference = desired_ahead;
   if (shaped) {
-    const Vec2 error = desired - measurement_.theta;
+    const Vec2 error = desired - m.theta;
     for (int i = 0; i < 2; ++i) {
       const Real time_coeff = time_coefficient(config_.sigmoid, error(i), config_.t_min(i),
                                                  config_.t_max(i), config_.beta(i));
@@ -248,10 +285,9 @@ Vec2 Controller::law_torque(const Vec2& desired, const Vec2& desired_ahead, cons
     }
   }
   if (free_joint >= 0) {
-    return predictive_torque_one_free(info_.estimate, measurement_, elbow, reference, horizon_time,
-                                      free_joint);
+    return predictive_torque_one_free(info_.estimate, m, elbow, reference, horizon_time, free_joint);
   }
-  return predictive_torque(info_.estimate, measurement_, elbow, reference, horizon_time);
+  return predictive_torque(info_.estimate, m, elbow, reference, horizon_time);
 }
 
 bool Controller::compensated(int i) const noexcept {

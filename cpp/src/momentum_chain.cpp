@@ -40,7 +40,6 @@ Vec4 joint1_from_point_mass(const ArmParams& p, const Vec4& p2, Real link1_lengt
 MomentumChain::MomentumChain(const ControllerConfig& config, const ArmModel& model, const ArmParams& p)
     : refit_wait_periods_(std::llround(config.residual.refit_wait / config.dt)),
       velocity_filter_(config.momentum.velocity_bandwidth, config.dt),
-      delivered_(model, config.dt),
       torque_filter_(config.momentum.velocity_bandwidth, config.dt),
       momentum_(config.dt, config.momentum),
       residual_(config.dt, model.link1_length, config.residual),
@@ -51,7 +50,6 @@ MomentumChain::MomentumChain(const ControllerConfig& config, const ArmModel& mod
 
 void MomentumChain::reset(const ArmParams& p) noexcept {
   velocity_filter_.reset();
-  delivered_.reset();
   torque_filter_.reset();
   momentum_.reset();
   residual_.reset();
@@ -75,7 +73,7 @@ void MomentumChain::estimate(const ChainStep& step, StepInfo& info) noexcept {
   // The rows pair the motion with the torque the joints were believed to
   // receive: the command as the model's actuator delivers it, and after a
   // compensated partial fault h_hat times that.
-  const Vec2& torque = torque_filter_.update(delivered_.over_period(step.torque_lag1)).theta;
+  const Vec2& torque = torque_filter_.update(step.delivered).theta;
   // Changes are judged against the models in use, once joint 2 (and through
   // it joint 1) has a model fitted after the last change.
   if (momentum_.update(step.measurement, step.elbow, info.h_hat.cwiseProduct(torque), fitted_p1_, fitted_p2_,

@@ -58,7 +58,7 @@ Outcome run(Real c1) {
     const Measurement measurement = chain.measure(motion_at(t).position);
     const ElbowAngle elbow(measurement.theta(1));
     StepInfo info;
-    chain.estimate(ChainStep{config, initial, measurement, elbow, lag1, lag2}, info);
+    chain.estimate(ChainStep{config, initial, measurement, elbow, lag1, lag2, lag1}, info);
     const Vec4& p1 = info.raw_p1;
     const auto physical = [](const Vec4& p) { return ArmParams{p(0), p(1), p(2), p(3), 0.0}.is_physical(); };
     if (info.status_p1 == EstimateStatus::ok && !physical(p1)) ++out.nonphysical_fits;

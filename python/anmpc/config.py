@@ -24,6 +24,7 @@ _CORE_ENUMS = {
     "on_fault": _core.OnFault,
     "chain": _core.ChainKind,
     "on_partial": _core.OnPartial,
+    "law_actuator": _core.LawActuator,
     "on_lost_tracking": _core.OnLostTracking,
     "mode_method": _core.ModeMethod,
     "stop": _core.StopCategory,
@@ -186,6 +187,7 @@ class ControllerConfig:
     # "residual"); docs/design.md describes both. The momentum chain's times
     # are in seconds, so they hold for any dt.
     hold_horizon: float = BY_CHAIN  # type: ignore[assignment]
+    law_actuator: str = _CORE.law_actuator.name
     chain: str = _CORE.chain.name
     on_partial: str = _CORE.on_partial.name
     momentum_velocity_bandwidth: float = _CORE.momentum_velocity_bandwidth

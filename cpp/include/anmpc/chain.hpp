@@ -70,6 +70,9 @@ struct ChainStep {
   const ElbowAngle& elbow;
   const Vec2& torque_lag1;  // tau(k-1), as the controller emitted it
   const Vec2& torque_lag2;  // tau(k-2)
+  // The torque the model's actuator delivered over the period just ended
+  // (DeliveredTorque): tau(k-1), bit for bit, for the ideal actuator.
+  const Vec2& delivered;
 };
 
 ANMPC_NAMESPACE_END

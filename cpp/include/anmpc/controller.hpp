@@ -15,6 +15,7 @@
 #include "anmpc/arm_model.hpp"
 #include "anmpc/chain.hpp"
 #include "anmpc/controller_config.hpp"
+#include "anmpc/delivered_torque.hpp"
 #include "anmpc/joint_limits.hpp"
 #include "anmpc/momentum_chain.hpp"
 #include "anmpc/paper_chain.hpp"
@@ -101,7 +102,7 @@ class Controller {
   // The chain's part of a step, for either chain; all the rest is out of the
   // template, compiled once.
   template <class C>
-  void estimate_and_detect(C& chain, const ElbowAngle& elbow) noexcept;
+  void estimate_and_detect(C& chain, const ElbowAngle& elbow, const Vec2& delivered) noexcept;
   // This step's P1, P2 into the law's estimate, as a physical set only.
   void adopt_estimate(const Vec4& p1, const Vec3& p2, const JointTerms& terms) noexcept;
   // The verdict's stop, the supervisor's mode, the law and the torque's shaping.
@@ -124,6 +125,15 @@ class Controller {
   // horizon ahead.
   Vec2 law_torque(const Vec2& desired, const Vec2& desired_ahead, const ElbowAngle& elbow,
                   int free_joint, bool shaped) const noexcept;
+  // The law from the measurement `m` (`elbow` its trig of theta2).
+  Vec2 law_torque_from(const Measurement& m, const ElbowAngle& elbow, const Vec2& desired,
+                       const Vec2& desired_ahead, int free_joint, bool shaped) const noexcept;
+  // law_actuator = predict (docs/design.md §12, "The law through the
+  // actuator"): the periods the model's actuator takes to deliver a command
+  // (its delay, and its lag rounded to periods), and the measurement advanced
+  // through them by the law's model under the torques already sent.
+  int actuator_periods() const noexcept;
+  Measurement through_actuator(int periods) const noexcept;
   bool excitation_keeps_to_limits() const noexcept;
 
   // The safe stop (controller_stop.cpp; docs/design.md §7, "Stops").
@@ -156,6 +166,9 @@ class Controller {
   std::int64_t estimates_produced_ = 0;
   Vec2 torque_lag1_ = Vec2::Zero();  // tau(k-1)
   Vec2 torque_lag2_ = Vec2::Zero();  // tau(k-2)
+  // The arm model's actuator: what the commands sent deliver, to the chains'
+  // rows and residual and, with law_actuator = predict, to the law.
+  DeliveredTorque actuator_;
   Real last_time_ = 0.0;
   bool has_stepped_ = false;
   bool built_invalid_ = false;  // no-exceptions builds: made from an invalid config

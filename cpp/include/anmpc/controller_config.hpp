@@ -28,6 +28,12 @@ constexpr const char* on_fault_names[] = {"stop_all", "stop_faulted"};
 // momentum chain (kinematic filter, momentum regressor, residual test).
 enum class ChainKind { paper, momentum };
 constexpr const char* chain_kind_names[] = {"paper", "momentum"};
+// How the law treats the actuator the arm's model holds (ArmModel's lag and
+// delay; docs/design.md §12, "The law through the actuator"): as if the
+// torque acted at once, or steering from the state predicted through the
+// actuator's delay and lag.
+enum class LawActuator { ignore, predict };
+constexpr const char* law_actuator_names[] = {"ignore", "predict"};
 // What a partial fault (residual detector) leads to.
 enum class OnPartial { compensate, stop };
 constexpr const char* on_partial_names[] = {"compensate", "stop"};
@@ -82,6 +88,7 @@ struct ControllerConfig {
   Real stop_deceleration = 40.0;
 
   Real hold_horizon = 0.0;
+  LawActuator law_actuator = LawActuator::ignore;
 
   ChainKind chain = ChainKind::paper;
   OnPartial on_partial = OnPartial::compensate;
@@ -132,6 +139,7 @@ struct ControllerConfig {
   X(stop, stop, "", "how a safe stop stops the working joints: torque_off, controlled or hold") \
   X(stop_deceleration, stop_deceleration, "rad/s²", "a powered stop's deceleration to rest") \
   X(hold_horizon, hold_horizon, "s", "the law's horizon while the desired path is still (0: one horizon)") \
+  X(law_actuator, law_actuator, "", "the model's actuator in the law: ignore, or predict the state through its delay and lag") \
   X(chain, chain, "", "the estimation and detection chain: paper or momentum (the real-sensor chain)") \
   X(on_partial, on_partial, "", "a partial fault (residual detector): compensate (τ / ĥ) or stop") \
   X(momentum_velocity_bandwidth, momentum.velocity_bandwidth, "rad/s", "the kinematic filter's triple pole") \

@@ -6,7 +6,6 @@
 #include <cstdint>
 
 #include "anmpc/chain.hpp"
-#include "anmpc/delivered_torque.hpp"
 #include "anmpc/kinematic_filter.hpp"
 #include "anmpc/momentum_estimator.hpp"
 
@@ -31,7 +30,6 @@ class MomentumChain {
 
   std::int64_t refit_wait_periods_;  // residual.refit_wait in periods
   KinematicFilter velocity_filter_;
-  DeliveredTorque delivered_;
   // The delivered torque through the same filter as the angle, so that the
   // momentum rows and the residual compare like with like.
   KinematicFilter torque_filter_;
