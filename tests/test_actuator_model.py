@@ -68,3 +68,34 @@ def test_a_known_actuator_leaves_the_residual_as_clean_as_on_the_ideal_arm():
     assert np.all(_residual_rms(lagged, anmpc.ArmModel(actuator_lag=0.003, torque_delay=1)) < 1.5 * ideal)
     assert np.all(_residual_rms(lagged) > 10 * ideal)
     assert np.all(_residual_rms(lagged, anmpc.ArmModel(actuator_lag=0.006, torque_delay=1)) > 10 * ideal)
+
+
+def _tracking(law_actuator, effects=None, model=None):
+    """Torque RMS [N m] and tracking RMS [rad] after 1 s of the healthy paper
+    path with the preset's 10 ms horizon."""
+    config = anmpc.ControllerConfig.momentum_chain(law_actuator=law_actuator)
+    scenario = anmpc.scenarios.paper(controller=config, fault_time=None, payload_interval=None, duration=4.0)
+    r = anmpc.simulate(dataclasses.replace(scenario, effects=effects, model=model))
+    after = r.t > 1.0
+    return (float(np.sqrt(np.mean(r.tau[after] ** 2))),
+            float(np.sqrt(np.mean((r.theta - r.theta_des)[after] ** 2))), r)
+
+
+def test_the_law_through_the_actuator_does_not_chatter_where_the_plain_law_does():
+    """A 3 ms lag and a period of delay, known to the model: the plain law
+    chatters (torque RMS 29x the ideal arm's, measured), the predicting law's
+    torque is the ideal arm's within 5 % and it tracks within 3 mrad (1.7
+    measured, against 13 for the plain law)."""
+    lagged, model = anmpc.PlantEffects(actuator_lag=0.003, torque_delay=1), anmpc.ArmModel(actuator_lag=0.003,
+                                                                                           torque_delay=1)
+    ideal_torque, _, _ = _tracking("ignore")
+    plain_torque, plain_error, _ = _tracking("ignore", lagged, model)
+    torque, error, _ = _tracking("predict", lagged, model)
+    assert plain_torque > 5 * ideal_torque and plain_error > 5e-3
+    assert abs(torque / ideal_torque - 1.0) < 0.05 and error < 3e-3
+
+
+def test_the_law_through_an_ideal_actuator_is_the_plain_law_bit_for_bit():
+    _, _, plain = _tracking("ignore")
+    _, _, predicting = _tracking("predict")
+    np.testing.assert_array_equal(plain.tau, predicting.tau)

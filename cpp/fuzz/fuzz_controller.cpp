@@ -86,6 +86,7 @@ ControllerConfig make_config(FuzzedDataProvider& in) {
   }
   c.stop = static_cast<StopCategory>(in.ConsumeIntegralInRange(0, 2));
   c.stop_deceleration = value(in, -1.0, 100.0);
+  c.law_actuator = in.ConsumeBool() ? LawActuator::predict : LawActuator::ignore;
   return c;
 }
 
