@@ -24,18 +24,22 @@ foreach(chain IN LISTS ANMPC_MCU_CHAINS)
   anmpc_set_warnings(paper_loop_${chain})
 endforeach()
 # The paper chain keeps 7 windows of N samples and the grid's counts (and no
-# momentum ring); the momentum chain needs no mode filter, and its ring holds
+# momentum ring, and no law through the actuator: 808 B of flash its 48 KB
+# budget has not); the momentum chain needs no mode filter, and its ring holds
 # the 20 blocks of its default 0.2 s interval (0.01 s blocks).
 if(TARGET anmpc_rt_paper)
   target_compile_definitions(anmpc_rt_paper PUBLIC ANMPC_STATIC_WINDOW=${ANMPC_MCU_WINDOW} ANMPC_STATIC_GRID=1
-                             ANMPC_STATIC_MOMENTUM_BLOCKS=1)
+                             ANMPC_STATIC_MOMENTUM_BLOCKS=1 ANMPC_LAW_PREDICTION=0)
   target_compile_definitions(paper_loop_paper PRIVATE ANMPC_MCU_CHAIN_PAPER=1)
 endif()
 if(TARGET anmpc_rt_momentum)
   target_compile_definitions(anmpc_rt_momentum PUBLIC ANMPC_STATIC_WINDOW=0 ANMPC_STATIC_GRID=1
                              ANMPC_STATIC_MOMENTUM_BLOCKS=20)
 endif()
-# The cold code, at -Os: the config's rules (checked once, at construction)
-# and the safe stop (a step in a stop runs no estimator).
+# The cold code, at -Os: the config's rules (checked once, at construction),
+# the safe stop (a step in a stop runs no estimator), and the actuator's
+# model beyond its inline ideal case (only an arm whose model holds a lag or
+# a delay runs it).
 set_source_files_properties(cpp/src/controller_config.cpp cpp/src/controller_stop.cpp cpp/src/stop_path.cpp
+                            cpp/src/delivered_torque.cpp
                             PROPERTIES COMPILE_OPTIONS -Os)

@@ -7,7 +7,7 @@ MEMORY
   RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 4M
 }
 ENTRY(reset_handler)
-STACK_SIZE = 2304;  /* 2.25 KB: the deepest measured by the paint in startup.cpp is 1,900 B (M7 paper image, 2026-12-18 evening) */
+STACK_SIZE = 2304;  /* 2.25 KB: the deepest measured by the paint in startup.cpp is 1,908 B (M7 paper image, 2026-12-18 evening) */
 SECTIONS
 {
   .text : {

@@ -237,20 +237,16 @@ bool Controller::excitation_keeps_to_limits() const noexcept {
   return limits().inside(rest) && (v.cwiseAbs().array() <= limits().velocity_max.array()).all();
 }
 
-Vec2 Controller::law_torque(const Vec2& desired, const Vec2& desired_ahead, const ElbowAngle& elbow,
-                            int free_joint, bool shaped) const noexcept {
-  const int periods = config_.law_actuator == LawActuator::predict ? actuator_periods() : 0;
-  if (periods == 0) return law_torque_from(measurement_, elbow, desired, desired_ahead, free_joint, shaped);
+#if ANMPC_LAW_PREDICTION
+Vec2 Controller::law_torque_predicted(const Vec2& desired, const Vec2& desired_ahead, int free_joint,
+                                      bool shaped) const noexcept {
   // The torque computed now acts `periods` later: steer from the state the arm
   // will be in then, toward the path as far on (extrapolated along the step
   // from desired to desired_ahead, one horizon long).
+  const int periods = model_.torque_delay + static_cast<int>(std::lround(model_.actuator_lag / config_.dt));
   const Measurement then = through_actuator(periods);
   const Vec2 on = (static_cast<Real>(periods) * config_.dt / config_.horizon_time()) * (desired_ahead - desired);
   return law_torque_from(then, ElbowAngle(then.theta(1)), desired + on, desired_ahead + on, free_joint, shaped);
-}
-
-int Controller::actuator_periods() const noexcept {
-  return model_.torque_delay + static_cast<int>(std::lround(model_.actuator_lag / config_.dt));
 }
 
 Measurement Controller::through_actuator(int periods) const noexcept {
@@ -267,6 +263,7 @@ Measurement Controller::through_actuator(int periods) const noexcept {
   }
   return m;
 }
+#endif
 
 Vec2 Controller::law_torque_from(const Measurement& m, const ElbowAngle& elbow, const Vec2& desired,
                                  const Vec2& desired_ahead, int free_joint, bool shaped) const noexcept {

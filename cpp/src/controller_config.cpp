@@ -83,6 +83,8 @@ void check_supervision(const ControllerConfig& c, Checker& rules) noexcept {
                      "tau_max", "must be > 0 (inf for none)", c.tau_max);
   rules.require(std::isfinite(c.hold_horizon) && c.hold_horizon >= 0.0, "hold_horizon",
                 "must be finite and >= 0", c.hold_horizon);
+  rules.require(ANMPC_LAW_PREDICTION || c.law_actuator == LawActuator::ignore, "law_actuator",
+                "predict is not built in this image", static_cast<Real>(c.law_actuator));
 }
 
 // The joints' limits and the stops.

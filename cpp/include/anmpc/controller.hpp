@@ -123,16 +123,26 @@ class Controller {
   // leads back to the path over the time coefficient (up to t_max, 10 s:
   // the paper's smooth recovery); unshaped, as a stop needs, it is the path a
   // horizon ahead.
+  // Inline: a step's only call of the law stays one call.
   Vec2 law_torque(const Vec2& desired, const Vec2& desired_ahead, const ElbowAngle& elbow,
-                  int free_joint, bool shaped) const noexcept;
+                  int free_joint, bool shaped) const noexcept {
+#if ANMPC_LAW_PREDICTION
+    if (config_.law_actuator == LawActuator::predict && !actuator_.ideal()) {
+      return law_torque_predicted(desired, desired_ahead, free_joint, shaped);
+    }
+#endif
+    return law_torque_from(measurement_, elbow, desired, desired_ahead, free_joint, shaped);
+  }
   // The law from the measurement `m` (`elbow` its trig of theta2).
   Vec2 law_torque_from(const Measurement& m, const ElbowAngle& elbow, const Vec2& desired,
                        const Vec2& desired_ahead, int free_joint, bool shaped) const noexcept;
   // law_actuator = predict (docs/design.md §12, "The law through the
-  // actuator"): the periods the model's actuator takes to deliver a command
-  // (its delay, and its lag rounded to periods), and the measurement advanced
-  // through them by the law's model under the torques already sent.
-  int actuator_periods() const noexcept;
+  // actuator"): the law from the measurement advanced through the periods the
+  // model's actuator takes to deliver a command (its delay, and its lag
+  // rounded to periods) by the law's model under the torques already sent.
+  // Not inlined: the plain law's steps keep their short frame.
+  [[gnu::noinline]] Vec2 law_torque_predicted(const Vec2& desired, const Vec2& desired_ahead, int free_joint,
+                                              bool shaped) const noexcept;
   Measurement through_actuator(int periods) const noexcept;
   bool excitation_keeps_to_limits() const noexcept;
 

@@ -34,6 +34,12 @@ constexpr const char* chain_kind_names[] = {"paper", "momentum"};
 // actuator's delay and lag.
 enum class LawActuator { ignore, predict };
 constexpr const char* law_actuator_names[] = {"ignore", "predict"};
+// Whether this build holds the law through the actuator: the paper chain's
+// microcontroller image leaves it out for flash (cmake/mcu.cmake), and there
+// law_actuator = predict is refused.
+#ifndef ANMPC_LAW_PREDICTION
+#define ANMPC_LAW_PREDICTION 1
+#endif
 // What a partial fault (residual detector) leads to.
 enum class OnPartial { compensate, stop };
 constexpr const char* on_partial_names[] = {"compensate", "stop"};

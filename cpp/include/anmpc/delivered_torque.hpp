@@ -20,9 +20,17 @@ class DeliveredTorque {
   // The mean torque delivered over the period that `command` (emitted at its
   // start) began: the command `torque_delay` periods older, lagged. Exactly
   // the command for the ideal actuator.
-  Vec2 over_period(const Vec2& command) noexcept;
+  Vec2 over_period(const Vec2& command) noexcept {
+    // Inline for the ideal actuator, which every step of the paper's arm takes.
+    if (ideal()) return command;
+    return through_actuator(command);
+  }
+  // No delay and no lag: the command is what the joints receive.
+  bool ideal() const noexcept { return delay_ == 0 && mean_weight_ == 0.0; }
 
  private:
+  Vec2 through_actuator(const Vec2& command) noexcept;
+
   int delay_;
   // The lag over one period under a held input u, solved exactly: the
   // delivered torque d goes to u + (d - u) decay_, its mean over the period
