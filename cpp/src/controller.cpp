@@ -244,12 +244,12 @@ Vec2 Controller::law_torque_predicted(const Vec2& desired, const Vec2& desired_a
   // will be in then, toward the path as far on (extrapolated along the step
   // from desired to desired_ahead, one horizon long).
   const int periods = model_.torque_delay + static_cast<int>(std::lround(model_.actuator_lag / config_.dt));
-  const Measurement then = through_actuator(periods);
+  const Measurement then = predicted_measurement(periods);
   const Vec2 on = (static_cast<Real>(periods) * config_.dt / config_.horizon_time()) * (desired_ahead - desired);
   return law_torque_from(then, ElbowAngle(then.theta(1)), desired + on, desired_ahead + on, free_joint, shaped);
 }
 
-Measurement Controller::through_actuator(int periods) const noexcept {
+Measurement Controller::predicted_measurement(int periods) const noexcept {
   // The torques already sent, as the actuator will deliver them, and beyond
   // them the last command held; the law's model integrates the motion.
   DeliveredTorque future = actuator_;

@@ -31,7 +31,7 @@ void DeliveredTorque::reset() noexcept {
   delivered_.setZero();
 }
 
-Vec2 DeliveredTorque::through_actuator(const Vec2& command) noexcept {
+Vec2 DeliveredTorque::delayed_and_lagged(const Vec2& command) noexcept {
   Vec2 input = command;
   if (delay_ > 0) {
     auto& slot = pending_[static_cast<std::size_t>(next_)];

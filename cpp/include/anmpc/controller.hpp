@@ -143,7 +143,7 @@ class Controller {
   // Not inlined: the plain law's steps keep their short frame.
   [[gnu::noinline]] Vec2 law_torque_predicted(const Vec2& desired, const Vec2& desired_ahead, int free_joint,
                                               bool shaped) const noexcept;
-  Measurement through_actuator(int periods) const noexcept;
+  Measurement predicted_measurement(int periods) const noexcept;
   bool excitation_keeps_to_limits() const noexcept;
 
   // The safe stop (controller_stop.cpp; docs/design.md §7, "Stops").

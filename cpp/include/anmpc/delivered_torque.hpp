@@ -23,13 +23,13 @@ class DeliveredTorque {
   Vec2 over_period(const Vec2& command) noexcept {
     // Inline for the ideal actuator, which every step of the paper's arm takes.
     if (ideal()) return command;
-    return through_actuator(command);
+    return delayed_and_lagged(command);
   }
   // No delay and no lag: the command is what the joints receive.
   bool ideal() const noexcept { return delay_ == 0 && mean_weight_ == 0.0; }
 
  private:
-  Vec2 through_actuator(const Vec2& command) noexcept;
+  Vec2 delayed_and_lagged(const Vec2& command) noexcept;
 
   int delay_;
   // The lag over one period under a held input u, solved exactly: the
