@@ -99,3 +99,23 @@ def test_the_law_through_an_ideal_actuator_is_the_plain_law_bit_for_bit():
     _, _, plain = _tracking("ignore")
     _, _, predicting = _tracking("predict")
     np.testing.assert_array_equal(plain.tau, predicting.tau)
+
+
+def test_the_law_predicts_through_a_bounded_number_of_periods():
+    """The prediction's cost per step is bounded: a lag that is valid for the
+    model, but would make the predicting law integrate ~1e9 periods a step
+    (the 2026-12-18 fuzzing hang), is refused with predict and accepted
+    without it; configure() refuses it too, keeping the old config."""
+    bound = anmpc._core.CoreArmModel.max_predicted_periods
+    config = anmpc.ControllerConfig.momentum_chain()
+    predicting = dataclasses.replace(config, law_actuator="predict")
+    slow = anmpc.ArmModel(actuator_lag=(bound - 1.5) * config.dt, torque_delay=2)
+    fine = anmpc.ArmModel(actuator_lag=(bound - 2.5) * config.dt, torque_delay=2)
+    anmpc.Controller(config, model=slow)
+    anmpc.Controller(predicting, model=fine)
+    with pytest.raises(ValueError, match=rf"^actuator_lag: with law_actuator = predict, .* <= {bound} periods"):
+        anmpc.Controller(predicting, model=slow)
+    controller = anmpc.Controller(config, model=slow)
+    with pytest.raises(ValueError, match="^actuator_lag: with law_actuator = predict"):
+        controller.configure(predicting)
+    assert controller.config.law_actuator == "ignore"

@@ -56,6 +56,7 @@ void expose_model(py::module_& m) {
       .def_readwrite("actuator_lag", &ArmModel::actuator_lag)
       .def_readwrite("torque_delay", &ArmModel::torque_delay)
       .def_readonly_static("max_torque_delay", &ArmModel::max_torque_delay)
+      .def_readonly_static("max_predicted_periods", &ArmModel::max_predicted_periods)
       .def("validation_error", [](const ArmModel& model) { return validation_error(model); },
            "'' when valid, else 'field: rule'.")
       .def("__reduce__", refuse_pickle("pickle the anmpc.ArmModel it was built from"));

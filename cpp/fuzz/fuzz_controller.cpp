@@ -98,7 +98,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const ArmParams estimate{value(in, -0.1, 0.2), value(in, -0.1, 0.1), value(in, -0.1, 0.1),
                            value(in, -0.1, 0.1), value(in, -0.1, 0.1)};
   const ArmModel model = make_model(in);
-  if (!validation_error(config).empty() || !validation_error(estimate).empty() || !validation_error(model).empty()) {
+  if (!validation_error(config).empty() || !validation_error(estimate).empty() || !validation_error(model).empty() ||
+      !validation_error(config, model).empty()) {
     return 0;
   }
 

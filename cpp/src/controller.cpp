@@ -13,11 +13,18 @@ namespace {
 // rad: a desired path that moves less than this over the horizon is still.
 constexpr Real hold_tolerance = 1e-12;
 
+// The config's own rules first, then its rule with the model (once the
+// model is valid: an invalid one is refused by its own rules).
+Issue check(const ControllerConfig& config, const ArmModel& model, bool model_valid) noexcept {
+  const Issue own = check(config);
+  return own || !model_valid ? own : check(config, model);
+}
+
 // What the controller is built from: the arguments when valid. Else host
 // builds throw (refused), and builds without exceptions build from the
 // defaults and start latched in SAFE_STOP (reason invalid_config).
-ControllerConfig usable(const ControllerConfig& config) {
-  return refused(check(config)) ? ControllerConfig{} : config;
+ControllerConfig usable(const ControllerConfig& config, const ArmModel& model) {
+  return refused(check(config, model, !check(model))) ? ControllerConfig{} : config;
 }
 
 // The estimate's fields as the controller's argument names them.
@@ -35,14 +42,14 @@ ArmModel usable(const ArmModel& model) { return refused(check(model)) ? ArmModel
 
 Controller::Controller(const ControllerConfig& config, const ArmParams& initial_estimate,
                        const ArmModel& model)
-    : config_(usable(config)),
+    : config_(usable(config, model)),
       model_(usable(model)),
       initial_estimate_(usable(initial_estimate)),
       chain_(make_chain(config_, model_, initial_estimate_)),
       supervisor_(config_),
       actuator_(model_, config_.dt) {
-  built_invalid_ = static_cast<bool>(check(config)) || static_cast<bool>(check(initial_estimate)) ||
-                   static_cast<bool>(check(model));
+  built_invalid_ = static_cast<bool>(check(config, model, !check(model))) ||
+                   static_cast<bool>(check(initial_estimate)) || static_cast<bool>(check(model));
   reset();
 }
 
@@ -72,7 +79,7 @@ void Controller::reset() noexcept {
 }
 
 Issue Controller::configure(const ControllerConfig& config) {
-  const Issue issue = check(config);
+  const Issue issue = check(config, model_, true);
   if (!issue) {
     config_ = config;
     chain_ = make_chain(config_, model_, initial_estimate_);
@@ -243,7 +250,7 @@ Vec2 Controller::law_torque_predicted(const Vec2& desired, const Vec2& desired_a
   // The torque computed now acts `periods` later: steer from the state the arm
   // will be in then, toward the path as far on (extrapolated along the step
   // from desired to desired_ahead, one horizon long).
-  const int periods = model_.torque_delay + static_cast<int>(std::lround(model_.actuator_lag / config_.dt));
+  const int periods = static_cast<int>(actuator_periods(model_, config_.dt));  // bounded: check(config, model)
   const Measurement then = predicted_measurement(periods);
   const Vec2 on = (static_cast<Real>(periods) * config_.dt / config_.horizon_time()) * (desired_ahead - desired);
   return law_torque_from(then, ElbowAngle(then.theta(1)), desired + on, desired_ahead + on, free_joint, shaped);

@@ -244,4 +244,17 @@ ControllerConfig momentum_chain_config() noexcept {
   return config;
 }
 
+// The rule that needs both: the law predicts through a bounded number of
+// periods, so its step's cost is bounded.
+Issue check(const ControllerConfig& config, const ArmModel& model) noexcept {
+  static_assert(ArmModel::max_predicted_periods == 32, "the rule's text below names the bound");
+  const bool bounded = config.law_actuator == LawActuator::ignore ||
+                       actuator_periods(model, config.dt) <= ArmModel::max_predicted_periods;
+  if (!bounded) {
+    return {"actuator_lag", "with law_actuator = predict, torque_delay + actuator_lag / dt must be <= 32 periods",
+            model.actuator_lag};
+  }
+  return {};
+}
+
 ANMPC_NAMESPACE_END

@@ -18,4 +18,8 @@ std::string validation_error(const ArmModel& model) { return message(check(model
 
 std::string validation_error(const ControllerConfig& config) { return message(check(config)); }
 
+std::string validation_error(const ControllerConfig& config, const ArmModel& model) {
+  return message(check(config, model));
+}
+
 ANMPC_NAMESPACE_END

@@ -12,6 +12,7 @@ class CoreArmModel:
     """
     The arm's fixed part, as the core holds it (anmpc.ArmModel).
     """
+    max_predicted_periods: typing.ClassVar[int] = 32
     max_torque_delay: typing.ClassVar[int] = 4
     @staticmethod
     def __new__(type, *args, **kwargs):

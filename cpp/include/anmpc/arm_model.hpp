@@ -53,7 +53,17 @@ struct ArmModel {
   int torque_delay = 0;
   // The longest delay a controller's model holds (its delay line is static).
   static constexpr int max_torque_delay = 4;
+  // The most periods the law predicts through (law_actuator = predict): a
+  // bound on the step's cost, whatever the lag and the period.
+  static constexpr int max_predicted_periods = 32;
 };
+
+// The periods from a command to most of its torque: the delay and the lag,
+// in periods of dt (a Real: a lag of any size, an infinite count included,
+// compares before it is counted).
+inline Real actuator_periods(const ArmModel& model, Real dt) noexcept {
+  return static_cast<Real>(model.torque_delay) + std::round(model.actuator_lag / dt);
+}
 
 // The fields' names in messages, in the order c1, c2, c3, mu1, mu2.
 using ParamNames = const char* const[5];

@@ -3,6 +3,7 @@
 
 #include <limits>
 
+#include "anmpc/arm_model.hpp"
 #include "anmpc/mode_filter.hpp"
 #include "anmpc/momentum_estimator.hpp"
 #include "anmpc/precision.hpp"
@@ -190,5 +191,7 @@ ControllerConfig momentum_chain_config() noexcept;
 
 // The first rule the config breaks, if any.
 Issue check(const ControllerConfig& config) noexcept;
+// The rule a config and a (valid) model break together, if any.
+Issue check(const ControllerConfig& config, const ArmModel& model) noexcept;
 
 ANMPC_NAMESPACE_END

@@ -15,5 +15,6 @@ std::string message(const Issue& issue);
 std::string validation_error(const ArmParams& params);
 std::string validation_error(const ArmModel& model);
 std::string validation_error(const ControllerConfig& config);
+std::string validation_error(const ControllerConfig& config, const ArmModel& model);
 
 ANMPC_NAMESPACE_END
