@@ -65,10 +65,10 @@ struct Recording {
 
 ControllerConfig make_config(int window, int stride, const char* method) {
   ControllerConfig config;
-  if (method) config.mode_filter.method = std::strcmp(method, "grid") == 0 ? ModeMethod::grid : ModeMethod::exact;
-  config.mode_filter.window = window;
-  config.mode_filter.stride = stride;
-  config.mode_filter.min_fill = std::min(config.mode_filter.min_fill, window);
+  if (method) config.paper.mode_filter.method = std::strcmp(method, "grid") == 0 ? ModeMethod::grid : ModeMethod::exact;
+  config.paper.mode_filter.window = window;
+  config.paper.mode_filter.stride = stride;
+  config.paper.mode_filter.min_fill = std::min(config.paper.mode_filter.min_fill, window);
   return config;
 }
 
@@ -137,7 +137,7 @@ using Component = std::function<std::function<void(long)>()>;
 template <int N, class Regressor>
 std::function<void(long)> estimator_calls(const Recording& r, const ControllerConfig& config,
                                           Regressor regressor, int joint) {
-  auto e = std::make_shared<WindowEstimator<N>>(config.tau_min, config.cond_max);
+  auto e = std::make_shared<WindowEstimator<N>>(config.paper.tau_min, config.paper.cond_max);
   return [&r, e, regressor, joint](long i) {
     const auto& m = r.measurement[r.at(i)];
     e->push(regressor(ElbowAngle(m.theta(1)), m.velocity, m.acceleration), r.torque[r.at(i)](joint));
@@ -242,15 +242,15 @@ std::vector<std::pair<std::string, Component>> components(const Recording& r, co
       {"estimator1", [&r, config] { return estimator_calls<4>(r, config, regressor_joint1, 0); }},
       {"estimator2", [&r, config] { return estimator_calls<3>(r, config, regressor_joint2, 1); }},
       {"mode_filter", [&r, config] {
-         auto f = std::make_shared<ModeFilter>(config.mode_filter, 0.0711);
-         auto scratch = std::make_shared<std::vector<double>>(static_cast<std::size_t>(config.mode_filter.window));
+         auto f = std::make_shared<ModeFilter>(config.paper.mode_filter, 0.0711);
+         auto scratch = std::make_shared<std::vector<double>>(static_cast<std::size_t>(config.paper.mode_filter.window));
          return [&r, f, scratch](long i) {
            f->push(r.estimate_c1[static_cast<std::size_t>(i) % r.estimate_c1.size()], scratch->data());
            do_not_optimize(f->value());
          };
        }},
       {"detector", [&r, config] {
-         auto d = std::make_shared<FaultDetector>(config.v_threshold, config.confirm_steps);
+         auto d = std::make_shared<FaultDetector>(config.paper.v_threshold, config.paper.confirm_steps);
          return [&r, d](long i) {
            d->update(r.raw_p1[r.at(i)], r.raw_p2[r.at(i)]);
            do_not_optimize(d->v());
@@ -314,7 +314,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  const char* method_name = mode_method_names[static_cast<int>(config.mode_filter.method)];
+  const char* method_name = mode_method_names[static_cast<int>(config.paper.mode_filter.method)];
   std::printf("%-16s %9s %9s %9s %9s   (ns per call, %ld calls, window %d, stride %d, mode filter %s)\n",
               "component", "p50", "p99", "p99.9", "max", calls, window, stride, method_name);
   std::string json = "{\"calls\": " + std::to_string(calls) + ", \"window\": " + std::to_string(window) +

@@ -1,6 +1,7 @@
 """ControllerConfig: defaults from docs/design.md and one rejected value per rule."""
 
 import dataclasses
+import enum
 import math
 import pathlib
 
@@ -110,7 +111,7 @@ def test_the_settings_page_is_current_and_covers_every_setting():
     """docs/settings.md is `anmpc settings`, made from the core's one declaration."""
     page = anmpc.settings_page.markdown()
     assert (ROOT / "docs" / "settings.md").read_text() == page
-    documented = [name for name, unit, doc in anmpc._core.config_field_docs if doc]
+    documented = [name for name, unit, rule, doc in anmpc._core.config_field_docs if doc and rule]
     assert documented == list(anmpc._core.config_fields)
     for name in anmpc._core.config_fields:
         assert f"| `{name}` |" in page
@@ -135,3 +136,19 @@ def test_the_chain_is_chosen_once_and_the_old_pair_still_works_for_a_release():
     assert len(warned) == 2
     with pytest.warns(DeprecationWarning), pytest.raises(ValueError, match="^estimator: must be one of"):
         anmpc.ControllerConfig(estimator="kalman")
+
+
+@pytest.mark.parametrize("name", [n for n in anmpc._core.config_fields
+                                  if not isinstance(getattr(anmpc._core.CoreConfig(), n), enum.Enum)])
+def test_every_setting_has_its_rule_and_a_pair_checks_both_joints(name):
+    """check() is made from the declaration's rules: every number refuses NaN
+    (and every count -1) naming itself, a per-joint pair on joint 2 alone."""
+    core = anmpc._core.CoreConfig()
+    value = getattr(core, name)
+    if isinstance(value, int):
+        setattr(core, name, -1)
+    elif isinstance(value, float):
+        setattr(core, name, math.nan)
+    else:
+        setattr(core, name, (float(value[0]), math.nan))
+    assert core.validation_error().startswith(f"{name}: ")

@@ -160,11 +160,11 @@ void expose_stages(py::module_& m) {
       .def(py::init([](int window, int min_fill, double trim, int bins, int levels, int stride,
                        int phase, double prior, ModeMethod method) {
              ControllerConfig c;
-             c.mode_filter = ModeFilterConfig{window, min_fill, trim, bins, levels, stride, method};
+             c.paper.mode_filter = ModeFilterConfig{window, min_fill, trim, bins, levels, stride, method};
              const std::string error = validation_error(c);
              require(error.empty(), error);
              require(phase >= 0 && phase < stride, "phase: must be in [0, stride)");
-             return StandaloneModeFilter{ModeFilter(c.mode_filter, prior, phase),
+             return StandaloneModeFilter{ModeFilter(c.paper.mode_filter, prior, phase),
                                          std::vector<double>(static_cast<std::size_t>(window))};
            }),
            py::arg("window") = defaults.window, py::arg("min_fill") = defaults.min_fill,
@@ -191,17 +191,17 @@ void expose_core_config(py::module_& m) {
   config.def(py::init<>());
   py::list field_names, field_docs;
   // One property per setting, from the one list of them (ANMPC_CONFIG_FIELDS).
-#define ANMPC_CONFIG_PROPERTY(name, member, unit, doc)                                        \
+#define ANMPC_CONFIG_PROPERTY(name, member, unit, rule, doc)                                  \
   config.def_property(                                                                        \
       #name, [](const ControllerConfig& c) { return c.member; },                              \
       [](ControllerConfig& c, const std::decay_t<decltype(ControllerConfig{}.member)>& v) { c.member = v; }, \
       doc);                                                                                   \
   field_names.append(#name);                                                                  \
-  field_docs.append(py::make_tuple(#name, unit, doc));
+  field_docs.append(py::make_tuple(#name, unit, ANMPC_RULE_TEXT rule, doc));
   ANMPC_CONFIG_FIELDS(ANMPC_CONFIG_PROPERTY)
 #undef ANMPC_CONFIG_PROPERTY
   m.attr("config_fields") = py::tuple(field_names);
-  m.attr("config_field_docs") = py::tuple(field_docs);  // (name, unit, doc) per setting
+  m.attr("config_field_docs") = py::tuple(field_docs);  // (name, unit, rule, doc) per setting
   config
       .def("validation_error",
            [](const ControllerConfig& c) { return validation_error(c); },

@@ -15,7 +15,7 @@ constexpr long steps = 30000, fault_at = 25000;
 ControllerConfig chain_config() {
 #if defined(ANMPC_MCU_CHAIN_PAPER)
   ControllerConfig config;
-  config.mode_filter.method = ModeMethod::grid;  // the storage this build keeps
+  config.paper.mode_filter.method = ModeMethod::grid;  // the storage this build keeps
   return config;
 #else
   return momentum_chain_config();

@@ -58,7 +58,7 @@ Controller::Chain Controller::make_chain(const ControllerConfig& config, const A
   if (config.chain == ChainKind::momentum) {
     return Chain(std::in_place_type<MomentumChain>, config, model, initial_estimate);
   }
-  return Chain(std::in_place_type<PaperChain>, config, initial_estimate);
+  return Chain(std::in_place_type<PaperChain>, config.paper, config.dt, config.differentiation, initial_estimate);
 }
 
 void Controller::reset() noexcept {

@@ -2,9 +2,10 @@
 
 ANMPC_NAMESPACE_BEGIN
 
-PaperChain::PaperChain(const ControllerConfig& config, const ArmParams& p)
-    : pair_with_lag1_(config.differentiation == Differentiation::exact || config.pairing == Pairing::lag1),
-      differentiator_(config.dt),
+PaperChain::PaperChain(const PaperChainConfig& config, Real dt, Differentiation differentiation,
+                       const ArmParams& p)
+    : pair_with_lag1_(differentiation == Differentiation::exact || config.pairing == Pairing::lag1),
+      differentiator_(dt),
       estimator1_(config.tau_min, config.cond_max),
       estimator2_(config.tau_min, config.cond_max),
       // Phases 0..6: with mode_stride = 7 the seven filters take turns.

@@ -65,7 +65,7 @@ class PrecisionController final : public ChainController {
   static anmpc::ControllerConfig config_of(Chain chain) {
     if (chain == Chain::momentum) return anmpc::momentum_chain_config();
     anmpc::ControllerConfig config;
-    config.mode_filter.method = chain == Chain::paper_grid ? anmpc::ModeMethod::grid : anmpc::ModeMethod::exact;
+    config.paper.mode_filter.method = chain == Chain::paper_grid ? anmpc::ModeMethod::grid : anmpc::ModeMethod::exact;
     return config;
   }
 

@@ -56,9 +56,9 @@ void expect_wrong_step_stops() {
 // the debug-sanitize preset; found by the fuzzer).
 void expect_wide_exact_filter_builds() {
   anmpc::ControllerConfig wide;
-  wide.mode_filter.method = anmpc::ModeMethod::exact;
-  wide.mode_filter.bins = 27;
-  wide.mode_filter.levels = 7;
+  wide.paper.mode_filter.method = anmpc::ModeMethod::exact;
+  wide.paper.mode_filter.bins = 27;
+  wide.paper.mode_filter.levels = 7;
   CHECK(!anmpc::check(wide));
   Controller c(wide, anmpc::ArmParams::nominal());
   CHECK(c.mode() == Mode::anmpc);

@@ -18,7 +18,7 @@ namespace {
 
 ControllerConfig grid_config() {
   ControllerConfig config;
-  config.mode_filter.method = ModeMethod::grid;
+  config.paper.mode_filter.method = ModeMethod::grid;
   return config;
 }
 
@@ -32,10 +32,10 @@ void expect_latched(const ControllerConfig& config, const ArmParams& estimate) {
 
 void expect_refusals_are_safe() {
   ControllerConfig too_wide = grid_config();
-  too_wide.mode_filter.window = 201;  // above this build's capacity
+  too_wide.paper.mode_filter.window = 201;  // above this build's capacity
   expect_latched(too_wide, ArmParams::nominal());
   ControllerConfig exact;  // this build keeps storage for the grid method only
-  exact.mode_filter.method = ModeMethod::exact;
+  exact.paper.mode_filter.method = ModeMethod::exact;
   expect_latched(exact, ArmParams::nominal());
   ControllerConfig negative_dt = grid_config();
   negative_dt.dt = -1.0;

@@ -152,8 +152,8 @@ class ControllerConfig:
 
     dt: float = _CORE.dt
     horizon: Optional[int] = None  # None: the core's horizon time (10 ms) in periods of dt
-    t_max: Pair = tuple(_CORE.t_max)  # type: ignore[assignment]
     t_min: Pair = tuple(_CORE.t_min)  # type: ignore[assignment]
+    t_max: Pair = tuple(_CORE.t_max)  # type: ignore[assignment]
     beta: Pair = tuple(_CORE.beta)  # type: ignore[assignment]
     sigmoid: str = _CORE.sigmoid.name
     differentiation: str = _CORE.differentiation.name
@@ -191,8 +191,8 @@ class ControllerConfig:
     chain: str = _CORE.chain.name
     on_partial: str = _CORE.on_partial.name
     momentum_velocity_bandwidth: float = _CORE.momentum_velocity_bandwidth
-    momentum_span: float = _CORE.momentum_span
     momentum_block: float = _CORE.momentum_block
+    momentum_span: float = _CORE.momentum_span
     momentum_memory: float = _CORE.momentum_memory
     momentum_min_pivot: float = _CORE.momentum_min_pivot
     momentum_max_relative_error: float = _CORE.momentum_max_relative_error

@@ -13,7 +13,10 @@ ANMPC_NAMESPACE_BEGIN
 
 class PaperChain {
  public:
-  PaperChain(const ControllerConfig& config, const ArmParams& initial_estimate);
+  // `differentiation`: how the controller's steps measure velocity (exact
+  // derivatives pair each row with the torque one period back).
+  PaperChain(const PaperChainConfig& config, Real dt, Differentiation differentiation,
+             const ArmParams& initial_estimate);
   void reset(const ArmParams& initial_estimate) noexcept;
   Measurement measure(const Vec2& theta) noexcept { return differentiator_.update(theta); }
   void estimate(const ChainStep& step, StepInfo& info) noexcept;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 
 #include "anmpc/precision.hpp"
 #include "anmpc/types.hpp"
@@ -14,6 +15,11 @@ ANMPC_NAMESPACE_BEGIN
 inline bool finite_positive(Real x) noexcept { return std::isfinite(x) && x > 0.0; }
 inline bool finite_non_negative(Real x) noexcept { return std::isfinite(x) && x >= 0.0; }
 inline bool positive_or_unbounded(Real x) noexcept { return x > 0.0 && !std::isnan(x); }
+// An enum's value is one of its names (the array that follows the enum).
+template <class Enum, std::size_t count>
+constexpr bool named(Enum value, const char* const (&)[count]) noexcept {
+  return static_cast<std::size_t>(value) < count;
+}
 
 struct Issue {
   const char* field = nullptr;  // as Python names it, e.g. "mode_bins"; nullptr: no issue
@@ -26,8 +32,9 @@ struct Issue {
 // A config's rules checked in order; the first one broken is the Issue.
 class Checker {
  public:
-  // Records the first failed rule only.
-  void require(bool ok, const char* field, const char* rule, Real got) noexcept {
+  // Records the first failed rule only. Out of line: a config's 70 rules
+  // each cost a call, not a copy of this (-270 B of a microcontroller image).
+  [[gnu::noinline]] void require(bool ok, const char* field, const char* rule, Real got) noexcept {
     if (!ok && !issue_) issue_ = Issue{field, rule, got};
   }
   void require_pair(bool ok0, bool ok1, const char* field, const char* rule, const Vec2& got) noexcept {
