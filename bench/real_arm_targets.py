@@ -21,7 +21,6 @@ from anmpc import sweep_store, sweeps
 from sweep_table import fault_delays, size_errors
 
 HOUR = 3600.0
-DURATION = 30.0  # s, scenarios.random's runs
 
 
 def _rows(table):
@@ -33,7 +32,7 @@ def _rows(table):
     total = fault_delays(faulted, "total")
     size_error = size_errors(faulted)
     rms = ok[["rms_error_j1", "rms_error_j2"]].max(axis=1)
-    hours = float(ok["fault_time"].fillna(DURATION).clip(upper=DURATION).sum()) / HOUR
+    hours = float(ok["healthy_time"].sum()) / HOUR
     late = ok[["rms_error_late_j1", "rms_error_late_j2"]].max(axis=1)
     gripped = ok[ok["payload"] != "none"]["grip_recovery_s"]
     never = int(gripped.isna().sum())

@@ -2,7 +2,7 @@
 
     python bench/sweep_table.py --runs 1000 --out bench/out/sweeps [--chain momentum] [--controller '{"mode_window": 100}']
         [--first-seed 1000] [--initial-error 0.3] [--effects realistic] [--known-actuator 1]
-        [--sensor "2^16 counts/rev" ...]
+        [--sensor "2^16 counts/rev" ...] [--roc]
 
 For each sensor (ideal, 2^16 and 2^12 counts/rev, sigma = 1e-6 rad of noise) it
 sweeps seeds first-seed..first-seed+runs-1 of scenarios.random(family="mixed",
@@ -13,6 +13,9 @@ were tuned: judge a change of the method on others too (--first-seed 1000).
 parameter (scenarios.random's initial_error), and the last column reads how
 far from the truth the law's estimate ended (median over runs of each run's
 median relative error in its healthy phases, from 2 s after each change).
+--roc prints, after it, each sweep's ROC over the detector's threshold:
+false alarms per hour of healthy operation against the delay of the faults
+found (metrics.roc; the figure is roc_per_hour.png).
 """
 
 import argparse
@@ -51,11 +54,13 @@ def main():
                         help="the arm: ideal, or a real arm's effects drawn per run")
     parser.add_argument("--known-actuator", type=float, default=None, metavar="F",
                         help="the model holds the drawn torque delay and F times the drawn lag (1: known)")
+    parser.add_argument("--roc", action="store_true", help="print each sweep's ROC table too")
     args = parser.parse_args()
     chain = anmpc.config.MOMENTUM_CHAIN if args.chain == "momentum" else {}
     config = anmpc.ControllerConfig(**{**chain, **json.loads(args.controller)})
     print(HEADER.replace("| label |", "| sensor |"))
     print(RULE)
+    rocs = []
     for name in args.sensor or SENSORS:
         runs = [anmpc.scenarios.random(seed, controller=config, initial_error=args.initial_error, effects=args.effects,
                                        known_actuator=args.known_actuator, sensor=anmpc.Encoder(seed=seed, **SENSORS[name]))
@@ -63,6 +68,10 @@ def main():
         table = sweeps.sweep(runs, progress=False)
         sweeps.write(table, args.out / folder_name(name))
         print(row(name, table), flush=True)
+        rocs.append((name, table))
+    for name, table in rocs if args.roc else ():
+        print(f"\nROC, {name}:\n")
+        print("\n".join(roc_rows(table)))
 
 
 def folder_name(label: str) -> str:
@@ -111,6 +120,17 @@ def row(label: str, table) -> str:
             f"| {rms.median():.2g} / {rms.quantile(0.95):.2g} "
             f"| {_cell(size_error.median(), 1)} / {_cell(size_error.quantile(0.95), 1)} "
             f"| {_estimate_errors(ok)} | {s['lost_path']} / {s['stopped_lost']} |")
+
+
+def roc_rows(table):
+    """The ROC as a Markdown table: per threshold scale, false alarms per hour
+    of healthy operation, the share of faulted runs detected and the delay."""
+    ok = table[table["error"] == ""]
+    yield "| threshold scale | false alarms per hour | detected | delay median / p95 [ms] |"
+    yield "|---:|---:|---:|---:|"
+    for p in sweeps.summary(ok)["roc"]:
+        yield (f"| {p['scale']:.2g} | {p['false_alarms_per_hour']:.3g} | {100 * p['detection_rate']:.1f} % "
+               f"| {_cell(p['median_delay'])} / {_cell(p['p95_delay'])} |")
 
 
 def _estimate_errors(ok) -> str:

@@ -125,3 +125,27 @@ def test_a_grip_s_recovery_and_the_late_tracking_rms():
     assert 0.0 < row["grip_recovery_s"] < 2.0
     late = (result.t >= 2.0) & (result.t < 25.0)
     assert row["rms_error_late_j2"] == pytest.approx(np.sqrt(np.mean(result.error[late, 1] ** 2)), rel=1e-12)
+
+
+def test_the_roc_counts_false_alarms_per_hour_of_healthy_operation():
+    """Two healthy runs of 10 s (one whose statistic peaks at 2 of its
+    threshold from 3 s on) and one of 10 s whose joint 2 fails at 5 s: 25 s
+    of healthy operation, so one false alarm is 144 per hour below the scale
+    2 (none above); the fault's delay is where its ramp crosses the scale."""
+    pandas = pytest.importorskip("pandas")
+    n = 10000
+    peak = np.zeros((n, 2))
+    peak[3000:, 0] = 2.0
+    ramp = np.zeros((n, 2))
+    ramp[5100:, 1] = 0.5 * np.linspace(0, 8, n - 5100)
+    runs = [make_result(), make_result(v=peak), make_result(faults=[(5.0, 2, 0.0)], flags={2: 5.2}, v=ramp)]
+    table = pandas.DataFrame([metrics.run_row(r) for r in runs])
+    table["fault"] = ["none", "none", "total"]
+    assert table["healthy_time"].tolist() == pytest.approx([10.0, 10.0, 5.0])
+    for point in metrics.roc(table):
+        expected = 3600.0 / 25.0 if point["scale"] < 2.0 else 0.0
+        assert point["false_alarms_per_hour"] == pytest.approx(expected)
+        if point["scale"] > 2.0:
+            crossing = 5.1 + point["scale"] / 8 * (n - 5100) * DT - 5.0
+            assert point["median_delay"] == pytest.approx(crossing, abs=2 * DT)
+            assert point["p95_delay"] == pytest.approx(crossing, abs=2 * DT)

@@ -19,7 +19,7 @@ def table(runs, flagged_delay, false_alarm, peak, detected_up_to):
     for i in range(runs):
         row = dict(error="", family=("cosine", "sines")[i % 2], fault="total" if i % 2 else "partial",
                    fault_joint=1, j1_delay=flagged_delay, j2_delay=np.nan, j1_false_alarm=false_alarm[i],
-                   j2_false_alarm=False, stat_peak_j1=peak[i], stat_peak_j2=0.0)
+                   j2_false_alarm=False, stat_peak_j1=peak[i], stat_peak_j2=0.0, healthy_time=10.0)
         for scale in ROC_SCALES:
             row[f"roc_delay_x{scale:.3g}"] = 0.03 if scale <= detected_up_to[i] else np.nan
         rows.append(row)

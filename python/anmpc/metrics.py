@@ -177,6 +177,9 @@ def run_row(result, *, settle: float = ESTIMATE_SETTLE) -> Dict[str, float]:
         row[f"j{joint}_h_hat"] = math.nan if later is None else float(result.h_hat[later, joint - 1])
 
     healthy = (t < first_fault) & (t < first_flag)
+    # The operation a false alarm could come in: up to the first fault (a
+    # false alarm ends a run, but a higher threshold would have run on).
+    row["healthy_time"] = float(min(first_fault, t[-1] + dt) - t[0]) if len(t) else 0.0
     error = result.error
     for i in (0, 1):
         row[f"rms_error_j{i + 1}"] = float(np.sqrt(np.mean(error[healthy, i] ** 2))) if healthy.any() else math.nan
@@ -245,24 +248,31 @@ def roc_row(result, faults, first_fault: float, first_flag: float) -> Dict[str, 
 
 
 def roc(table) -> List[Dict[str, float]]:
-    """False-alarm and detection rates and the median delay against the
-    threshold scale (1 = the configured threshold), from the per-run columns
-    that metrics.roc_row writes; no run is repeated.
+    """False alarms (per run and per hour of healthy operation), the
+    detection rate and the delay's median and p95 against the threshold
+    scale (1 = the configured threshold), from the per-run columns that
+    metrics.roc_row writes; no run is repeated.
 
     A run that false-alarmed at scale 1 is counted as false-alarming at every
-    higher scale too: its healthy trace after the flag does not exist."""
+    higher scale too: its healthy trace after the flag does not exist. The
+    hours are the runs' `healthy_time` (each up to its first fault), so a
+    run that false-alarmed counts all of its healthy time: the rate a higher
+    threshold would see there, a slight underestimate at this one."""
     points = []
     peak = np.fmax(table["stat_peak_j1"].to_numpy(float), table["stat_peak_j2"].to_numpy(float))
     flagged_falsely = (table["j1_false_alarm"] | table["j2_false_alarm"]).to_numpy(bool)
     faulted = (table["fault"] != "none").to_numpy(bool)
+    hours = float(table["healthy_time"].sum()) / 3600.0
     for scale in ROC_SCALES:
         false_alarm = (peak > scale) | (flagged_falsely & (scale >= 1.0))
         delays = table[f"roc_delay_x{scale:.3g}"].to_numpy(float)[faulted]
-        detected = np.isfinite(delays)
+        detected = delays[np.isfinite(delays)]
         points.append({
             "scale": scale,
             "false_alarm_rate": float(false_alarm.mean()) if len(table) else math.nan,
-            "detection_rate": float(detected.mean()) if faulted.any() else math.nan,
-            "median_delay": float(np.median(delays[detected])) if detected.any() else math.nan,
+            "false_alarms_per_hour": float(false_alarm.sum()) / hours if hours > 0.0 else math.nan,
+            "detection_rate": float(len(detected) / faulted.sum()) if faulted.any() else math.nan,
+            "median_delay": float(np.median(detected)) if len(detected) else math.nan,
+            "p95_delay": float(np.quantile(detected, 0.95)) if len(detected) else math.nan,
         })
     return points

@@ -1,5 +1,6 @@
-"""The sweep's figures: detection-delay histogram, ROC, false alarms by
-family (matplotlib Figures, no pyplot, no backend change)."""
+"""The sweep's figures: detection-delay histogram, ROC (rates, and false
+alarms per hour against the delay), false alarms by family (matplotlib
+Figures, no pyplot, no backend change)."""
 
 from __future__ import annotations
 
@@ -18,6 +19,7 @@ def sweep_figures(table) -> dict:
     ok = table[table["error"] == ""]
     return {"delay_histogram.png": _delay_histogram(Figure(figsize=(7, 4), layout="constrained"), ok),
             "roc.png": _roc(Figure(figsize=(5.5, 5), layout="constrained"), roc(ok)),
+            "roc_per_hour.png": _roc_per_hour(Figure(figsize=(5.5, 4.5), layout="constrained"), roc(ok)),
             "false_alarms_by_family.png": _false_alarms_by_family(Figure(figsize=(6, 4), layout="constrained"), ok)}
 
 
@@ -74,28 +76,58 @@ LABEL_WIDTH, LABEL_HEIGHT = 34.0, 10.0
 
 
 def _roc(fig, points):
-    ax = fig.add_subplot()
     fa = np.array([p["false_alarm_rate"] for p in points])
     det = np.array([p["detection_rate"] for p in points])
     # Linear below 1 %, logarithmic above: good detectors live near 0.
-    ax.set_xscale("symlog", linthresh=0.01, linscale=0.5)
+    ax = _threshold_axes(fig, 0.01, "false-alarm rate (runs)", "detection rate (faulted runs)")
     ax.set_xlim(0.0, 1.0)
     ax.set_ylim(-0.02, 1.02)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.set_xlabel("false-alarm rate (runs)")
-    ax.set_ylabel("detection rate (faulted runs)")
-    ax.set_title("ROC over the detector's threshold (×: scale of the configured one)", fontsize=9)
     if not np.isfinite(det).any():
         _say(ax, "no faulted runs: no detection rate")
         return fig
     ax.plot(fa, det, "o-", color="tab:blue")
     for first, last in _label_runs(ax, fa, det):
-        scales = points[first]["scale"], points[last]["scale"]
-        text = f"×{scales[0]:.2g}" if first == last else f"×{scales[0]:.2g}–{scales[1]:.2g}"
         right = fa[first] > 0.3  # near the right edge: the label to the point's left, inside the frame
-        ax.annotate(text, (fa[first], det[first]), textcoords="offset points", xytext=(-4 if right else 4, -10),
-                    ha="right" if right else "left", fontsize=7)
+        ax.annotate(_scales_label(points, first, last), (fa[first], det[first]), textcoords="offset points",
+                    xytext=(-4 if right else 4, -10), ha="right" if right else "left", fontsize=7)
     return fig
+
+
+def _roc_per_hour(fig, points):
+    """The trade a user sets the threshold by: false alarms per hour of
+    healthy operation against the delay (median and p95) of the faults found."""
+    rate = np.array([p["false_alarms_per_hour"] for p in points])
+    median = 1e3 * np.array([p["median_delay"] for p in points])
+    p95 = 1e3 * np.array([p["p95_delay"] for p in points])
+    ax = _threshold_axes(fig, 1.0, "false alarms per hour of healthy operation", "detection delay [ms]")
+    if not np.isfinite(median).any():
+        _say(ax, "no fault detected: no delay")
+        return fig
+    ax.set_yscale("log")
+    ax.plot(rate, median, "o-", color="tab:blue", label="median")
+    ax.plot(rate, p95, "s--", color="tab:orange", label="p95")
+    ax.legend(fontsize=8)
+    for first, last in _label_runs(ax, rate, median):
+        ax.annotate(_scales_label(points, first, last), (rate[first], median[first]), textcoords="offset points", xytext=(4, -10), fontsize=7)
+    return fig
+
+
+def _threshold_axes(fig, linear_below: float, xlabel: str, ylabel: str):
+    """A panel of points over the detector's threshold, its false alarms on a
+    scale linear below `linear_below` and logarithmic above."""
+    ax = fig.add_subplot()
+    ax.set_xscale("symlog", linthresh=linear_below, linscale=0.5)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title("ROC over the detector's threshold (×: scale of the configured one)", fontsize=9)
+    return ax
+
+
+def _scales_label(points, first: int, last: int) -> str:
+    """The threshold scales of a run of points that share one label."""
+    low, high = points[first]["scale"], points[last]["scale"]
+    return f"×{low:.2g}" if first == last else f"×{low:.2g}–{high:.2g}"
 
 
 def _label_runs(ax, x, y):
