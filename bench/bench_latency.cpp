@@ -257,7 +257,7 @@ std::vector<std::pair<std::string, Component>> components(const Recording& r, co
          };
        }},
       {"supervisor", [&r, config] {
-         auto s = std::make_shared<Supervisor>(config);
+         auto s = std::make_shared<Supervisor>(config, config.paper.mode_filter.min_fill);  // the paper chain's
          return [&r, s](long i) {
            if (i > 0 && r.at(i) == 0) s->reset();
            const auto& in = r.inputs[r.at(i)];

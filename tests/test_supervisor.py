@@ -41,3 +41,21 @@ def test_velocity_trip():
     ctrl.step(0.0, [0.0, 0.0], [0.0, 0.0], [0.0, 0.0])
     ctrl.step(0.001, [0.002, 0.0], [0.002, 0.0], [0.002, 0.0])  # 2 rad/s
     assert ctrl.mode == anmpc.Mode.EXCITATION
+
+
+def test_the_momentum_chain_excites_for_its_own_estimates_not_the_mode_filters():
+    """The excitation waits for the chain's estimates (estimates_needed):
+    the mode filters' fill is the paper chain's, and the momentum chain has
+    no mode filter, so mode_min_fill changes nothing of its run (it made the
+    excitation wait for 10^6 estimates, past the run's end, before)."""
+    effects = anmpc.PlantEffects.tilted(np.radians(3.0), -2.1)  # drifts off its path at 13.5 s
+    results = []
+    for fill in (50, 10**6):
+        config = anmpc.ControllerConfig.momentum_chain(on_lost_tracking="excite", mode_window=10**6,
+                                                       mode_min_fill=fill)
+        scenario = anmpc.scenarios.random(3, controller=config, effects=effects, fault="none",
+                                          sensor=anmpc.Encoder(seed=3, counts_per_rev=2**16))
+        results.append(anmpc.simulate(scenario))
+    excited = results[0].mode == anmpc.Mode.EXCITATION
+    assert excited.any() and not excited[-1]  # it left the excitation again
+    np.testing.assert_array_equal(results[0].tau, results[1].tau)

@@ -46,7 +46,7 @@ Controller::Controller(const ControllerConfig& config, const ArmParams& initial_
       model_(usable(model)),
       initial_estimate_(usable(initial_estimate)),
       chain_(make_chain(config_, model_, initial_estimate_)),
-      supervisor_(config_),
+      supervisor_(config_, estimates_needed()),
       actuator_(model_, config_.dt) {
   built_invalid_ = static_cast<bool>(check(config, model, !check(model))) ||
                    static_cast<bool>(check(initial_estimate)) || static_cast<bool>(check(model));
@@ -59,6 +59,10 @@ Controller::Chain Controller::make_chain(const ControllerConfig& config, const A
     return Chain(std::in_place_type<MomentumChain>, config, model, initial_estimate);
   }
   return Chain(std::in_place_type<PaperChain>, config.paper, config.dt, config.differentiation, initial_estimate);
+}
+
+int Controller::estimates_needed() const noexcept {
+  return with_chain([](const auto& chain) { return chain.estimates_needed(); });
 }
 
 void Controller::reset() noexcept {
@@ -84,7 +88,7 @@ Issue Controller::configure(const ControllerConfig& config) {
     config_ = config;
     chain_ = make_chain(config_, model_, initial_estimate_);
     actuator_ = DeliveredTorque(model_, config_.dt);
-    supervisor_ = Supervisor(config_);
+    supervisor_ = Supervisor(config_, estimates_needed());
     built_invalid_ = false;
     reset();
   }

@@ -5,6 +5,7 @@ ANMPC_NAMESPACE_BEGIN
 PaperChain::PaperChain(const PaperChainConfig& config, Real dt, Differentiation differentiation,
                        const ArmParams& p)
     : pair_with_lag1_(differentiation == Differentiation::exact || config.pairing == Pairing::lag1),
+      estimates_needed_(config.mode_filter.min_fill),
       differentiator_(dt),
       estimator1_(config.tau_min, config.cond_max),
       estimator2_(config.tau_min, config.cond_max),

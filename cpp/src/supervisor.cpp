@@ -4,11 +4,11 @@
 
 ANMPC_NAMESPACE_BEGIN
 
-Supervisor::Supervisor(const ControllerConfig& c) noexcept
+Supervisor::Supervisor(const ControllerConfig& c, int estimates_needed) noexcept
     : trip_error_(c.trip_error),
       trip_velocity_(c.trip_velocity),
       duration_(c.excitation_duration),
-      estimates_needed_(c.paper.mode_filter.min_fill),
+      estimates_needed_(estimates_needed),
       amplitude_(c.excitation_amplitude),
       frequency_(c.excitation_frequency),
       stop_when_lost_(c.on_lost_tracking == OnLostTracking::stop) {}

@@ -2,13 +2,14 @@
 // what a chain must provide. A chain is a type with these members (the
 // controller dispatches to it once per step, so a step's calls are direct):
 //
-//   Chain(const ControllerConfig&, const ArmParams& initial_estimate);
+//   (constructed by Controller::make_chain from its own part of the config)
 //   void reset(const ArmParams& initial_estimate) noexcept;  // as constructed
 //   Measurement measure(const Vec2& theta) noexcept;  // velocity (and acceleration) from the angle
 //   void estimate(const ChainStep&, StepInfo&) noexcept;  // raw estimates and their statuses
 //   Vec4 law_p1() const noexcept;                   // the P1, P2 the law uses
 //   Vec3 law_p2() const noexcept;
 //   JointTerms fitted_terms() const noexcept;       // the real arm's terms (the law leaves them out)
+//   int estimates_needed() const noexcept;  // estimates an excitation waits for before the law runs again
 //   // The verdict into info (flags, kinds, h_hat, statistics); p1, p2: this
 //   // step's law_p1(), law_p2(), which the controller has read already.
 //   void detect(const ChainStep&, const Vec4& p1, const Vec3& p2, StepInfo& info) noexcept;

@@ -91,6 +91,7 @@ class Controller {
   decltype(auto) with_chain(F&& f) noexcept { return dispatch(chain_, f); }
   template <class F>
   decltype(auto) with_chain(F&& f) const noexcept { return dispatch(chain_, f); }
+  int estimates_needed() const noexcept;  // the chain's, for the supervisor
   template <class V, class F>
   static decltype(auto) dispatch(V& chain, F& f) noexcept {
     if (auto* paper = std::get_if<PaperChain>(&chain)) return f(*paper);

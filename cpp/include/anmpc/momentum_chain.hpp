@@ -20,6 +20,9 @@ class MomentumChain {
   Vec4 law_p1() const noexcept { return fitted_p1_; }
   Vec3 law_p2() const noexcept { return fitted_p2_.head<3>(); }
   JointTerms fitted_terms() const noexcept { return {fitted_p2_(3)}; }  // a2, from P2
+  // Both fits accepted once: their solutions are the estimates themselves
+  // (no filter fills behind them), and the law takes them at once.
+  int estimates_needed() const noexcept { return 1; }
   void detect(const ChainStep& step, const Vec4& p1, const Vec3& p2, StepInfo& info) noexcept;
 
  private:

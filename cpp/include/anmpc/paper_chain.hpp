@@ -23,12 +23,15 @@ class PaperChain {
   Vec4 law_p1() const noexcept;
   Vec3 law_p2() const noexcept;
   JointTerms fitted_terms() const noexcept { return {}; }  // the paper's arm has none
+  // The mode filters' fill: until then they report their priors.
+  int estimates_needed() const noexcept { return estimates_needed_; }
   void detect(const ChainStep& step, const Vec4& p1, const Vec3& p2, StepInfo& info) noexcept;
 
  private:
   // Row j pairs with tau(j-1) (exact derivatives, or the lag1 pairing), else
   // with the mean of tau(j-1) and tau(j-2) (docs/design.md §5).
   bool pair_with_lag1_;
+  int estimates_needed_;  // mode_min_fill
   BackwardDifferentiator differentiator_;
   WindowEstimator<4> estimator1_;
   WindowEstimator<3> estimator2_;

@@ -44,7 +44,9 @@ constexpr const char* stop_phase_names[] = {"none", "braking", "holding", "off"}
 
 class Supervisor {
  public:
-  explicit Supervisor(const ControllerConfig& config) noexcept;
+  // `estimates_needed`: the estimates an excitation waits for (its chain's
+  // estimates_needed(), counted from the excitation's start), with its time.
+  Supervisor(const ControllerConfig& config, int estimates_needed) noexcept;
 
   void reset() noexcept;
 
