@@ -103,9 +103,10 @@ def test_the_law_through_an_ideal_actuator_is_the_plain_law_bit_for_bit():
 
 def test_the_law_predicts_through_a_bounded_number_of_periods():
     """The prediction's cost per step is bounded: a lag that is valid for the
-    model, but would make the predicting law integrate ~1e9 periods a step
+    model, but would make the predicting law integrate ~1e12 periods a step
     (the 2026-12-18 fuzzing hang), is refused with predict and accepted
-    without it; configure() refuses it too, keeping the old config."""
+    without it; configure() refuses it too, keeping the old config, and a
+    scenario before any run, naming model.actuator_lag."""
     bound = anmpc._core.CoreArmModel.max_predicted_periods
     config = anmpc.ControllerConfig.momentum_chain()
     predicting = dataclasses.replace(config, law_actuator="predict")
@@ -119,3 +120,5 @@ def test_the_law_predicts_through_a_bounded_number_of_periods():
     with pytest.raises(ValueError, match="^actuator_lag: with law_actuator = predict"):
         controller.configure(predicting)
     assert controller.config.law_actuator == "ignore"
+    with pytest.raises(ValueError, match="^model.actuator_lag: with law_actuator = predict"):
+        dataclasses.replace(anmpc.scenarios.paper(controller=predicting, duration=1.0), model=slow)

@@ -175,6 +175,8 @@ std::string validation_error(const SimulationSetup& s) {
     out << "initial_estimate." << e;
   } else if (const std::string e = validation_error(s.model); !e.empty()) {
     out << "model." << e;
+  } else if (const std::string e = validation_error(s.controller, s.model); !e.empty()) {
+    out << "model." << e;
   }
   if (out.tellp() > 0) return out.str();
 
