@@ -1,4 +1,5 @@
-// libFuzzer harness: a ControllerConfig (either chain), an ArmModel and a
+// libFuzzer harness: a ControllerConfig (either chain, the period and the
+// momentum chain's time scales included), an ArmModel and a
 // sequence of Controller::step inputs, all from raw bytes. Invalid configs must be rejected by
 // validation_error (never by a crash); for valid ones, every torque must be
 // finite and within tau_max, and SAFE_STOP must latch. Both step kinds are
@@ -54,6 +55,22 @@ ControllerConfig make_config(FuzzedDataProvider& in) {
     c.residual.static_torque = pair(in, -0.1, 0.5);
     c.residual.static_speed = value(in, -0.1, 1.0);
   }
+  // The stages' time scales, which the period and the block ring bound; in
+  // half the momentum configs only, so that the rest keep the preset's and
+  // pass the rules often enough to exercise the chain.
+  if (c.chain == ChainKind::momentum && in.ConsumeBool()) {
+    c.momentum.velocity_bandwidth = value(in, -1.0, 2000.0);
+    c.momentum.span = value(in, -0.01, 1.0);
+    c.momentum.block = value(in, -0.001, 0.05);
+    c.momentum.memory = value(in, -0.1, 5.0);
+    c.momentum.prior = value(in, -0.1, 1.0);
+    c.momentum.armature_sd = value(in, -0.01, 0.05);
+    c.residual.bandwidth = value(in, -1.0, 500.0);
+    c.residual.window = value(in, -0.01, 0.2);
+    c.residual.confirm_time = value(in, -0.01, 0.05);
+  }
+  // The period too: every rate and count the stages derive from it.
+  if (in.ConsumeBool()) c.dt = value(in, -1e-3, 0.02);
   c.horizon = in.ConsumeIntegralInRange(-2, 40);
   c.t_max = pair(in, -1.0, 20.0);
   c.t_min = pair(in, -1.0, 5.0);
