@@ -108,7 +108,9 @@ def _roc_per_hour(fig, points):
     ax.plot(rate, p95, "s--", color="tab:orange", label="p95")
     ax.legend(fontsize=8)
     for first, last in _label_runs(ax, rate, median):
-        ax.annotate(_scales_label(points, first, last), (rate[first], median[first]), textcoords="offset points", xytext=(4, -10), fontsize=7)
+        right = rate[first] >= np.nanmax(rate)  # at the right edge: the label to the point's left
+        ax.annotate(_scales_label(points, first, last), (rate[first], median[first]), textcoords="offset points",
+                    xytext=(-4 if right else 4, -10), ha="right" if right else "left", fontsize=7)
     return fig
 
 
