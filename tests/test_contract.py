@@ -175,7 +175,7 @@ def test_every_controller_default_is_the_cores():
     for name in names:
         mine, theirs = getattr(default, name), getattr(core, name)
         assert np.array_equal(np.asarray(mine), np.asarray(theirs)) or mine == theirs, name
-    for name, choices in anmpc.config._CHOICES.items():
+    for name, choices in anmpc.config.CHOICES.items():
         assert choices == tuple(anmpc.config._CORE_ENUMS[name].__members__)
 
 

@@ -29,7 +29,8 @@ _CORE_ENUMS = {
     "mode_method": _core.ModeMethod,
     "stop": _core.StopCategory,
 }
-_CHOICES = {name: tuple(enum.__members__) for name, enum in _CORE_ENUMS.items()}
+# Each named setting's names, as the core's enum has them.
+CHOICES = {name: tuple(enum.__members__) for name, enum in _CORE_ENUMS.items()}
 _PAIRS = ("t_max", "t_min", "beta", "v_threshold", "excitation_amplitude", "theta_min", "theta_max",
           "residual_noise", "residual_static_torque")
 # Bounds per joint that None leaves off (the core's inf) and a number sets for both joints.
@@ -226,8 +227,8 @@ class ControllerConfig:
     residual_ratio_agreement: float = _CORE.residual_ratio_agreement
 
     def __post_init__(self) -> None:
-        if self.chain not in _CHOICES["chain"]:
-            raise ValueError(f"chain: must be one of {_CHOICES['chain']}, got {self.chain!r}")
+        if self.chain not in CHOICES["chain"]:
+            raise ValueError(f"chain: must be one of {CHOICES['chain']}, got {self.chain!r}")
         for name, value in CHAIN_DEFAULTS[self.chain].items():
             if getattr(self, name) is BY_CHAIN:
                 object.__setattr__(self, name, value)
@@ -240,7 +241,7 @@ class ControllerConfig:
             object.__setattr__(self, name, _as_pair(name, getattr(self, name)))
         for name in _INTS:
             object.__setattr__(self, name, _as_int(name, getattr(self, name)))
-        for name, options in _CHOICES.items():
+        for name, options in CHOICES.items():
             if getattr(self, name) not in options:
                 raise ValueError(f"{name}: must be one of {options}, got {getattr(self, name)!r}")
         for name in _BOUNDS:
@@ -248,7 +249,7 @@ class ControllerConfig:
                 object.__setattr__(self, name, _as_pair(name, getattr(self, name)))
         for field in dataclasses.fields(self):
             value = getattr(self, field.name)
-            if field.name not in _CHOICES and field.name not in _PAIRS and value is not None and not isinstance(value, tuple):
+            if field.name not in CHOICES and field.name not in _PAIRS and value is not None and not isinstance(value, tuple):
                 if not _is_number(value):
                     raise ValueError(f"{field.name}: needs a number, got {value!r}")
                 object.__setattr__(self, field.name, int(value) if field.name in _INTS else float(value))

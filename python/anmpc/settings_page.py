@@ -6,7 +6,7 @@ core's one declaration of them (ANMPC_CONFIG_FIELDS, cpp/include/anmpc/controlle
 from __future__ import annotations
 
 from . import _core
-from .config import CHAIN_SETTINGS, MOMENTUM_CHAIN, RENAMED, ControllerConfig
+from .config import CHAIN_SETTINGS, CHOICES, MOMENTUM_CHAIN, RENAMED, ControllerConfig
 
 HEADER = """# Settings
 
@@ -39,6 +39,8 @@ def markdown() -> str:
     defaults = ControllerConfig()
     rows = []
     for name, unit, rule, doc in _core.config_field_docs:
+        if name in CHOICES:  # the core's "one of its names", named
+            rule = "one of " + ", ".join(f"`{choice}`" for choice in CHOICES[name])
         preset = _cell(MOMENTUM_CHAIN[name]) if name in MOMENTUM_CHAIN else ""
         rows.append(f"| `{name}` | {unit} | {_cell(getattr(defaults, name))} | {preset} | {rule} | {doc} |")
     renamed = ", ".join([f"`{old}` → `{new}`" for old, new in RENAMED.items()]
