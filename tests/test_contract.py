@@ -253,8 +253,8 @@ def test_trajectory_overrides_that_simulate_would_ignore_are_refused():
 def test_a_log_too_large_is_refused_before_allocating():
     small = anmpc.Scenario(duration=0.01)
     logged = anmpc.simulate(small)
-    per_period = sum(getattr(logged, name)[0].nbytes for name in logged._array_fields()
-                     if name not in ("fault_events", "v_threshold"))  # the log's columns, one row
+    per_period = sum(getattr(logged, name)[0].nbytes for name in logged._array_fields()  # the log's columns, one row
+                     if name not in ("fault_events", "v_threshold") and getattr(logged, name) is not None)
     scenario = anmpc.Scenario(duration=1e6)  # 1e9 periods
     needs = rf"^duration: the log of 1000000000 periods needs {per_period}000000000 bytes"
     with pytest.raises(ValueError, match=needs):
@@ -295,11 +295,19 @@ def test_ctrl_c_stops_simulate():
 
 def test_the_log_s_columns_are_declared_once_in_the_core():
     """SimResult's arrays and the tables' series are the core's log columns
-    (ANMPC_LOG_COLUMNS), with their widths; a column added there and not here fails."""
-    columns = dict(_core.log_columns)
-    result = anmpc.simulate(anmpc.Scenario(duration=0.01))
-    logged = [name for name in result._array_fields() if name not in ("fault_events", "v_threshold")]
-    assert sorted(logged) == sorted(columns)
-    for name, width in columns.items():
-        assert getattr(result, name).shape == ((10,) if width == 1 else (10, width)), name
+    (ANMPC_LOG_COLUMNS), with their widths; a column added there and not here
+    fails. A chain's own columns are None in the other chain's runs."""
+    columns = {name: (width, whose) for name, width, whose in _core.log_columns}
+    assert {whose for _width, whose in columns.values()} == {"every_chain", "paper", "momentum"}
+    for chain in ("paper", "momentum"):
+        result = anmpc.simulate(anmpc.Scenario(duration=0.01, controller=anmpc.ControllerConfig(chain=chain)))
+        logged = [name for name in result._array_fields() if name not in ("fault_events", "v_threshold")]
+        assert sorted(logged) == sorted(columns)
+        for name, (width, whose) in columns.items():
+            if whose in ("every_chain", chain):
+                assert getattr(result, name).shape == ((10,) if width == 1 else (10, width)), name
+            else:
+                assert getattr(result, name) is None, name
+        table = result.to_pandas()
+        assert ("v_j1" in table) == (chain == "paper") and ("residual_j1" in table) == (chain == "momentum")
     assert {series.field for series in anmpc.result_table.SERIES} | {"t"} == set(columns)

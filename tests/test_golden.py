@@ -103,9 +103,13 @@ GOLDEN = {
 
 
 def digest(result) -> str:
+    """SHA-256 of FIELDS. Another chain's own column (None: v under the
+    momentum chain, residual under the paper chain) is hashed as the zeros
+    the log held there until 2026-12-18, so the recorded hashes stand."""
     sha = hashlib.sha256()
     for name in FIELDS:
-        array = np.ascontiguousarray(getattr(result, name))
+        value = getattr(result, name)
+        array = np.ascontiguousarray(np.zeros((len(result.t), 2)) if value is None else value)
         sha.update(name.encode())
         sha.update(str(array.dtype).encode() + str(array.shape).encode())
         sha.update(array.tobytes())

@@ -135,8 +135,9 @@ def test_the_residual_detector_s_view_is_logged(half_fault, result):
     flagged = np.searchsorted(r.t, r.fault_time(2))
     assert r.tested_gain[flagged, 1] < r.scenario.controller.residual_partial_threshold
     assert np.all(np.isnan(r.tested_gain[flagged + 1:, 1]))  # a flagged joint is no longer tested
-    # The paper's chain has no residual test.
-    assert not result.residual_spread.any() and np.isnan(result.tested_gain).all()
+    # The paper's chain has no residual test, and the momentum chain no V.
+    assert result.residual is None and result.residual_spread is None and result.tested_gain is None
+    assert r.v is None and result.v is not None
 
 
 def test_the_momentum_chain_s_detection_figure_shows_what_its_detector_sees(half_fault):

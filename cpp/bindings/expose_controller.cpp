@@ -211,6 +211,14 @@ void expose_core_config(py::module_& m) {
         "The momentum chain's core config (anmpc.ControllerConfig.momentum_chain() makes the same).");
 }
 
+// A member of the chain's own output, or None when the chain that ran has
+// no such output (the paper chain's V under the momentum chain, and so on).
+template <class Output>
+py::object chain_output(const StepInfo& info, Vec2 Output::*member) {
+  const auto* output = std::get_if<Output>(&info.output);
+  return output ? py::cast(Vec2(output->*member)) : py::none();
+}
+
 // A step's whole outcome, as a snapshot.
 void expose_step_info(py::module_& m) {
   guarded_class<StepInfo>(m, "StepInfo", "What one controller step decided and saw (a snapshot).")
@@ -223,19 +231,22 @@ void expose_step_info(py::module_& m) {
                              "Joint 2's raw estimate P2, None where this step produced none.")
       .def_readonly("status_p1", &StepInfo::status_p1)
       .def_readonly("status_p2", &StepInfo::status_p2)
-      .def_property_readonly("v", [](const StepInfo& i) { return Vec2(i.v); })
+      .def_property_readonly("v", [](const StepInfo& i) { return chain_output(i, &PaperOutput::v); },
+                             "The paper chain's V per joint (None under the momentum chain).")
       .def_property_readonly("statistic", [](const StepInfo& i) { return Vec2(i.statistic); },
                              "The detector's statistic per joint; a joint is flagged above 1.")
       .def_property_readonly("h_hat", [](const StepInfo& i) { return Vec2(i.h_hat); },
                              "Believed fault gain per joint (1: healthy).")
-      .def_property_readonly("residual", [](const StepInfo& i) { return Vec2(i.residual); },
-                             "Momentum residual per joint, N m (momentum chain).")
-      .def_property_readonly("residual_spread", [](const StepInfo& i) { return Vec2(i.residual_spread); },
+      .def_property_readonly("residual", [](const StepInfo& i) { return chain_output(i, &MomentumOutput::residual); },
+                             "Momentum residual per joint, N m (None under the paper chain).")
+      .def_property_readonly("residual_spread",
+                             [](const StepInfo& i) { return chain_output(i, &MomentumOutput::residual_spread); },
                              "The residual's expected spread per joint, N m: the residual test's unit "
-                             "(momentum chain).")
-      .def_property_readonly("tested_gain", [](const StepInfo& i) { return Vec2(i.tested_gain); },
+                             "(None under the paper chain).")
+      .def_property_readonly("tested_gain",
+                             [](const StepInfo& i) { return chain_output(i, &MomentumOutput::tested_gain); },
                              "The gain the fault hypothesis fits per joint, NaN where the joint is not "
-                             "tested (momentum chain).")
+                             "tested (None under the paper chain).")
       .def_property_readonly("fault", [](const StepInfo& i) { return py::make_tuple(i.fault[0], i.fault[1]); })
       .def_property_readonly("fault_kind", [](const StepInfo& i) {
         return py::make_tuple(i.fault_kind[0], i.fault_kind[1]);
@@ -299,13 +310,15 @@ void expose_controller_class(py::module_& m) {
                              [](const Controller& c) {
                                return py::make_tuple(c.filtered_p1(), c.filtered_p2());
                              })
-      .def_property_readonly("v", [](const Controller& c) { return Vec2(c.info().v); })
+      .def_property_readonly("v", [](const Controller& c) { return chain_output(c.info(), &PaperOutput::v); },
+                             "The paper chain's V per joint (None under the momentum chain).")
       .def_property_readonly("statistic", [](const Controller& c) { return Vec2(c.info().statistic); },
                              "The detector's statistic per joint; a joint is flagged above 1.")
       .def_property_readonly("h_hat", [](const Controller& c) { return Vec2(c.info().h_hat); },
                              "Believed fault gain per joint (1: healthy).")
-      .def_property_readonly("residual", [](const Controller& c) { return Vec2(c.info().residual); },
-                             "Momentum residual per joint, N m (momentum chain).")
+      .def_property_readonly("residual",
+                             [](const Controller& c) { return chain_output(c.info(), &MomentumOutput::residual); },
+                             "Momentum residual per joint, N m (None under the paper chain).")
       .def_property_readonly("fault_kind", [](const Controller& c) {
         return py::make_tuple(c.info().fault_kind[0], c.info().fault_kind[1]);
       })

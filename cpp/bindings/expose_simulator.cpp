@@ -122,7 +122,9 @@ SimulationSetup make_setup(std::int64_t steps, double dt, std::int64_t substeps,
 py::dict log_arrays(SimulationLog&& log, std::int64_t steps) {
   const auto n = static_cast<py::ssize_t>(steps);
   py::dict out;
-#define ANMPC_LOG_ARRAY(name, scalar, width) out[#name] = to_array(std::move(log.name), n, width);
+  // A column the run does not keep (another chain's own) is None.
+#define ANMPC_LOG_ARRAY(name, scalar, width, whose) \
+  out[#name] = log.keeps(LogOf::whose) ? py::object(to_array(std::move(log.name), n, width)) : py::object(py::none());
   ANMPC_LOG_COLUMNS(ANMPC_LOG_ARRAY)
 #undef ANMPC_LOG_ARRAY
   return out;
@@ -228,7 +230,7 @@ void expose_simulator(py::module_& m) {
   m.attr("max_substeps") = max_substeps;
   expose_setup(m);
   py::list columns;
-#define ANMPC_LOG_NAME(name, scalar, width) columns.append(py::make_tuple(#name, width));
+#define ANMPC_LOG_NAME(name, scalar, width, whose) columns.append(py::make_tuple(#name, width, #whose));
   ANMPC_LOG_COLUMNS(ANMPC_LOG_NAME)
 #undef ANMPC_LOG_NAME
   m.attr("log_columns") = py::tuple(columns);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "anmpc/control_law.hpp"
 #include "anmpc/reference.hpp"
@@ -71,6 +72,8 @@ void Controller::reset() noexcept {
   actuator_.reset();
   measurement_ = Measurement{};
   info_ = StepInfo{};
+  // The chain's own output, which its steps write in place.
+  with_chain([this](const auto& chain) { info_.output.emplace<typename std::decay_t<decltype(chain)>::Output>(); });
   info_.estimate = initial_estimate_;
   estimates_produced_ = 0;
   torque_lag1_.setZero();

@@ -125,12 +125,12 @@ void MomentumChain::detect(const ChainStep& step, const Vec4&, const Vec3&, Step
 }
 
 void MomentumChain::record_verdict(StepInfo& info) const noexcept {
-  info.v.setZero();
   info.statistic = residual_.statistic();
   info.h_hat = residual_.h_hat();
-  info.residual = residual_.residual();
-  info.residual_spread = residual_.spread();
-  info.tested_gain = residual_.tested_gain();
+  // The controller's reset made the output this chain's.
+  if (auto* output = std::get_if<MomentumOutput>(&info.output)) {
+    *output = MomentumOutput{residual_.residual(), residual_.spread(), residual_.tested_gain()};
+  }
   for (int i = 0; i < 2; ++i) {
     info.fault[static_cast<std::size_t>(i)] = residual_.fault(i);
     info.fault_kind[static_cast<std::size_t>(i)] = residual_.kind(i);

@@ -57,9 +57,9 @@ void PaperChain::estimate(const ChainStep& step, StepInfo& info) noexcept {
 
 void PaperChain::detect(const ChainStep&, const Vec4& p1, const Vec3& p2, StepInfo& info) noexcept {
   detector_.update(p1, p2);
-  info.v = detector_.v();
+  // The controller's reset made the output this chain's.
+  if (auto* output = std::get_if<PaperOutput>(&info.output)) output->v = detector_.v();
   info.statistic = detector_.v().cwiseQuotient(detector_.thresholds());
-  info.residual.setZero();
   for (int i = 0; i < 2; ++i) {
     const bool fault = detector_.fault(i);
     info.fault[static_cast<std::size_t>(i)] = fault;

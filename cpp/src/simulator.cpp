@@ -48,12 +48,15 @@ Eigen::Matrix<Real, 5, 1> as_vector(const ArmParams& p) {
 void log_step(SimulationLog& log, std::int64_t k, const StepInfo& info) {
   store<5>(log.estimate, k, as_vector(info.estimate), true);
   log.armature2[static_cast<std::size_t>(k)] = info.terms.armature2;
-  store(log.v, k, info.v);
   store(log.statistic, k, info.statistic);
   store(log.h_hat, k, info.h_hat);
-  store(log.residual, k, info.residual);
-  store(log.residual_spread, k, info.residual_spread);
-  store(log.tested_gain, k, info.tested_gain);
+  if (const auto* paper = std::get_if<PaperOutput>(&info.output)) {
+    store(log.v, k, paper->v);
+  } else if (const auto* momentum = std::get_if<MomentumOutput>(&info.output)) {
+    store(log.residual, k, momentum->residual);
+    store(log.residual_spread, k, momentum->residual_spread);
+    store(log.tested_gain, k, momentum->tested_gain);
+  }
   store<4>(log.raw_p1, k, info.raw_p1, info.status_p1 == EstimateStatus::ok);
   store<3>(log.raw_p2, k, info.raw_p2, info.status_p2 == EstimateStatus::ok);
   for (std::size_t i = 0; i < 2; ++i) {
@@ -120,7 +123,7 @@ class SensorFaults {
 
 void SimulationLog::resize(std::int64_t steps) {
   const auto n = static_cast<std::size_t>(steps);
-#define ANMPC_LOG_RESIZE(name, scalar, width) name.resize(std::size_t{width} * n);
+#define ANMPC_LOG_RESIZE(name, scalar, width, whose) name.resize(keeps(LogOf::whose) ? std::size_t{width} * n : 0);
   ANMPC_LOG_COLUMNS(ANMPC_LOG_RESIZE)
 #undef ANMPC_LOG_RESIZE
 }
@@ -154,8 +157,8 @@ std::string validation_error(const SimulationSetup& s) {
     out << "dt: must be finite and > 0 (got " << s.dt << ")";
   } else if (s.steps < 1) {
     out << "duration: must be at least one control period";
-  } else if (s.steps > s.max_log_bytes / log_bytes_per_step) {
-    out << "duration: the log of " << s.steps << " periods needs " << s.steps * log_bytes_per_step
+  } else if (s.steps > s.max_log_bytes / log_bytes_per_step(s.controller.chain)) {
+    out << "duration: the log of " << s.steps << " periods needs " << s.steps * log_bytes_per_step(s.controller.chain)
         << " bytes, above max_log_bytes=" << s.max_log_bytes << "; simulate(..., max_log_bytes=N) allows more";
   } else if (s.substeps < 1 || s.substeps > max_substeps) {
     out << "substeps: must be in [1, " << max_substeps << "] (got " << s.substeps << ")";
@@ -236,6 +239,7 @@ SimulationLog simulate(const SimulationSetup& s) {
   plant.reset(start);
 
   SimulationLog log;
+  log.chain = s.controller.chain;
   log.resize(s.steps);
   PlantEvents events{s};
   SensorFaults sensor_faults(s);

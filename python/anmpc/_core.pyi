@@ -1051,14 +1051,14 @@ class StepInfo:
         The angle the law steered toward: the desired path as the limits govern it, or a stop's path; NaN where no law ran.
         """
     @property
-    def residual(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def residual(self) -> typing.Any:
         """
-        Momentum residual per joint, N m (momentum chain).
+        Momentum residual per joint, N m (None under the paper chain).
         """
     @property
-    def residual_spread(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def residual_spread(self) -> typing.Any:
         """
-        The residual's expected spread per joint, N m: the residual test's unit (momentum chain).
+        The residual's expected spread per joint, N m: the residual test's unit (None under the paper chain).
         """
     @property
     def statistic(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
@@ -1075,13 +1075,15 @@ class StepInfo:
     def stop_phase(self) -> tuple[StopPhase, StopPhase]:
         ...
     @property
-    def tested_gain(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def tested_gain(self) -> typing.Any:
         """
-        The gain the fault hypothesis fits per joint, NaN where the joint is not tested (momentum chain).
+        The gain the fault hypothesis fits per joint, NaN where the joint is not tested (None under the paper chain).
         """
     @property
-    def v(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+    def v(self) -> typing.Any:
+        """
+        The paper chain's V per joint (None under the momentum chain).
+        """
 class Controller:
     """
     The real-time ANMPC controller (docs/design.md §2-§8, §10).
@@ -1162,9 +1164,9 @@ class Controller:
     def reason(self) -> StopReason:
         ...
     @property
-    def residual(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def residual(self) -> typing.Any:
         """
-        Momentum residual per joint, N m (momentum chain).
+        Momentum residual per joint, N m (None under the paper chain).
         """
     @property
     def statistic(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
@@ -1172,8 +1174,10 @@ class Controller:
         The detector's statistic per joint; a joint is flagged above 1.
         """
     @property
-    def v(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+    def v(self) -> typing.Any:
+        """
+        The paper chain's V per joint (None under the momentum chain).
+        """
 class Trajectory:
     """
     """
@@ -1386,5 +1390,5 @@ __version__: str = '0.2.0'
 config_field_docs: tuple = (('dt', 's', 'must be finite and > 0', 'control period Δ'), ('horizon', 'periods', 'must be >= 1', "H: the law's prediction horizon (1 is the paper's, unstable)"), ('t_min', 's', 'must be finite and >= 0', "the time coefficient's smallest value per joint, (7)"), ('t_max', 's', 'must be finite and >= t_min', "the time coefficient's largest value per joint, (7)"), ('beta', 'rad', 'must be finite and > 0', "the sigmoid's width β per joint, (7)"), ('sigmoid', '', 'must be one of its names', 'the sigmoid of (7): bipolar (0 at zero error) or logistic'), ('differentiation', '', 'must be one of its names', 'velocity and acceleration: backward differences (3), (4), or measured (step_exact)'), ('pairing', '', 'must be one of its names', 'which torque a window row is paired with (docs/design.md §5)'), ('tau_min', 'N m', 'must be finite and >= 0', "the paper's estimator skips a window whose torques are all below this"), ('cond_max', '', 'must be >= 1', "the paper's estimator skips a window whose Hadamard proxy of cond() exceeds this"), ('mode_window', 'estimates', 'must be in [1, 1000000]', "N: the mode filter's window"), ('mode_min_fill', 'estimates', 'must be in [1, mode_window]', 'estimates a mode filter needs before it reports (until then its prior)'), ('mode_trim', '', 'must be in [0, 0.5)', "quantile cut at each end of the mode filter's window"), ('mode_bins', '', 'must be in [1, 1024]', "bins per level of the mode's histogram"), ('mode_levels', '', 'must be in [1, 16]', "levels of refinement of the mode's histogram"), ('mode_stride', 'estimates', 'must be in [1, mode_window]', 'the mode is recomputed every this many estimates'), ('mode_method', '', 'must be one of its names', "exact (the paper's refinement) or grid (incremental counts)"), ('v_threshold', '', 'must be finite and > 0', "V_i^s: the paper's detector flags joint i when V_i exceeds it, (21)-(23)"), ('confirm_steps', 'periods', 'must be >= 1', 'exceedances of V_i^s in a row before a flag'), ('on_fault', '', 'must be one of its names', 'after a flag: stop_all (the stop `stop` says) or stop_faulted (the others hold)'), ('trip_error', 'rad', 'must be > 0 (inf for none)', 'tracking lost when any error exceeds it'), ('trip_velocity', 'rad/s', 'must be > 0 (inf for none)', 'tracking lost when any velocity exceeds it (inf: off)'), ('excitation_amplitude', 'N m', 'must be finite', 'A_i of the excitation τ_i = −A_i sin ωt, (19)'), ('excitation_frequency', 'rad/s', 'must be finite', 'ω of the excitation'), ('excitation_duration', 's', 'must be finite and >= 0', "the excitation's least duration"), ('on_lost_tracking', '', 'must be one of its names', "lost tracking: excite (the paper's fallback) or stop (reason tracking_lost)"), ('tau_max', 'N m', 'must be > 0 (inf for none)', 'torque limit per joint (inf: none)'), ('theta_min', 'rad', 'must be a number or -inf', 'lower position limit per joint (−inf: none)'), ('theta_max', 'rad', 'must be > theta_min (inf for none)', 'upper position limit per joint (inf: none)'), ('velocity_max', 'rad/s', 'must be > 0 (inf for none)', "velocity limit of the law's reference per joint (inf: none)"), ('stop', '', 'must be one of its names', 'how a safe stop stops the working joints: torque_off, controlled or hold'), ('stop_deceleration', 'rad/s²', 'must be finite and > 0', "a powered stop's deceleration to rest"), ('hold_horizon', 's', 'must be finite and >= 0', "the law's horizon while the desired path is still (0: one horizon)"), ('law_actuator', '', 'must be one of its names', "the model's actuator in the law: ignore, or predict the state through its delay and lag"), ('chain', '', 'must be one of its names', 'the estimation and detection chain: paper or momentum (the real-sensor chain)'), ('on_partial', '', 'must be one of its names', 'a partial fault (residual detector): compensate (τ / ĥ) or stop'), ('momentum_velocity_bandwidth', 'rad/s', 'must be finite, > 0 and below 20 / dt', "the kinematic filter's triple pole"), ('momentum_block', 's', 'must be finite and >= dt', "the interval's granularity"), ('momentum_span', 's', "must be finite, >= momentum_block and <= 64 blocks (a build's ANMPC_STATIC_MOMENTUM_BLOCKS)", "length of a momentum row's interval"), ('momentum_memory', 's', 'must be finite and > 0', "time constant of the least squares' forgetting"), ('momentum_min_pivot', '', 'must be in (0, 1)', 'smallest Jacobi-scaled Cholesky pivot accepted'), ('momentum_max_relative_error', '', 'must be finite and > 0', 'largest relative standard error of an accepted parameter'), ('momentum_min_speed', 'rad/s', 'must be finite and >= 0', 'RMS row norm below which a fit is not trusted (a still arm)'), ('momentum_min_rows', 's', 'must be finite and >= 0', 'rows a fit needs after a (re)start'), ('momentum_change_window', 's', 'must be finite and > 0', "time constant of the rows' prediction-error test (a change of the arm)"), ('momentum_change_threshold', '', 'must be finite and > 0', 'relative RMS prediction error, on both joints, that restarts the fits'), ('momentum_change_floor', 'N m', 'must be finite and >= 0', "a row's torque integral counts as at least this times its span"), ('momentum_change_ratio', '', 'must be finite and >= 1', 'the prediction error must also be this many times its usual level'), ('momentum_change_history', 's', 'must be finite and > 0', "time constant of the prediction error's usual level"), ('momentum_prior', '', 'must be finite and >= 0', "relative standard deviation of the initial estimate as the fits' prior (0: none)"), ('momentum_armature_sd', 'kg m²', 'must be finite and >= 0', "prior standard deviation of joint 2's rotor inertia (0: not in the model)"), ('residual_bandwidth', '1/s', 'must be finite and > 0', "the momentum observer's gain K"), ('residual_window', 's', 'must be finite and > 0', "time constant of the hypothesis test's weighting"), ('residual_confirm_time', 's', 'must be finite and >= 0', 'how long the test must hold before a flag'), ('residual_partial_threshold', '', 'must be in (0, 1)', 'a fitted gain below it is a fault'), ('residual_total_threshold', '', 'must be in [0, residual_partial_threshold]', 'a fitted gain below it is a total fault'), ('residual_min_torque', 'N m', 'must be finite and >= 0', 'filtered torque below which a joint is not tested'), ('residual_noise', 'N m', 'must be finite and > 0', "the residual's noise floor per joint"), ('residual_noise_time', 's', 'must be finite and > 0', "time constant of the residual's measured noise level"), ('residual_model_error', '', 'must be finite and >= 0', "the residual's expected spread grows by this times |τ|"), ('residual_significance', '', 'must be finite and >= 0', "the fault fit's least mean square, in units of the noise"), ('residual_explained', '', 'must be in [0, 1]', "share of the joint's residual energy the fault must explain"), ('residual_quiet', '', 'must be finite and > 0', "the other joint's residual mean square allowed, in units of its noise"), ('residual_payload_margin', '', 'must be finite and >= 1', 'the fault fit must leave this many times less energy than a payload or a friction change'), ('residual_friction_width', 'rad/s', 'must be finite and >= 0', "the friction hypothesis' smooth-sign width (0: no such hypothesis)"), ('residual_static_torque', 'N m', 'must be finite and >= 0', "per joint: the most unmodelled static forces (static friction, a tilted base's weight) may hold a joint at rest with; a residual within it is no fault there (0: none)"), ('residual_static_speed', 'rad/s', 'must be finite and >= 0', 'a joint slower than this is at rest for residual_static_torque'), ('residual_refine_time', 's', 'must be finite and > 0', 'time constant of the fault-size fit after a flag'), ('residual_refit_wait', 's', 'must be finite and >= 0', 'the longest the test waits for both re-fits after a restart of the fits'), ('residual_ratio_agreement', '', 'must be finite and > 0', "structural test: relative agreement of the fits' c2 and c3 ratios"))
 config_fields: tuple = ('dt', 'horizon', 't_min', 't_max', 'beta', 'sigmoid', 'differentiation', 'pairing', 'tau_min', 'cond_max', 'mode_window', 'mode_min_fill', 'mode_trim', 'mode_bins', 'mode_levels', 'mode_stride', 'mode_method', 'v_threshold', 'confirm_steps', 'on_fault', 'trip_error', 'trip_velocity', 'excitation_amplitude', 'excitation_frequency', 'excitation_duration', 'on_lost_tracking', 'tau_max', 'theta_min', 'theta_max', 'velocity_max', 'stop', 'stop_deceleration', 'hold_horizon', 'law_actuator', 'chain', 'on_partial', 'momentum_velocity_bandwidth', 'momentum_block', 'momentum_span', 'momentum_memory', 'momentum_min_pivot', 'momentum_max_relative_error', 'momentum_min_speed', 'momentum_min_rows', 'momentum_change_window', 'momentum_change_threshold', 'momentum_change_floor', 'momentum_change_ratio', 'momentum_change_history', 'momentum_prior', 'momentum_armature_sd', 'residual_bandwidth', 'residual_window', 'residual_confirm_time', 'residual_partial_threshold', 'residual_total_threshold', 'residual_min_torque', 'residual_noise', 'residual_noise_time', 'residual_model_error', 'residual_significance', 'residual_explained', 'residual_quiet', 'residual_payload_margin', 'residual_friction_width', 'residual_static_torque', 'residual_static_speed', 'residual_refine_time', 'residual_refit_wait', 'residual_ratio_agreement')
 default_max_log_bytes: int = 4294967296
-log_columns: tuple = (('t', 1), ('theta', 2), ('theta_measured', 2), ('theta_des', 2), ('velocity', 2), ('tau', 2), ('tau_applied', 2), ('estimate', 5), ('armature2', 1), ('true_params', 5), ('gains', 2), ('v', 2), ('raw_p1', 4), ('raw_p2', 3), ('statistic', 2), ('h_hat', 2), ('residual', 2), ('residual_spread', 2), ('tested_gain', 2), ('fault', 2), ('fault_kind', 2), ('mode', 1), ('reason', 1))
+log_columns: tuple = (('t', 1, 'every_chain'), ('theta', 2, 'every_chain'), ('theta_measured', 2, 'every_chain'), ('theta_des', 2, 'every_chain'), ('velocity', 2, 'every_chain'), ('tau', 2, 'every_chain'), ('tau_applied', 2, 'every_chain'), ('estimate', 5, 'every_chain'), ('armature2', 1, 'every_chain'), ('true_params', 5, 'every_chain'), ('gains', 2, 'every_chain'), ('v', 2, 'paper'), ('raw_p1', 4, 'every_chain'), ('raw_p2', 3, 'every_chain'), ('statistic', 2, 'every_chain'), ('h_hat', 2, 'every_chain'), ('residual', 2, 'momentum'), ('residual_spread', 2, 'momentum'), ('tested_gain', 2, 'momentum'), ('fault', 2, 'every_chain'), ('fault_kind', 2, 'every_chain'), ('mode', 1, 'every_chain'), ('reason', 1, 'every_chain'))
 max_substeps: int = 10000

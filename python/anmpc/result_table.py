@@ -44,7 +44,7 @@ SERIES = (
     Series("tau_applied", "tau_applied", "N m",
            "the torque the joints received, its mean over the period (after delay, noise, limit, fault, lag)"),
     Series("gains", "gain", "1", "true actuator gain h (1 healthy, 0 failed)"),
-    Series("v", "v", "1", "the paper's detector statistic V_i (22), (23)"),
+    Series("v", "v", "1", "the paper's detector statistic V_i (22), (23) (paper chain)"),
     Series("statistic", "statistic", "1", "the detector's statistic in units of its threshold (flag above 1)"),
     Series("h_hat", "h_hat", "1", "the controller's belief of the actuator gain"),
     Series("residual", "residual", "N m", "momentum residual (momentum chain)"),
@@ -73,9 +73,14 @@ def unit(series: Series, label: str = "") -> str:
     return PARAM_UNITS[label] if label in PARAM_UNITS else series.unit
 
 
+def present(result: "SimResult") -> Iterator[Series]:
+    """The series the result holds: not another chain's own (None there)."""
+    return (series for series in SERIES if getattr(result, series.field) is not None)
+
+
 def columns(result: "SimResult") -> Iterator[Tuple[str, Series, str, np.ndarray]]:
     """(column name, series, unit, values) in table order; categorical values are codes."""
-    for series in SERIES:
+    for series in present(result):
         values = np.asarray(getattr(result, series.field))
         values = values.reshape(len(result.t), -1)
         for i, name in enumerate(column_names(series)):
@@ -106,7 +111,7 @@ def to_xarray(result: "SimResult"):
               "p1_param": list(P1_NAMES), "p2_param": list(P2_NAMES)}
     dims = {("j1", "j2"): "joint", PARAM_NAMES: "param", P1_NAMES: "p1_param", P2_NAMES: "p2_param"}
     variables = {}
-    for series in SERIES:
+    for series in present(result):
         values = np.asarray(getattr(result, series.field))
         attrs = {"long_name": series.meaning}
         if series.categories:  # CF flags: the codes stay integers, their names travel with them

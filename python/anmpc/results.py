@@ -28,9 +28,10 @@ class SimResult:
     fault_kind: anmpc FaultKind values per joint (0 none, 1 partial, 2 total);
     statistic: the detector's statistic per joint (flagged above 1; V_i / V_i^s
     for the paper's detector); h_hat: the believed fault gain per joint;
-    residual: the momentum residual (N m, momentum chain), residual_spread its
-    expected spread (the residual test's unit), tested_gain the gain the fault
-    hypothesis fits (NaN where untested; momentum chain); fault_events: rows
+    v: the paper chain's V per joint; residual: the momentum residual (N m),
+    residual_spread its expected spread (the residual test's unit),
+    tested_gain the gain the fault hypothesis fits (NaN where untested): a
+    chain's own output, None in the other chain's runs; fault_events: rows
     (t, joint, gain). `scenario` and `version` say how the result was made
     (anmpc.result_table lists every column with its unit).
     """
@@ -46,16 +47,16 @@ class SimResult:
     armature2: np.ndarray
     true_params: np.ndarray
     gains: np.ndarray
-    v: np.ndarray
+    v: Optional[np.ndarray]
     raw_p1: np.ndarray
     raw_p2: np.ndarray
     fault: np.ndarray
     fault_kind: np.ndarray
     statistic: np.ndarray
     h_hat: np.ndarray
-    residual: np.ndarray
-    residual_spread: np.ndarray
-    tested_gain: np.ndarray
+    residual: Optional[np.ndarray]
+    residual_spread: Optional[np.ndarray]
+    tested_gain: Optional[np.ndarray]
     mode: np.ndarray
     reason: np.ndarray
     fault_events: np.ndarray
@@ -171,7 +172,7 @@ class SimResult:
     def to_npz(self, path) -> None:
         """Writes to `path` as given (numpy would append .npz to a bare name),
         with the scenario (JSON) and version beside the arrays."""
-        arrays = {name: getattr(self, name) for name in self._array_fields()}
+        arrays = {name: getattr(self, name) for name in self._array_fields() if getattr(self, name) is not None}
         provenance = result_table.provenance(self)
         with open(path, "wb") as f:
             np.savez_compressed(f, **arrays, **{k: np.array(v) for k, v in provenance.items()})
@@ -179,7 +180,8 @@ class SimResult:
     @classmethod
     def from_npz(cls, path) -> "SimResult":
         with np.load(path) as data:
-            arrays: Dict[str, Any] = {name: data[name] for name in cls._array_fields()}
+            # Another chain's own arrays are not in the file: None.
+            arrays: Dict[str, Any] = {name: data[name] if name in data.files else None for name in cls._array_fields()}
             scenario_json = str(data["scenario"]) if "scenario" in data.files else ""
             version = str(data["anmpc_version"]) if "anmpc_version" in data.files else ""
         scenario = None

@@ -3,6 +3,7 @@
 // controller dispatches to it once per step, so a step's calls are direct):
 //
 //   (constructed by Controller::make_chain from its own part of the config)
+//   using Output = ...;  // its own output of a step, an alternative of ChainOutput
 //   void reset(const ArmParams& initial_estimate) noexcept;  // as constructed
 //   Measurement measure(const Vec2& theta) noexcept;  // velocity (and acceleration) from the angle
 //   void estimate(const ChainStep&, StepInfo&) noexcept;  // raw estimates and their statuses
@@ -21,6 +22,7 @@
 
 #include <array>
 #include <limits>
+#include <variant>
 
 #include "anmpc/arm_model.hpp"
 #include "anmpc/controller_config.hpp"
@@ -31,6 +33,19 @@
 #include "anmpc/window_estimator.hpp"
 
 ANMPC_NAMESPACE_BEGIN
+
+// Each chain's own output of a step (StepInfo::output holds the one of the
+// chain that ran).
+struct PaperOutput {
+  Vec2 v = Vec2::Zero();  // the V test's statistic per joint, (22), (23)
+};
+struct MomentumOutput {
+  Vec2 residual = Vec2::Zero();  // the momentum residual, N m
+  // The residual detector's view (ResidualDetector::spread, tested_gain).
+  Vec2 residual_spread = Vec2::Zero();
+  Vec2 tested_gain = Vec2::Constant(std::numeric_limits<Real>::quiet_NaN());
+};
+using ChainOutput = std::variant<PaperOutput, MomentumOutput>;
 
 // What one step decided and saw, whole after every step, including the steps
 // that stop or are refused (these leave the estimators and the detector as
@@ -45,22 +60,17 @@ struct StepInfo {
   Vec3 raw_p2 = Vec3::Zero();
   EstimateStatus status_p1 = EstimateStatus::filling;
   EstimateStatus status_p2 = EstimateStatus::filling;
-  Vec2 v = Vec2::Zero();          // the paper detector's V per joint
   // The detector's statistic per joint in units of its threshold: a joint is
   // flagged when it exceeds 1 (V_i / V_i^s for the paper's detector).
   Vec2 statistic = Vec2::Zero();
   Vec2 h_hat = Vec2::Ones();      // the believed fault gain (the paper's detector: 0 once flagged)
-  Vec2 residual = Vec2::Zero();   // momentum residual, N m (zero for the paper's chain)
-  // The residual detector's view (ResidualDetector::spread, tested_gain):
-  // zero and NaN for the paper's chain.
-  Vec2 residual_spread = Vec2::Zero();
-  Vec2 tested_gain = Vec2::Constant(std::numeric_limits<Real>::quiet_NaN());
   std::array<bool, 2> fault{false, false};
   std::array<FaultKind, 2> fault_kind{FaultKind::none, FaultKind::none};
   // The angle the law steered toward this step: the desired path as the
   // limits govern it, or a stop's path (NaN where no law ran).
   Vec2 reference = Vec2::Constant(std::numeric_limits<Real>::quiet_NaN());
   std::array<StopPhase, 2> stop_phase{StopPhase::none, StopPhase::none};
+  ChainOutput output;  // the chain's own (the paper chain's until the first step)
 };
 
 // The step's inputs a chain reads.

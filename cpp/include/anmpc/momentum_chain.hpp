@@ -13,6 +13,7 @@ ANMPC_NAMESPACE_BEGIN
 
 class MomentumChain {
  public:
+  using Output = MomentumOutput;
   MomentumChain(const ControllerConfig& config, const ArmModel& model, const ArmParams& initial_estimate);
   void reset(const ArmParams& initial_estimate) noexcept;
   Measurement measure(const Vec2& theta) noexcept { return velocity_filter_.update(theta); }

@@ -13,6 +13,7 @@ ANMPC_NAMESPACE_BEGIN
 
 class PaperChain {
  public:
+  using Output = PaperOutput;
   // `differentiation`: how the controller's steps measure velocity (exact
   // derivatives pair each row with the torque one period back).
   PaperChain(const PaperChainConfig& config, Real dt, Differentiation differentiation,

@@ -73,51 +73,67 @@ struct SimulationSetup {
   std::function<bool()> interrupted;
 };
 
+// Which chain's runs a log column is kept for: every chain's, or one
+// chain's own output (StepInfo::output); the other chains' runs leave it
+// empty.
+enum class LogOf { every_chain, paper, momentum };
+
 // The log's columns, each declared once here: X(name, scalar, values per
-// row). SimulationLog's members, its sizes, its bytes per period and the
-// arrays Python receives are made from this list; the rows are filled in
+// row, whose). SimulationLog's members, its sizes, its bytes per period and
+// the arrays Python receives are made from this list; the rows are filled in
 // simulator.cpp (log_step and the plant's columns). theta is the arm's true
 // angle, theta_measured what the controller was given (the encoder's reading,
 // then any sensor fault); raw_p1, raw_p2 are NaN where no estimate was made.
-#define ANMPC_LOG_COLUMNS(X)  \
-  X(t, Real, 1)               \
-  X(theta, Real, 2)           \
-  X(theta_measured, Real, 2)  \
-  X(theta_des, Real, 2)       \
-  X(velocity, Real, 2)        \
-  X(tau, Real, 2)             \
-  X(tau_applied, Real, 2)     \
-  X(estimate, Real, 5)        \
-  X(armature2, Real, 1)       \
-  X(true_params, Real, 5)     \
-  X(gains, Real, 2)           \
-  X(v, Real, 2)               \
-  X(raw_p1, Real, 4)          \
-  X(raw_p2, Real, 3)          \
-  X(statistic, Real, 2)       \
-  X(h_hat, Real, 2)           \
-  X(residual, Real, 2)        \
-  X(residual_spread, Real, 2) \
-  X(tested_gain, Real, 2)     \
-  X(fault, std::uint8_t, 2)   \
-  X(fault_kind, std::uint8_t, 2) \
-  X(mode, std::uint8_t, 1)    \
-  X(reason, std::uint8_t, 1)
+#define ANMPC_LOG_COLUMNS(X)                  \
+  X(t, Real, 1, every_chain)                  \
+  X(theta, Real, 2, every_chain)              \
+  X(theta_measured, Real, 2, every_chain)     \
+  X(theta_des, Real, 2, every_chain)          \
+  X(velocity, Real, 2, every_chain)           \
+  X(tau, Real, 2, every_chain)                \
+  X(tau_applied, Real, 2, every_chain)        \
+  X(estimate, Real, 5, every_chain)           \
+  X(armature2, Real, 1, every_chain)          \
+  X(true_params, Real, 5, every_chain)        \
+  X(gains, Real, 2, every_chain)              \
+  X(v, Real, 2, paper)                        \
+  X(raw_p1, Real, 4, every_chain)             \
+  X(raw_p2, Real, 3, every_chain)             \
+  X(statistic, Real, 2, every_chain)          \
+  X(h_hat, Real, 2, every_chain)              \
+  X(residual, Real, 2, momentum)              \
+  X(residual_spread, Real, 2, momentum)       \
+  X(tested_gain, Real, 2, momentum)           \
+  X(fault, std::uint8_t, 2, every_chain)      \
+  X(fault_kind, std::uint8_t, 2, every_chain) \
+  X(mode, std::uint8_t, 1, every_chain)       \
+  X(reason, std::uint8_t, 1, every_chain)
 
-// What the log holds per control period, in bytes.
-constexpr std::int64_t log_bytes_per_step = 0
-#define ANMPC_LOG_BYTES(name, scalar, width) + std::int64_t{width} * std::int64_t{sizeof(scalar)}
-    ANMPC_LOG_COLUMNS(ANMPC_LOG_BYTES);
+// Whether a run of `chain` keeps a column of `whose`.
+constexpr bool log_keeps(LogOf whose, ChainKind chain) noexcept {
+  return whose == LogOf::every_chain || (whose == LogOf::paper) == (chain == ChainKind::paper);
+}
+
+// What the log of a run of `chain` holds per control period, in bytes.
+constexpr std::int64_t log_bytes_per_step(ChainKind chain) noexcept {
+  return 0
+#define ANMPC_LOG_BYTES(name, scalar, width, whose) \
+  +(log_keeps(LogOf::whose, chain) ? std::int64_t{width} * std::int64_t{sizeof(scalar)} : 0)
+      ANMPC_LOG_COLUMNS(ANMPC_LOG_BYTES);
 #undef ANMPC_LOG_BYTES
+}
 
 // One row per control step; a row's values are stored together (k * width + i).
 struct SimulationLog {
-#define ANMPC_LOG_MEMBER(name, scalar, width) LogColumn<scalar> name;
+#define ANMPC_LOG_MEMBER(name, scalar, width, whose) LogColumn<scalar> name;
   ANMPC_LOG_COLUMNS(ANMPC_LOG_MEMBER)
 #undef ANMPC_LOG_MEMBER
   std::int64_t steps_run = 0;
+  ChainKind chain = ChainKind::paper;  // the run's: whose own columns it keeps
 
-  // Rows for `steps` periods; the entries of new rows hold no value until written.
+  bool keeps(LogOf whose) const noexcept { return log_keeps(whose, chain); }
+  // Rows for `steps` periods in the columns it keeps; the entries of new
+  // rows hold no value until written.
   void resize(std::int64_t steps);
 };
 
