@@ -70,7 +70,7 @@ struct StepInfo {
   // limits govern it, or a stop's path (NaN where no law ran).
   Vec2 reference = Vec2::Constant(std::numeric_limits<Real>::quiet_NaN());
   std::array<StopPhase, 2> stop_phase{StopPhase::none, StopPhase::none};
-  ChainOutput output;  // the chain's own (the paper chain's until the first step)
+  ChainOutput output;  // the chain's own: Controller::reset makes it the configured chain's
 };
 
 // The step's inputs a chain reads.
