@@ -204,6 +204,14 @@ PlantEffects every_effect() {
   return e;
 }
 
+// The preset without Coulomb friction in its model, the paper's terms only:
+// what the real arm's terms cost a step (docs/performance.md).
+ControllerConfig frictionless_momentum_config() {
+  ControllerConfig config = momentum_chain_config();
+  config.momentum.coulomb_sd = 0.0;
+  return config;
+}
+
 // Each entry builds fresh state and returns the per-call function over the recording.
 std::vector<std::pair<std::string, Component>> components(const Recording& r, const ControllerConfig& config,
                                                           const Recording& momentum) {
@@ -213,6 +221,8 @@ std::vector<std::pair<std::string, Component>> components(const Recording& r, co
       {"controller", controller_component(r, config, "controller")},
       {"loop_momentum", loop_component(momentum_chain_config(), "loop_momentum")},
       {"controller_momentum", controller_component(momentum, momentum_chain_config(), "controller_momentum")},
+      {"controller_momentum_frictionless",
+       controller_component(momentum, frictionless_momentum_config(), "controller_momentum_frictionless")},
       {"plant", plant_component<Plant>(r)},
       {"physical_plant", plant_component<PhysicalPlant>(r)},
       {"physical_plant_effects", plant_component<PhysicalPlant>(r, every_effect())},

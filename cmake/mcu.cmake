@@ -26,15 +26,17 @@ endforeach()
 # The paper chain keeps 7 windows of N samples and the grid's counts (and no
 # momentum ring, and no law through the actuator: 808 B of flash its 48 KB
 # budget has not); the momentum chain needs no mode filter, and its ring holds
-# the 20 blocks of its default 0.2 s interval (0.01 s blocks).
+# the 20 blocks of its default 0.2 s interval (0.01 s blocks). Neither holds
+# the real arm's gravity and Coulomb friction (ANMPC_ARM_TERMS): their ring
+# sums and larger fits take more RAM than the 8 KB budget has.
 if(TARGET anmpc_rt_paper)
   target_compile_definitions(anmpc_rt_paper PUBLIC ANMPC_STATIC_WINDOW=${ANMPC_MCU_WINDOW} ANMPC_STATIC_GRID=1
-                             ANMPC_STATIC_MOMENTUM_BLOCKS=1 ANMPC_LAW_PREDICTION=0)
+                             ANMPC_STATIC_MOMENTUM_BLOCKS=1 ANMPC_LAW_PREDICTION=0 ANMPC_ARM_TERMS=0)
   target_compile_definitions(paper_loop_paper PRIVATE ANMPC_MCU_CHAIN_PAPER=1)
 endif()
 if(TARGET anmpc_rt_momentum)
   target_compile_definitions(anmpc_rt_momentum PUBLIC ANMPC_STATIC_WINDOW=0 ANMPC_STATIC_GRID=1
-                             ANMPC_STATIC_MOMENTUM_BLOCKS=20)
+                             ANMPC_STATIC_MOMENTUM_BLOCKS=20 ANMPC_ARM_TERMS=0)
 endif()
 # The cold code, at -Os: the config's rules (checked once, at construction),
 # the safe stop (a step in a stop runs no estimator), and the actuator's

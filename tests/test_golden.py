@@ -53,6 +53,10 @@ def _runs():
     runs.update(_momentum_runs("momentum_no_prior", anmpc.ControllerConfig.momentum_chain(momentum_prior=0.0)))
     # With joint 2's rotor inertia in the model (opt-in).
     runs.update(_momentum_runs("momentum_armature", anmpc.ControllerConfig.momentum_chain(momentum_armature_sd=0.01)))
+    # The preset without Coulomb friction in the model (the preset before
+    # 2026-12-18 evening, bit for bit), and with a tilted base's gravity (opt-in).
+    runs.update(_momentum_runs("momentum_frictionless", anmpc.ControllerConfig.momentum_chain(momentum_coulomb_sd=0.0)))
+    runs.update(_momentum_runs("momentum_gravity", anmpc.ControllerConfig.momentum_chain(momentum_gravity_sd=0.2)))
     return runs
 
 
@@ -69,28 +73,48 @@ RUNS = _runs()
 # again with the preset's stop (stop = "hold": the working joint brakes and
 # holds instead of coasting; docs/design.md §7, "Stops"); those that do not
 # stop kept theirs.
+# 2026-12-18 night: the momentum_* runs moved with Coulomb friction in the
+# preset's model (momentum_coulomb_sd = 0.3, a method change the real-arms
+# issue asks for: docs/design.md §12, "A real arm's terms");
+# momentum_frictionless_* hold the hashes of the preset before it, bit for
+# bit through the wider rows, and momentum_no_prior_random_0, 2, 3 and 4
+# kept theirs.
 GOLDEN = {
-    "momentum_armature_paper": "776d04047d8e7955cd547d7e63611b3ebf5e66201d8d3f2c2cb66341ff698731",
-    "momentum_armature_paper_encoder": "99497b4a52f198efc208dd7213acf3a5a95d556f8db784fc8e3fa7ad96dca5d4",
-    "momentum_armature_random_0": "f402deec5b18af45c1cf25af6ecfa45d92e32c448e1ac34411bc5e2e63176cf4",
-    "momentum_armature_random_1": "b089579762bca3243df98e059985bff4ea4f7beda8a55010bda9493dba0dcb68",
-    "momentum_armature_random_2": "d906b8b121729c723abb863cf0ad49a5706d09acbc90c54f5374484b8ea3869d",
-    "momentum_armature_random_3": "20b8bcd8a49ed3e140c6eeee1ec18af47a2d0e436a29e7e88e5729b001aea427",
-    "momentum_armature_random_4": "5867416d5c6bccba0715ae453114723eb328bd0dc3a5fd586fa8b39c48622bd2",
-    "momentum_no_prior_paper": "8d9e498f39c7f2b589df2809c17ba28c8735a32c87ea5c6ef92c4a3e6181ca73",
-    "momentum_no_prior_paper_encoder": "9456d12b76bb99c5551c1a09fdfae3887a3e9c986c22f6696cf0044b7e88a96d",
+    "momentum_armature_paper": "8d717aa59e567a21f04cde86bbf6375272401c4d96560bb9b567e3f22eb00e08",
+    "momentum_armature_paper_encoder": "59a64a95659b28f5a507b0c4894ceafad8cfb8aac53717823e57cd0c12d2dcdc",
+    "momentum_armature_random_0": "de5ae125b40d9df995b9ed6069d1abe26ae9a791c6c5d33f00fcacf6540f39e9",
+    "momentum_armature_random_1": "05e72d50017d481eb5a141d96f7836aec6d5dbc9141a102e7efaaee87fc7ee61",
+    "momentum_armature_random_2": "0edc11f53fb9695f5ce7f36393b55779c7d9d6151a91e08e80663f27c97ee536",
+    "momentum_armature_random_3": "ef353a0e50d801d722176554e270984f34e9b905d5969ee99786aa23c03efb7d",
+    "momentum_armature_random_4": "6226b16af0de10de1b93ce95828ab30a254d1987d6ca2d2bb9faa6b6051ee573",
+    "momentum_frictionless_paper": "af6404017ddb07367845c65306c8b1b5d8c5af45155fa27ec14312fb07146fa0",
+    "momentum_frictionless_paper_encoder": "0231c05de78909cdbc0afc0c4d2fdd84eb983a5dcfa635fee80287a3e74cbabd",
+    "momentum_frictionless_random_0": "6d239aa41d8b8703b9cab6c7a10d9798eac0f800678c9015698338d974cd0819",
+    "momentum_frictionless_random_1": "05883bac2d88ba105d095ce36caa9694feb78c544f936b0497b9c8cf7abded47",
+    "momentum_frictionless_random_2": "39f84472a0ffa9525e88409b9cd50efd0881cab483879bb27e84bb72ef812271",
+    "momentum_frictionless_random_3": "4e48b51c4dcc6924d021ccd38dbdf5756765595f9bc7ec478647b2c35a5cb5e5",
+    "momentum_frictionless_random_4": "3ada0cb81f0dcb8f83d04df453d06228f41f9176aeb0f3611efdd386ef6206f6",
+    "momentum_gravity_paper": "160cf15a3c71ad02c6283f2abe9defe9e43be75913a816702269530a0ae9326e",
+    "momentum_gravity_paper_encoder": "8688799f204c27af55f4be2b27bcb401c1bf80f8b33a7eca7113b1984a4360a1",
+    "momentum_gravity_random_0": "79a6080e524c6b190461d7911d10bc36ffecefe2d448a153be336b8c0cbffe32",
+    "momentum_gravity_random_1": "d7dcfe685996d7ad34fd4f5a2a7a4294275c6cd6618286307308a4ad2fe20b26",
+    "momentum_gravity_random_2": "0c906d07a553a19826189dcdbeb3cd90a47d7ffd73118d0183f5ba77bb3a04c8",
+    "momentum_gravity_random_3": "fd5dd19863a4f7dc8cb1d1d7522d82f34d9074abee185baee4d053b4334116e8",
+    "momentum_gravity_random_4": "57a258aa56aeabb8bf3fd0117a67a803c84c97ee20ee06b0361dc2773b6daadb",
+    "momentum_no_prior_paper": "283d5a579973c7b6a8f2107f0e6fcbca5eb9308e6311efa08fae2a48b09b2569",
+    "momentum_no_prior_paper_encoder": "56a5a472eba6eda7f198636b5bec14fca370ff18e96d2e88af208d75e2820bdf",
     "momentum_no_prior_random_0": "8ce98501d4c90dcee9a8618f8f1407ab405a1cf1d4a4b9a19f3c6a281e7f7567",
-    "momentum_no_prior_random_1": "e91729385a8d7e561c1150a0369faa3e436657c1b7087f5d08dd7fee3fcaab06",
+    "momentum_no_prior_random_1": "0db9cb2fceea09e55dc2995c75e4172e9b06a45f10701fec04729134894bcd4f",
     "momentum_no_prior_random_2": "6bdc5c3395a0fb26399cecf689399579236c94b3d8fdfb372c210089128ed650",
     "momentum_no_prior_random_3": "be9fae8c4c97e4c4b095a2cfcd0c0ad4f02e39499412239384eed71fab6da97d",
     "momentum_no_prior_random_4": "40621e3062900d93d2f077ec1c739c92730c7a8c0a899e6102c490da606fa166",
-    "momentum_paper": "af6404017ddb07367845c65306c8b1b5d8c5af45155fa27ec14312fb07146fa0",
-    "momentum_paper_encoder": "0231c05de78909cdbc0afc0c4d2fdd84eb983a5dcfa635fee80287a3e74cbabd",
-    "momentum_random_0": "6d239aa41d8b8703b9cab6c7a10d9798eac0f800678c9015698338d974cd0819",
-    "momentum_random_1": "05883bac2d88ba105d095ce36caa9694feb78c544f936b0497b9c8cf7abded47",
-    "momentum_random_2": "39f84472a0ffa9525e88409b9cd50efd0881cab483879bb27e84bb72ef812271",
-    "momentum_random_3": "4e48b51c4dcc6924d021ccd38dbdf5756765595f9bc7ec478647b2c35a5cb5e5",
-    "momentum_random_4": "3ada0cb81f0dcb8f83d04df453d06228f41f9176aeb0f3611efdd386ef6206f6",
+    "momentum_paper": "ca3960252d7ecaaee1eb43593d52af8364483cdf06ad919234f3e2b15ac8481e",
+    "momentum_paper_encoder": "5e449363691145f8405e45bfc5d5d83ae596765e7265ddc3c2eab375b47e7068",
+    "momentum_random_0": "4059800542dbfb2e20f75c6159ae61237660185899dd2838a33e3b591dce4816",
+    "momentum_random_1": "fb5bea949054470759ab47c1c4371bdd28e104c8b61e35c03c4c533121b53959",
+    "momentum_random_2": "c13f18a23ec0de3d062b816ba032c03ade2283ff626c724d7579a4bdb3562837",
+    "momentum_random_3": "461947cb3f0bf91b8df2454921d03079ba95c698647a42a5873f31fe9dca611d",
+    "momentum_random_4": "a35cd65c23082b154f8c348f86af42e011e9c66c93e3bde34c6e5e0c9b95e6de",
     "paper": "d350a0c68e2a3ddf7b630489ae06883573b540365df1449579e324c519c9b4b3",
     "paper_fault_joint1": "562ecdd9bb139eaf1d12a67b3fdab7e41f59c59eb8aad970f35a07948a5abda4",
     "paper_no_fault": "c4015381e1db8e2440d59826405cddac6cb2e81aeea244159fc6745172e791fc",

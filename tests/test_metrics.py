@@ -27,7 +27,7 @@ def make_result(n=10000, faults=(), flags=None, tau=1.0, v=None):
         tau=np.broadcast_to(np.asarray(tau, float), (n, 2)).copy() if np.ndim(tau) < 2 else tau,
         tau_applied=np.zeros((n, 2)),
         estimate=nominal, true_params=nominal, gains=gains,
-        v=np.zeros((n, 2)) if v is None else v, raw_p1=np.zeros((n, 4)), raw_p2=np.zeros((n, 3)), armature2=np.zeros(n),
+        v=np.zeros((n, 2)) if v is None else v, raw_p1=np.zeros((n, 4)), raw_p2=np.zeros((n, 3)), armature2=np.zeros(n), gravity=np.zeros((n, 4)), coulomb=np.zeros((n, 2)),
         fault=fault, fault_kind=fault.astype(np.uint8) * 2, statistic=(np.zeros((n, 2)) if v is None else v) / np.array([1.0, 0.5]),
         h_hat=1.0 - fault, residual=np.zeros((n, 2)), residual_spread=np.zeros((n, 2)),
         tested_gain=np.full((n, 2), np.nan), mode=np.zeros(n, np.uint8), reason=np.zeros(n, np.uint8),

@@ -14,17 +14,19 @@ NOMINAL = anmpc.ArmParams.nominal()
 CHAIN = anmpc.ControllerConfig.momentum_chain()
 
 
-def reference_motion(params, dt, seconds, rng, gains=(1.0, 1.0), armature2=0.0):
+def reference_motion(params, dt, seconds, rng, gains=(1.0, 1.0), armature2=0.0, tilt=None, coulomb=None):
     """True state samples of the arm under random piecewise-constant torques
     (held over each period), integrated by scipy at tight tolerance;
-    `armature2`: joint 2's rotor inertia, on M22."""
+    `armature2`: joint 2's rotor inertia, on M22; `tilt`: (G1, G2, phi), the
+    gravity of a base tilted toward phi, as the plant's PlantEffects holds it;
+    `coulomb`: (fc1, fc2, w), Coulomb friction fc v / sqrt(v^2 + w^2)."""
     n = round(seconds / dt)
     torque = np.repeat(rng.uniform(-0.5, 0.5, (n // 50 + 1, 2)), 50, axis=0)[:n]
     h = np.asarray(gains)
 
     def f(t, x):
         k = min(int(t / dt), n - 1)
-        return _derivative(params, x, h * torque[k], armature2)
+        return _derivative(params, x, h * torque[k], armature2, tilt, coulomb)
 
     x = np.array([0.2, -0.3, 0.0, 0.0])
     states = [x]
@@ -35,9 +37,16 @@ def reference_motion(params, dt, seconds, rng, gains=(1.0, 1.0), armature2=0.0):
     return np.array(states), torque
 
 
-def _derivative(params, x, tau, armature2=0.0):
+def _derivative(params, x, tau, armature2=0.0, tilt=None, coulomb=None):
     m = anmpc.mass_matrix(params, x[1]) + np.diag([0.0, armature2])
     rhs = tau - anmpc.coriolis(params, x[1], x[2:]) - np.array([params.mu1 * x[2], params.mu2 * x[3]])
+    if tilt is not None:  # -dV/dtheta of the potential V = -G1 cos(th1 - phi) - G2 cos(th1 + th2 - phi)
+        g1, g2, phi = tilt
+        outer = g2 * np.sin(x[0] + x[1] - phi)
+        rhs = rhs - np.array([g1 * np.sin(x[0] - phi) + outer, outer])
+    if coulomb is not None:
+        *fc, w = coulomb
+        rhs = rhs - np.asarray(fc) * x[2:] / np.sqrt(x[2:] ** 2 + w**2)
     return np.concatenate([x[2:], np.linalg.solve(m, rhs)])
 
 
@@ -51,8 +60,8 @@ def test_rows_hold_against_the_dynamics(motion):
     rows1, rows2, integrals = _core.momentum_rows(states[:, :2], states[:, 2:], torque, 1e-3, span=0.2, block=0.01)
     assert len(rows1) > 300
     p = NOMINAL
-    lhs1 = rows1 @ np.array([p.c1, p.c2, p.c3, p.mu1])
-    lhs2 = rows2 @ np.array([p.c2, p.c3, p.mu2, 0.0])
+    lhs1 = rows1[:, :4] @ np.array([p.c1, p.c2, p.c3, p.mu1])
+    lhs2 = rows2[:, :4] @ np.array([p.c2, p.c3, p.mu2, 0.0])
     scale = np.abs(integrals).max(axis=0)
     # Row 1 has no integral of the state: exact up to round-off.
     assert np.abs(lhs1 - integrals[:, 0]).max() < 1e-9 * scale[0]
@@ -68,14 +77,37 @@ def test_rows_hold_with_joint_2s_rotor_inertia():
     rows1, rows2, integrals = _core.momentum_rows(states[:, :2], states[:, 2:], torque, 1e-3)
     p = NOMINAL
     scale = np.abs(integrals).max(axis=0)
-    assert np.abs(rows1 @ np.array([p.c1, p.c2, p.c3, p.mu1]) - integrals[:, 0]).max() < 1e-9 * scale[0]
-    lhs2 = rows2 @ np.array([p.c2, p.c3, p.mu2, armature2])
+    assert np.abs(rows1[:, :4] @ np.array([p.c1, p.c2, p.c3, p.mu1]) - integrals[:, 0]).max() < 1e-9 * scale[0]
+    lhs2 = rows2[:, :4] @ np.array([p.c2, p.c3, p.mu2, armature2])
     assert np.abs(lhs2 - integrals[:, 1]).max() < 1e-4 * scale[1]
     # Without a2 row 2 misses by its share of the momentum; a least-squares
     # fit of the four columns finds it.
     assert np.abs(rows2[:, :3] @ np.array([p.c2, p.c3, p.mu2]) - integrals[:, 1]).max() > 0.1 * scale[1]
-    fitted, *_ = np.linalg.lstsq(rows2, integrals[:, 1], rcond=None)
+    fitted, *_ = np.linalg.lstsq(rows2[:, :4], integrals[:, 1], rcond=None)
     np.testing.assert_allclose(fitted, [p.c2, p.c3, p.mu2, armature2], rtol=1e-3)
+
+
+def test_rows_hold_on_a_tilted_base_with_coulomb_friction():
+    # The plant's gravity (G1, G2 toward phi) and Coulomb friction in the
+    # dynamics scipy integrates; in the rows, the integrals of the pose, with
+    # the coefficients G = (G1 cos phi, -G1 sin phi, G2 cos phi, -G2 sin phi),
+    # and of each joint's smooth sign.
+    g1, g2, phi, fc, w = 0.3, 0.1, 0.7, (0.15, 0.08), 0.05
+    states, torque = reference_motion(NOMINAL, 1e-3, 0.6, np.random.default_rng(9), tilt=(g1, g2, phi),
+                                      coulomb=(*fc, w))
+    rows1, rows2, integrals = _core.momentum_rows(states[:, :2], states[:, 2:], torque, 1e-3, coulomb_width=w)
+    p = NOMINAL
+    gravity = np.array([g1 * np.cos(phi), -g1 * np.sin(phi), g2 * np.cos(phi), -g2 * np.sin(phi)])
+    truth1 = np.r_[p.c1, p.c2, p.c3, p.mu1, fc[0], gravity]
+    truth2 = np.r_[p.c2, p.c3, p.mu2, 0.0, fc[1], gravity[2:]]
+    scale = np.abs(integrals).max(axis=0)
+    # Both now integrate the pose and the signs by the trapezoidal rule
+    # (the sign changes fast through a velocity reversal: a looser bound).
+    assert np.abs(rows1 @ truth1 - integrals[:, 0]).max() < 1e-3 * scale[0]
+    assert np.abs(rows2 @ truth2 - integrals[:, 1]).max() < 1e-3 * scale[1]
+    # Without those columns the rows miss by the terms' share.
+    assert np.abs(rows1[:, :4] @ truth1[:4] - integrals[:, 0]).max() > 0.1 * scale[0]
+    assert np.abs(rows2[:, :4] @ truth2[:4] - integrals[:, 1]).max() > 0.1 * scale[1]
 
 
 def test_row_2_quadrature_error_shrinks_with_the_grid():
@@ -273,8 +305,13 @@ def test_structural_test_finds_a_fault_the_fits_absorbed(sensor):
     still found once P2 has absorbed it: P2's (c2, c3) are 2x joint 1's.
     Without the fits' prior: it holds P2 near the initial estimate, so the
     fit absorbs the fault only in part and this backup does not flag it
-    within 5 s (the price of adapting from a wrong model; docs/momentum.md)."""
-    config = CHAIN.replace(residual_significance=1e9, momentum_prior=0.0)
+    within 5 s (the price of adapting from a wrong model; docs/momentum.md).
+    Without Coulomb friction in the model too: a partial fault on a moving
+    joint also reads as more friction, and with it the fit's friction takes
+    part of it, so that P2's (c2, c3) reach the fault's ratio later (flagged
+    6.4 s after the fault instead of 3.1 s on the ideal sensor, and not
+    within 7 s at 2^16; docs/design.md §12)."""
+    config = CHAIN.replace(residual_significance=1e9, momentum_prior=0.0, momentum_coulomb_sd=0.0)
     r = run(scenario_kwargs=dict(fault_time=None, payload_interval=None, duration=12.0), sensor=sensor,
             config=config, events=(anmpc.ActuatorFault(5.0, 2, 0.5),))
     flag = r.fault_time(2)
@@ -290,28 +327,34 @@ def test_the_fits_prior_adapts_c1_and_mu1_from_a_wrong_model():
     # without the prior P1's gate vetoes the fit while one parameter is
     # poorly excited, and c1 and mu1 stay at their initial error; with it
     # the well excited directions adapt (over 1,000 runs 11.4 -> 3.6 % and
-    # 11.2 -> 5.1 %, docs/momentum.md; these 20: 11.9 -> 4.2 % and 14.6 -> 11.9 %).
-    errors = {}
-    for prior in (0.0, CHAIN.momentum_prior):
-        config = CHAIN.replace(momentum_prior=prior)
+    # 11.2 -> 5.1 %, docs/momentum.md; these 20: 11.9 -> 4.2 % and 14.6 -> 11.9 %),
+    # with Coulomb friction left out of the model. With it (the preset) both
+    # errors are larger, fc taking part of what mu1 and c1 hold on these
+    # motions, and the prior still cuts them (15.6 -> 9.7 % and 17.2 -> 15.1 %).
+    def median_errors(**changes):
         rows = [anmpc.metrics.run_row(anmpc.simulate(anmpc.scenarios.random(
-            seed, controller=config, initial_error=0.3, fault="none",
+            seed, controller=CHAIN.replace(**changes), initial_error=0.3, fault="none",
             sensor=anmpc.Encoder(counts_per_rev=2**16, seed=seed)))) for seed in range(20)]
-        errors[prior] = [np.median([abs(r[f"est_err_{p}"]) for r in rows]) for p in ("c1", "mu1")]
-    without, with_prior = errors[0.0], errors[CHAIN.momentum_prior]
+        return [np.median([abs(r[f"est_err_{p}"]) for r in rows]) for p in ("c1", "mu1")]
+
     assert CHAIN.momentum_prior == 0.2
-    assert with_prior[0] < 0.6 * without[0] and with_prior[1] < without[1], errors
+    without, with_prior = median_errors(momentum_prior=0.0, momentum_coulomb_sd=0.0), median_errors(momentum_coulomb_sd=0.0)
+    assert with_prior[0] < 0.6 * without[0] and with_prior[1] < without[1], (without, with_prior)
+    without, with_prior = median_errors(momentum_prior=0.0), median_errors()
+    assert with_prior[0] < without[0] and with_prior[1] < without[1], (without, with_prior)
 
 
 @pytest.mark.parametrize("seed", [9, 40])
 def test_the_friction_hypothesis_waits_where_friction_explains_the_residual(seed):
-    """Unmodelled Coulomb friction (0.2 N m per joint), no fault: without the
-    friction hypothesis these runs flag a joint, the friction read as a fault
-    of a torque that follows the motion; with it the residual test waits."""
+    """Unmodelled Coulomb friction (0.2 N m per joint; the model's friction
+    left out), no fault: without the friction hypothesis these runs flag a
+    joint, the friction read as a fault of a torque that follows the motion;
+    with it the residual test waits."""
     flagged = {}
     for width in (0.0, CHAIN.residual_friction_width):
+        config = CHAIN.replace(residual_friction_width=width, momentum_coulomb_sd=0.0)
         scenario = anmpc.scenarios.random(
-            seed, fault="none", duration=15.0, controller=CHAIN.replace(residual_friction_width=width),
+            seed, fault="none", duration=15.0, controller=config,
             effects=anmpc.PlantEffects(coulomb=(0.2, 0.2)), sensor=anmpc.Encoder(counts_per_rev=2**16, seed=seed))
         flagged[width] = bool(anmpc.simulate(scenario).fault.any())
     assert CHAIN.residual_friction_width == 0.05

@@ -65,10 +65,10 @@ void expose_estimator(py::module_& m, const char* name) {
 using Table = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // Runs the momentum rows over sampled (theta, velocity) and the torque applied
-// after each sample: (rows1 (m, 4), rows2 (m, 4), torque integrals (m, 2)),
-// the columns (c1, c2, c3, mu1) and (c2, c3, mu2, a2).
+// after each sample: (rows1 (m, 8), rows2 (m, 6), torque integrals (m, 2)),
+// the columns (c1, c2, c3, mu1, fc1, G) and (c2, c3, mu2, a2, fc2, G(2), G(3)) (Row1Params, Row2Params).
 py::tuple momentum_rows(const Table& theta, const Table& velocity, const Table& torque, double dt,
-                        double span, double block) {
+                        double span, double block, double coulomb_width) {
   require(theta.cols() == 2 && velocity.cols() == 2 && torque.cols() == 2 &&
               velocity.rows() == theta.rows() && torque.rows() == theta.rows(),
           "theta: theta, velocity and torque need the same shape (n, 2)");
@@ -77,6 +77,8 @@ py::tuple momentum_rows(const Table& theta, const Table& velocity, const Table& 
   c.dt = dt;
   c.momentum.span = span;
   c.momentum.block = block;
+  c.momentum.coulomb_width = coulomb_width;
+  c.momentum.gravity_sd = c.momentum.coulomb_sd = 1.0;  // every term's columns
   const std::string error = validation_error(c);
   require(error.empty(), error);
   MomentumRows rows(dt, c.momentum);
@@ -91,14 +93,16 @@ py::tuple momentum_rows(const Table& theta, const Table& velocity, const Table& 
     MomentumRow1 a;
     MomentumRow2 b;
     Vec2 integral;
-    if (rows.update(MomentumSample::of(m, ElbowAngle(m.theta(1))), applied, a, b, integral)) {
+    const ElbowAngle elbow(m.theta(1));
+    if (rows.update(MomentumSample::of(m, elbow, true, coulomb_width), applied, a, b, integral)) {
       r1.push_back(a);
       r2.push_back(b);
       integrals.push_back(integral);
     }
   }
   const auto n = static_cast<Eigen::Index>(r1.size());
-  Table out1(n, 4), out2(n, 4), out3(n, 2);
+  constexpr Eigen::Index a_columns = MomentumRow1::ColsAtCompileTime, b_columns = MomentumRow2::ColsAtCompileTime;
+  Table out1(n, a_columns), out2(n, b_columns), out3(n, 2);
   for (Eigen::Index i = 0; i < n; ++i) {
     out1.row(i) = r1[static_cast<std::size_t>(i)];
     out2.row(i) = r2[static_cast<std::size_t>(i)];
@@ -134,7 +138,8 @@ void expose_enums(py::module_& m) {
 // The stages on their own, for tests and studies of the method.
 void expose_stages(py::module_& m) {
   m.def("momentum_rows", &momentum_rows, py::arg("theta"), py::arg("velocity"), py::arg("torque"),
-        py::arg("dt"), py::arg("span") = 0.2, py::arg("block") = 0.01,
+        py::arg("dt"), py::arg("span") = MomentumConfig{}.span, py::arg("block") = MomentumConfig{}.block,
+        py::arg("coulomb_width") = MomentumConfig{}.coulomb_width,
         "The momentum regressor's rows over sampled motion (for tests and studies of the method).");
   m.def("kinematic_filter",
         [](const Table& theta, double bandwidth, double dt) {

@@ -54,6 +54,9 @@ ControllerConfig make_config(FuzzedDataProvider& in) {
   if (c.chain == ChainKind::momentum) {
     c.residual.static_torque = pair(in, -0.1, 0.5);
     c.residual.static_speed = value(in, -0.1, 1.0);
+    // The real arm's terms: each of the fits' sizes (4 and 4, 5 and 5, 9 and 7).
+    c.momentum.coulomb_sd = value(in, -0.1, 1.0);
+    c.momentum.gravity_sd = in.ConsumeBool() ? value(in, -0.1, 1.0) : 0.0;
   }
   // The stages' time scales, which the period and the block ring bound; in
   // half the momentum configs only, so that the rest keep the preset's and
@@ -65,6 +68,7 @@ ControllerConfig make_config(FuzzedDataProvider& in) {
     c.momentum.memory = value(in, -0.1, 5.0);
     c.momentum.prior = value(in, -0.1, 1.0);
     c.momentum.armature_sd = value(in, -0.01, 0.05);
+    c.momentum.coulomb_width = value(in, -0.01, 0.2);
     c.residual.bandwidth = value(in, -1.0, 500.0);
     c.residual.window = value(in, -0.01, 0.2);
     c.residual.confirm_time = value(in, -0.01, 0.05);

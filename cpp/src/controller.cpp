@@ -210,9 +210,10 @@ Vec2 Controller::steer(Real t, const ElbowAngle& elbow) noexcept {
       break;
   }
   info_.reference = governor_.now();
-  // The law leaves the terms out: under an actuator lag the fit reads part of
-  // the lag as rotor inertia, and fed forward it destabilized the loop (11 of
-  // 200 runs lost the path under a 3 ms lag, against none; docs/design.md §12).
+  // The law leaves the rotor inertia out (it feeds gravity forward): under
+  // an actuator lag the fit reads part of the lag as rotor inertia, and fed
+  // forward it destabilized the loop (11 of 200 runs lost the path under a
+  // 3 ms lag, against none; docs/design.md §12).
   return finish(law_torque(governor_.now(), governor_.ahead(), elbow, -1, true));
 }
 
@@ -270,8 +271,10 @@ Measurement Controller::predicted_measurement(int periods) const noexcept {
   Measurement m = measurement_;
   const Real dt = config_.dt;
   for (int j = 0; j < periods; ++j) {
-    const Vec2 torque = future.over_period(torque_lag1_);
-    const Vec2 acceleration = forward_dynamics(info_.estimate, ElbowAngle(m.theta(1)), m.velocity, torque);
+    const ElbowAngle elbow(m.theta(1));
+    Vec2 torque = future.over_period(torque_lag1_);
+    if (info_.terms.add_torque()) torque -= terms_torque(m, elbow, m.velocity);
+    const Vec2 acceleration = forward_dynamics(info_.estimate, elbow, m.velocity, torque);
     m.theta += dt * m.velocity + (0.5 * dt * dt) * acceleration;
     m.velocity += dt * acceleration;
   }
@@ -295,10 +298,23 @@ Vec2 Controller::law_torque_from(const Measurement& m, const ElbowAngle& elbow, 
       reference(i) = reference_point(desired_ahead(i), error(i), time_coeff, horizon_time);
     }
   }
+  // A tilted base's gravity and Coulomb friction, where the chain has fitted
+  // them. The friction is fed forward at the path's velocity, not the
+  // measured one: at the measured velocity an overestimated friction is a
+  // negative damping of slope fc / width about rest, which the soft hold
+  // cannot outweigh (docs/design.md §12).
+  const bool terms = info_.terms.add_torque();
+  const auto path_terms = [&] { return terms_torque(m, elbow, (desired_ahead - desired) / config_.horizon_time()); };
   if (free_joint >= 0) {
-    return predictive_torque_one_free(info_.estimate, m, elbow, reference, horizon_time, free_joint);
+    const Vec2 extra = terms ? path_terms() : Vec2::Zero();
+    return predictive_torque_one_free(info_.estimate, m, elbow, reference, horizon_time, free_joint, extra);
   }
-  return predictive_torque(info_.estimate, m, elbow, reference, horizon_time);
+  const Vec2 torque = predictive_torque(info_.estimate, m, elbow, reference, horizon_time);
+  return terms ? Vec2(torque + path_terms()) : torque;
+}
+
+Vec2 Controller::terms_torque(const Measurement& m, const ElbowAngle& elbow, const Vec2& velocity) const noexcept {
+  return info_.terms.torque(m.theta(0), elbow, velocity, config_.momentum.coulomb_width);
 }
 
 bool Controller::compensated(int i) const noexcept {

@@ -79,6 +79,10 @@ void check_limits(const ControllerConfig& c, Checker& rules) noexcept {
 #endif
   rules.require(ANMPC_LAW_PREDICTION || c.law_actuator == LawActuator::ignore, "law_actuator",
                 "predict is not built in this image", static_cast<Real>(c.law_actuator));
+  rules.require(ANMPC_ARM_TERMS || c.momentum.gravity_sd == 0.0, "momentum_gravity_sd",
+                "must be 0: gravity is not built in this image (ANMPC_ARM_TERMS)", c.momentum.gravity_sd);
+  rules.require(ANMPC_ARM_TERMS || c.momentum.coulomb_sd == 0.0, "momentum_coulomb_sd",
+                "must be 0: Coulomb friction is not built in this image (ANMPC_ARM_TERMS)", c.momentum.coulomb_sd);
 }
 
 }  // namespace
@@ -105,6 +109,14 @@ ControllerConfig momentum_chain_config() noexcept {
   // missed (0-999: 24 more of 592; docs/momentum.md). 0.05 rad/s: a few times the velocity estimate's
   // noise at rest at 2^16 counts/rev; 0.01 and 0.2 did as well on 0-199.
   config.residual.friction_width = 0.05;
+  // Coulomb friction in the model (rows, residual and the law's feed-forward
+  // at the path's velocity), each joint's with a zero prior mean and sd
+  // 0.3 N m: on realistic arms from +-30 %, 1,000 runs each, false alarms
+  // 166 -> 84 (seeds 10000-10999), 176 -> 111 (0-999) and 172 -> 95
+  // (20000-20999, not looked at while choosing); on the ideal arm 6 -> 8,
+  // and 56 -> 62 of 582 partial faults missed (docs/momentum.md). Not in a
+  // build without the real arm's terms (the microcontroller images').
+  config.momentum.coulomb_sd = ANMPC_ARM_TERMS ? 0.3 : 0.0;
   // Static friction and a tilted base's weight hold a joint at rest with a
   // torque the model lacks, and a joint that does not move under it reads as
   // a total fault (r = -tau): on a joint slower than residual_static_speed a

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 ANMPC_NAMESPACE_BEGIN
 
@@ -13,12 +14,23 @@ int at_least_one(Real periods) { return std::max(1, static_cast<int>(std::lround
 
 }  // namespace
 
-MomentumSample MomentumSample::of(const Measurement& m, const ElbowAngle& elbow) noexcept {
+MomentumSample MomentumSample::of(const Measurement& m, const ElbowAngle& elbow, bool gravity,
+                                  Real coulomb_width) noexcept {
   const Vec2& v = m.velocity;
   MomentumSample s;
   s.ends << v(0), v(1), elbow.cos * (2.0 * v(0) + v(1)), m.theta(0), v(0) + v(1),
       elbow.cos * v(0), m.theta(1);
   s.coriolis = elbow.sin * v(0) * (v(0) + v(1));
+#if ANMPC_ARM_TERMS
+  if (gravity) {
+    const BaseAngle base(m.theta(0), elbow);
+    s.terms.head<4>() << base.sin1, base.cos1, base.sin12, base.cos12;
+  }
+  if (coulomb_width > 0.0) s.terms.tail<2>() << smooth_sign(v(0), coulomb_width), smooth_sign(v(1), coulomb_width);
+#else
+  static_cast<void>(gravity);
+  static_cast<void>(coulomb_width);
+#endif
   return s;
 }
 
@@ -30,6 +42,9 @@ int momentum_interval_blocks(const MomentumConfig& c, Real dt) noexcept {
 
 MomentumRows::MomentumRows(Real dt, const MomentumConfig& c) noexcept
     : dt_(dt),
+#if ANMPC_ARM_TERMS
+      with_terms_(c.models_gravity() || c.models_coulomb()),
+#endif
       block_length_(momentum_block_samples(c, dt)),
       blocks_(std::min(MomentumConfig::max_blocks, momentum_interval_blocks(c, dt))) {}
 
@@ -38,6 +53,9 @@ void MomentumRows::reset() noexcept {
   primed_ = false;
   stored_torque_.setZero();
   stored_coriolis_ = 0.0;
+#if ANMPC_ARM_TERMS
+  stored_terms_.setZero();
+#endif
 }
 
 bool MomentumRows::update(const MomentumSample& sample, const Vec2& torque, MomentumRow1& row1,
@@ -52,6 +70,9 @@ bool MomentumRows::update(const MomentumSample& sample, const Vec2& torque, Mome
   // The period just ended belongs to the open block.
   current_.torque_sum += torque;
   current_.coriolis_sum += previous_.coriolis;
+#if ANMPC_ARM_TERMS
+  if (with_terms_) current_.terms_sum += previous_.terms;
+#endif
   previous_ = sample;
   if (++current_length_ == block_length_) {
     const int slot = (oldest_ + stored_) % blocks_;
@@ -68,6 +89,10 @@ bool MomentumRows::update(const MomentumSample& sample, const Vec2& torque, Mome
       stored_torque_ += b.torque_sum;
       stored_coriolis_ += b.coriolis_sum;
     }
+#if ANMPC_ARM_TERMS
+    stored_terms_.setZero();
+    for (int i = 0; with_terms_ && i < stored_; ++i) stored_terms_ += ring_[static_cast<std::size_t>(i)].terms_sum;
+#endif
     current_ = Block{sample};
     current_length_ = 0;
   }
@@ -78,8 +103,18 @@ bool MomentumRows::update(const MomentumSample& sample, const Vec2& torque, Mome
   // Trapezoidal rule over the samples a..b.
   const Real coriolis_integral =
       dt_ * (stored_coriolis_ + current_.coriolis_sum + 0.5 * (sample.coriolis - a.coriolis));
-  row1 << d(0), d(1), d(2), d(3);
-  row2 << d(4), d(5) + coriolis_integral, d(6), d(1);
+  row1.head<4>() << d(0), d(1), d(2), d(3);
+  row2.head<4>() << d(4), d(5) + coriolis_integral, d(6), d(1);
+#if ANMPC_ARM_TERMS
+  if (with_terms_) {
+    const ArmTermValues terms = dt_ * (stored_terms_ + current_.terms_sum + 0.5 * (sample.terms - a.terms));
+    row1.tail<5>() << terms(4), terms.head<4>().transpose();
+    row2.tail<3>() << terms(5), terms(2), terms(3);
+  } else {
+    row1.tail<5>().setZero();
+    row2.tail<3>().setZero();
+  }
+#endif
   torque_integral = dt_ * (stored_torque_ + current_.torque_sum);
   return true;
 }
@@ -87,10 +122,13 @@ bool MomentumRows::update(const MomentumSample& sample, const Vec2& torque, Mome
 MomentumEstimator::MomentumEstimator(Real dt, const MomentumConfig& c) noexcept
     : rows_(dt, c),
       armature_sd_(c.armature_sd),
-      fit1_(std::exp(-dt / c.memory), c.min_pivot, c.max_relative_error, c.span / dt),
-      // Without a2, its column is left out (zero, and its parameter with it).
-      fit2_(std::exp(-dt / c.memory), c.min_pivot, c.max_relative_error, c.span / dt,
-            {false, false, false, !(c.armature_sd > 0.0)}),
+#if ANMPC_ARM_TERMS
+      gravity_sd_(c.gravity_sd),
+      coulomb_sd_(c.coulomb_sd),
+      models_gravity_(c.models_gravity()),
+      sign_width_(c.models_coulomb() ? c.coulomb_width : Real(0)),
+#endif
+      fits_(make_fits(dt, c)),
       min_speed_(c.min_speed),
       // The weight of rows arriving steadily for min_rows seconds.
       min_weight_((1.0 - std::exp(-c.min_rows / c.memory)) / (1.0 - std::exp(-dt / c.memory))),
@@ -109,21 +147,67 @@ void MomentumEstimator::reset() noexcept {
   fit2_turn_ = true;
 }
 
-void MomentumEstimator::set_prior(const Vec4& p1, const Vec4& p2) noexcept {
-  // The paper's parameters: sd relative to the mean (a zero mean's as if it
-  // were 1e-3); a2's: its own.
-  const auto sd = [this](const Vec4& mean, int parameters) {
-    Vec4 out(0.0, 0.0, 0.0, armature_sd_);
-    for (int i = 0; i < parameters; ++i) out(i) = prior_ * std::max(std::fabs(mean(i)), Real(1e-3));
-    return out;
-  };
-  fit1_.set_prior(p1, sd(p1, 4));
-  fit2_.set_prior(p2, sd(p2, 3));
+AnyMomentumFits MomentumEstimator::make_fits(Real dt, const MomentumConfig& c) noexcept {
+  const Real forgetting = std::exp(-dt / c.memory);
+  // Without a2, its column is left out (zero, and its parameter with it).
+  const bool no_armature = !(c.armature_sd > 0.0);
+#if ANMPC_ARM_TERMS
+  if (c.models_gravity()) {
+    // Without friction, its columns are left out likewise.
+    const bool frictionless = !(c.coulomb_sd > 0.0);
+    return ArmTermFits{{forgetting, c.min_pivot, c.max_relative_error, c.span / dt,
+                        {false, false, false, false, frictionless, false, false, false, false}},
+                       {forgetting, c.min_pivot, c.max_relative_error, c.span / dt,
+                        {false, false, false, no_armature, frictionless, false, false}}};
+  }
+  if (c.models_coulomb()) {
+    return FrictionFits{{forgetting, c.min_pivot, c.max_relative_error, c.span / dt},
+                        {forgetting, c.min_pivot, c.max_relative_error, c.span / dt,
+                         {false, false, false, no_armature, false}}};
+  }
+#endif
+  return PaperTermFits{{forgetting, c.min_pivot, c.max_relative_error, c.span / dt},
+                       {forgetting, c.min_pivot, c.max_relative_error, c.span / dt, {false, false, false, no_armature}}};
+}
+
+void MomentumEstimator::set_prior(const Row1Params& p1, const Row2Params& p2) noexcept {
+  const Row1Params sd1 = prior_sd1(p1, prior_);
+  const Row2Params sd2 = prior_sd2(p2, prior_);
+  with_fits([&](auto& fits) {
+    constexpr int n1 = std::decay_t<decltype(fits)>::parameters1, n2 = std::decay_t<decltype(fits)>::parameters2;
+    fits.fit1.set_prior(p1.head<n1>(), sd1.head<n1>());
+    fits.fit2.set_prior(p2.head<n2>(), sd2.head<n2>());
+  });
+}
+
+// The paper's parameters: sd relative to the mean (a zero mean's as if it
+// were 1e-3); the real arm's terms: their own (zero where left out).
+Row1Params MomentumEstimator::prior_sd1(const Row1Params& mean, Real relative) const noexcept {
+  Row1Params out;
+  for (int i = 0; i < 4; ++i) out(i) = relative * std::max(std::fabs(mean(i)), Real(1e-3));
+#if ANMPC_ARM_TERMS
+  out(4) = coulomb_sd_;
+  out.tail<4>().setConstant(gravity_sd_);
+#endif
+  return out;
+}
+
+Row2Params MomentumEstimator::prior_sd2(const Row2Params& mean, Real relative) const noexcept {
+  Row2Params out;
+  for (int i = 0; i < 3; ++i) out(i) = relative * std::max(std::fabs(mean(i)), Real(1e-3));
+  out(3) = armature_sd_;
+#if ANMPC_ARM_TERMS
+  out(4) = coulomb_sd_;
+  out.tail<2>().setConstant(gravity_sd_);
+#endif
+  return out;
 }
 
 void MomentumEstimator::restart() noexcept {
-  fit1_.reset();
-  fit2_.reset();
+  with_fits([](auto& fits) {
+    fits.fit1.reset();
+    fits.fit2.reset();
+  });
   error_energy_.setZero();
   target_energy_.setZero();
   usual_error_.setZero();
@@ -132,9 +216,10 @@ void MomentumEstimator::restart() noexcept {
 }
 
 bool MomentumEstimator::changed(const MomentumRow1& row1, const MomentumRow2& row2,
-                                const Vec2& integral, const Vec4& model1,
-                                const Vec4& model2) noexcept {
-  const Vec2 error(integral(0) - row1.dot(model1), integral(1) - row2.dot(model2));
+                                const Vec2& integral, const Row1Params& model1,
+                                const Row2Params& model2) noexcept {
+  const Vec2 error(integral(0) - row1.dot(model1.head<MomentumRow1::ColsAtCompileTime>()),
+                   integral(1) - row2.dot(model2.head<MomentumRow2::ColsAtCompileTime>()));
   error_energy_ = change_decay_ * error_energy_ + error.cwiseProduct(error);
   // Judged against the targets, floored: rows near a velocity reversal carry
   // small torque integrals, and a relative error there means nothing.
@@ -155,13 +240,17 @@ bool MomentumEstimator::changed(const MomentumRow1& row1, const MomentumRow2& ro
   return both;
 }
 
-bool MomentumEstimator::update(const Measurement& estimate, const ElbowAngle& elbow,
-                               const Vec2& effective_torque,
-                               const Vec4& model1, const Vec4& model2, bool test_changes) noexcept {
+bool MomentumEstimator::update(const Measurement& estimate, const ElbowAngle& elbow, const Vec2& effective_torque,
+                               const Row1Params& model1, const Row2Params& model2, bool test_changes) noexcept {
   MomentumRow1 row1;
   MomentumRow2 row2;
   Vec2 integral;
-  if (!rows_.update(MomentumSample::of(estimate, elbow), effective_torque, row1, row2, integral)) return false;
+#if ANMPC_ARM_TERMS
+  const MomentumSample sample = MomentumSample::of(estimate, elbow, models_gravity_, sign_width_);
+#else
+  const MomentumSample sample = MomentumSample::of(estimate, elbow, false, 0.0);
+#endif
+  if (!rows_.update(sample, effective_torque, row1, row2, integral)) return false;
   if (skipping_ > 0) {
     --skipping_;
     return false;
@@ -169,24 +258,45 @@ bool MomentumEstimator::update(const Measurement& estimate, const ElbowAngle& el
   if (!(armature_sd_ > 0.0)) row2(3) = 0.0;  // left out: no column
   if (test_changes && changed(row1, row2, integral, model1, model2)) {
     restart();
-    fit2_.set_prior(model2, Vec4(0.0, 0.0, 0.0, armature_sd_));
+    const Row1Params sd1 = prior_sd1(model1, 0.0);
+    const Row2Params sd2 = prior_sd2(model2, 0.0);
+    with_fits([&](auto& fits) {
+      constexpr int n1 = std::decay_t<decltype(fits)>::parameters1, n2 = std::decay_t<decltype(fits)>::parameters2;
+      fits.fit1.set_prior(model1.head<n1>(), sd1.head<n1>());
+      fits.fit2.set_prior(model2.head<n2>(), sd2.head<n2>());
+    });
     skipping_ = skip_rows_;
     return true;
   }
-  fit1_.add(row1, integral(0), min_speed_);
-  fit2_.add(row2, integral(1), min_speed_);
+  with_fits([&](auto& fits) { fit(fits, row1, row2, integral); });
+  return false;
+}
+
+template <class Fits>
+void MomentumEstimator::fit(Fits& fits, const MomentumRow1& row1, const MomentumRow2& row2,
+                            const Vec2& integral) noexcept {
+  constexpr int n1 = Fits::parameters1, n2 = Fits::parameters2;
+  fits.fit1.add(row1.template head<n1>(), integral(0), min_speed_);
+  fits.fit2.add(row2.template head<n2>(), integral(1), min_speed_);
   // The fits take turns to be solved, one per row: a row changes a fit's
   // information by about dt / memory, so a solution one row old is as good,
   // and a step holds one solve, at worst as on average (docs/design.md §12).
   if (fit2_turn_) {
-    status2_ = gate(fit2_.weight(), fit2_.row_rms());
-    if (status2_ == EstimateStatus::ok) status2_ = fit2_.solve(p2_);
+    status2_ = gate(fits.fit2.weight(), fits.fit2.row_rms());
+    if (status2_ == EstimateStatus::ok) {
+      Eigen::Matrix<Real, n2, 1> solution = p2_.template head<n2>();
+      status2_ = fits.fit2.solve(solution);
+      p2_.template head<n2>() = solution;
+    }
   } else {
-    status1_ = gate(fit1_.weight(), fit1_.row_rms());
-    if (status1_ == EstimateStatus::ok) status1_ = fit1_.solve(p1_);
+    status1_ = gate(fits.fit1.weight(), fits.fit1.row_rms());
+    if (status1_ == EstimateStatus::ok) {
+      Eigen::Matrix<Real, n1, 1> solution = p1_.template head<n1>();
+      status1_ = fits.fit1.solve(solution);
+      p1_.template head<n1>() = solution;
+    }
   }
   fit2_turn_ = !fit2_turn_;
-  return false;
 }
 
 EstimateStatus MomentumEstimator::gate(Real weight, Real speed) const noexcept {

@@ -19,19 +19,24 @@ Real hypotenuse(Real a, Real b) noexcept {
   return big * std::sqrt(1.0 + ratio * ratio);
 }
 
-// v / sqrt(v^2 + w^2): the sign of v, smoothed over |v| of about w.
-Real smooth_sign(Real v, Real w) noexcept { return v / std::sqrt(v * v + w * w); }
-
 }  // namespace
 
-ResidualDetector::ResidualDetector(Real dt, Real link1_length, const ResidualConfig& c) noexcept
+ResidualDetector::ResidualDetector(Real dt, Real link1_length, Real coulomb_width, const ResidualConfig& c) noexcept
     : dt_(dt),
       decay_(std::exp(-c.bandwidth * dt)),
       window_decay_(std::exp(-dt / c.window)),
       refine_decay_(std::exp(-dt / c.refine_time)),
       noise_decay_(std::exp(-dt / c.noise_time)),
       confirm_steps_(std::max(1, static_cast<int>(std::lround(c.confirm_time / dt)))),
-      link1_(link1_length) {}
+#if ANMPC_ARM_TERMS
+      link1_(link1_length),
+      coulomb_width_(coulomb_width) {
+}
+#else
+      link1_(link1_length) {
+  static_cast<void>(coulomb_width);
+}
+#endif
 
 void ResidualDetector::reset() noexcept {
   primed_ = false;
@@ -73,8 +78,7 @@ auto ResidualDetector::direction_momenta(const ElbowAngle& elbow, const Vec2& v)
   return d;
 }
 
-void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, const Vec4& p1,
-                              const Vec3& p2, const JointTerms& terms, const Vec2& commanded,
+void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, const Row1Params& p1, const Row2Params& p2, const Vec2& commanded,
                               bool models_current, const ResidualConfig& config) noexcept {
   const std::array<Momentum, basis> directions = direction_momenta(elbow, m.velocity);
   if (!primed_) {
@@ -92,8 +96,22 @@ void ResidualDetector::update(const Measurement& m, const ElbowAngle& elbow, con
   const auto rate_of = [&](const ArmParams& c) {
     return momentum_rate(momentum(c, previous_elbow_, previous_.velocity), momentum(c, elbow, m.velocity));
   };
-  const Real armature_rate = terms.armature2 * (m.velocity(1) - previous_.velocity(1)) / dt_;  // of a2 dth2
-  const Vec2 rate(rate_of(model1)(0), rate_of(model2)(1) + armature_rate);
+  const Real armature_rate = p2(3) * (m.velocity(1) - previous_.velocity(1)) / dt_;  // of a2 dth2
+  Vec2 rate(rate_of(model1)(0), rate_of(model2)(1) + armature_rate);
+  // Each joint's own fit's real arm's terms; skipped without them (not
+  // added as zeros: a sum keeps no zero's sign).
+#if ANMPC_ARM_TERMS
+  const JointTerms terms1{0.0, p1.tail<4>(), Vec2(p1(4), 0.0)};
+  const JointTerms terms2{0.0, Vec4(0.0, 0.0, p2(5), p2(6)), Vec2(0.0, p2(4))};
+  if (terms1.add_torque() || terms2.add_torque()) {
+    // Like beta, by the trapezoidal rule.
+    const auto at = [&](const JointTerms& t, int j) {
+      return 0.5 * (t.torque(previous_.theta(0), previous_elbow_, previous_.velocity, coulomb_width_)(j) +
+                    t.torque(m.theta(0), elbow, m.velocity, coulomb_width_)(j));
+    };
+    rate += Vec2(at(terms1, 0), at(terms2, 1));
+  }
+#endif
   residual_ = decay_ * residual_ + gain * (rate - commanded);
   filtered_torque_ = decay_ * filtered_torque_ + gain * commanded;
   if (config.friction_width > 0.0) {

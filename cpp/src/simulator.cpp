@@ -48,6 +48,8 @@ Eigen::Matrix<Real, 5, 1> as_vector(const ArmParams& p) {
 void log_step(SimulationLog& log, std::int64_t k, const StepInfo& info) {
   store<5>(log.estimate, k, as_vector(info.estimate), true);
   log.armature2[static_cast<std::size_t>(k)] = info.terms.armature2;
+  store<4>(log.gravity, k, info.terms.gravity, true);
+  store(log.coulomb, k, info.terms.coulomb);
   store(log.statistic, k, info.statistic);
   store(log.h_hat, k, info.h_hat);
   if (const auto* paper = std::get_if<PaperOutput>(&info.output)) {

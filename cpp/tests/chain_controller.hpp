@@ -63,7 +63,13 @@ class PrecisionController final : public ChainController {
 
  private:
   static anmpc::ControllerConfig config_of(Chain chain) {
-    if (chain == Chain::momentum) return anmpc::momentum_chain_config();
+    if (chain == Chain::momentum) {
+      // Like with like: the single-precision build leaves Coulomb friction
+      // out of the preset (ANMPC_ARM_TERMS), so the double one does too.
+      anmpc::ControllerConfig config = anmpc::momentum_chain_config();
+      config.momentum.coulomb_sd = 0.0;
+      return config;
+    }
     anmpc::ControllerConfig config;
     config.paper.mode_filter.method = chain == Chain::paper_grid ? anmpc::ModeMethod::grid : anmpc::ModeMethod::exact;
     return config;

@@ -25,17 +25,19 @@ bool flagged(Real held, const Vec2& allowance, Real speed) {
   ResidualConfig config = momentum_chain_config().residual;
   config.static_torque = allowance;
   config.friction_width = 0.0;  // no friction hypothesis: the allowance alone decides
-  ResidualDetector detector(dt, ArmModel{}.link1_length, config);
+  ResidualDetector detector(dt, ArmModel{}.link1_length, MomentumConfig{}.coulomb_width, config);
   const ArmParams p = ArmParams::nominal();
-  const Vec4 p1(p.c1, p.c2, p.c3, p.mu1);
-  const Vec3 p2(p.c2, p.c3, p.mu2);
+  Row1Params p1 = Row1Params::Zero();
+  Row2Params p2 = Row2Params::Zero();
+  p1.head<4>() << p.c1, p.c2, p.c3, p.mu1;
+  p2.head<3>() << p.c2, p.c3, p.mu2;
   Measurement m;
   for (int k = 0; k < 2000; ++k) {
     m.theta(1) = speed * k * dt;
     m.velocity(1) = speed;
     const ElbowAngle elbow(m.theta(1));
     const Vec2 torque(0.0, p.mu2 * speed + (k >= 1000 ? held : 0.0));
-    detector.update(m, elbow, p1, p2, JointTerms{}, torque, true, config);
+    detector.update(m, elbow, p1, p2, torque, true, config);
     if (detector.fault(1)) return true;
   }
   return false;

@@ -206,6 +206,9 @@ class ControllerConfig:
     momentum_change_history: float = _CORE.momentum_change_history
     momentum_prior: float = BY_CHAIN  # type: ignore[assignment]
     momentum_armature_sd: float = _CORE.momentum_armature_sd
+    momentum_gravity_sd: float = _CORE.momentum_gravity_sd
+    momentum_coulomb_sd: float = BY_CHAIN  # type: ignore[assignment]
+    momentum_coulomb_width: float = _CORE.momentum_coulomb_width
     residual_bandwidth: float = _CORE.residual_bandwidth
     residual_window: float = _CORE.residual_window
     residual_confirm_time: float = _CORE.residual_confirm_time

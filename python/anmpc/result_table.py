@@ -19,6 +19,7 @@ if TYPE_CHECKING:  # pragma: no cover
 JOINTS = (1, 2)
 P1_NAMES = ("c1", "c2", "c3", "mu1")  # joint 1's estimator, (c1, c2, c3, mu1) / h1
 P2_NAMES = ("c2", "c3", "mu2")        # joint 2's, (c2, c3, mu2) / h2
+GRAVITY_NAMES = ("G0", "G1", "G2", "G3")  # a tilted base's gravity coefficients (docs/design.md §12)
 PARAM_UNITS = {"c1": "kg m^2", "c2": "kg m^2", "c3": "kg m^2", "mu1": "N m s", "mu2": "N m s"}
 MODE_NAMES = tuple(_core.Mode.__members__)
 REASON_NAMES = tuple(_core.StopReason.__members__)
@@ -57,6 +58,9 @@ SERIES = (
     Series("estimate", "estimate", "", "the parameters the law used", labels=PARAM_NAMES),
     Series("armature2", "armature2", "kg m^2", "joint 2's rotor inertia a2 the residual used (momentum chain)",
            labels=()),
+    Series("gravity", "gravity", "N m", "a tilted base's gravity coefficients G the law fed forward (momentum chain)",
+           labels=GRAVITY_NAMES),
+    Series("coulomb", "coulomb", "N m", "each joint's Coulomb friction the law fed forward (momentum chain)"),
     Series("true_params", "true", "", "the plant's true parameters", labels=PARAM_NAMES),
     Series("raw_p1", "raw_p1", "", "joint 1's raw estimate P1, NaN where none was produced", labels=P1_NAMES),
     Series("raw_p2", "raw_p2", "", "joint 2's raw estimate P2, NaN where none was produced", labels=P2_NAMES),
@@ -108,8 +112,9 @@ def to_xarray(result: "SimResult"):
     xr = extras.analysis("xarray")
 
     coords = {"time": ("time", result.t, {"units": "s"}), "joint": list(JOINTS), "param": list(PARAM_NAMES),
-              "p1_param": list(P1_NAMES), "p2_param": list(P2_NAMES)}
-    dims = {("j1", "j2"): "joint", PARAM_NAMES: "param", P1_NAMES: "p1_param", P2_NAMES: "p2_param"}
+              "p1_param": list(P1_NAMES), "p2_param": list(P2_NAMES), "gravity_term": list(GRAVITY_NAMES)}
+    dims = {("j1", "j2"): "joint", PARAM_NAMES: "param", P1_NAMES: "p1_param", P2_NAMES: "p2_param",
+            GRAVITY_NAMES: "gravity_term"}
     variables = {}
     for series in present(result):
         values = np.asarray(getattr(result, series.field))

@@ -23,7 +23,9 @@ class SimResult:
     (they differ only under a SensorFault event).
 
     estimate: the parameters the law used (c1, c2, c3, mu1, mu2); armature2:
-    joint 2's rotor inertia a2 the chain fitted (zero for the paper's chain); raw_p1, raw_p2:
+    joint 2's rotor inertia a2 the chain fitted (zero for the paper's chain); gravity: the
+    tilted base's gravity coefficients G and each joint's Coulomb friction
+    coulomb [N m] the law fed forward (zero unless fitted, docs/design.md §12); raw_p1, raw_p2:
     unfiltered P1, P2 (NaN where the step skipped them); mode: anmpc.Mode values;
     fault_kind: anmpc FaultKind values per joint (0 none, 1 partial, 2 total);
     statistic: the detector's statistic per joint (flagged above 1; V_i / V_i^s
@@ -45,6 +47,8 @@ class SimResult:
     tau_applied: np.ndarray
     estimate: np.ndarray
     armature2: np.ndarray
+    gravity: np.ndarray
+    coulomb: np.ndarray
     true_params: np.ndarray
     gains: np.ndarray
     v: Optional[np.ndarray]

@@ -10,6 +10,21 @@
 #include "anmpc/types.hpp"
 #include "anmpc/validation.hpp"
 
+// Whether this build holds a real arm's gravity and Coulomb friction in the
+// momentum chain's model (JointTerms): the microcontroller images leave them
+// out for RAM and flash (cmake/mcu.cmake), and single precision by default
+// (in float the friction's column, close to the viscous one, fits so poorly
+// that the ideal paper run's steady tracking went from 1.2e-5 to 3.6e-4 rad:
+// cpp/tests/test_single_precision.cpp). Where they are left out,
+// momentum_gravity_sd > 0 and momentum_coulomb_sd > 0 are refused.
+#ifndef ANMPC_ARM_TERMS
+#if defined(ANMPC_SINGLE_PRECISION)
+#define ANMPC_ARM_TERMS 0
+#else
+#define ANMPC_ARM_TERMS 1
+#endif
+#endif
+
 ANMPC_NAMESPACE_BEGIN
 
 // Lumped parameters of (1), (2). Joints are numbered 1 and 2 as in the paper.
@@ -160,17 +175,91 @@ inline Vec2 forward_dynamics(const ArmParams& p, const ElbowAngle& elbow, const 
   return Vec2(m(1, 1) * rhs(0) - m(0, 1) * rhs(1), m(0, 0) * rhs(1) - m(1, 0) * rhs(0)) / det;
 }
 
+// cos and sin of theta1 and of theta1 + theta2, computed once: a tilted
+// base's gravity (JointTerms) needs only these four numbers.
+struct BaseAngle {
+  Real cos1;
+  Real sin1;
+  Real cos12;
+  Real sin12;
+  // `elbow` is the trig of theta2; theta1 + theta2's by angle addition.
+  BaseAngle(Real theta1, const ElbowAngle& elbow) noexcept
+      : cos1(std::cos(theta1)),
+        sin1(std::sin(theta1)),
+        cos12(cos1 * elbow.cos - sin1 * elbow.sin),
+        sin12(sin1 * elbow.cos + cos1 * elbow.sin) {}
+};
+
+// v / sqrt(v^2 + w^2): the sign of v, smoothed over |v| of about w (w > 0).
+inline Real smooth_sign(Real v, Real w) noexcept { return v / std::sqrt(v * v + w * w); }
+
 // The terms a real arm adds to (1), (2) that the lumped parameters cannot
-// hold (docs/design.md §12, "Joint 2's rotor inertia"): joint 2's rotor inertia,
-// on M22 alone (joint 1's adds to M11 only, where c1 holds it). Zero: the
-// paper's arm.
+// hold (docs/design.md §12, "Joint 2's rotor inertia" and "A real arm's
+// terms"): joint 2's rotor inertia, on M22 alone (joint 1's adds to M11
+// only, where c1 holds it), the gravity of a tilted base and Coulomb
+// friction. Zero: the paper's arm.
 struct JointTerms {
   Real armature2 = 0.0;  // kg m^2
+#if ANMPC_ARM_TERMS  // (the microcontroller images' RAM: not held where not built)
+  // N m: the torque g(theta) that holds the arm against gravity,
+  //   g1 = G(0) sin th1 + G(1) cos th1 + g2,  g2 = G(2) sin(th1 + th2) + G(3) cos(th1 + th2),
+  // which covers any direction of the pull in the plane (a base tilted
+  // toward phi has G = (G1 cos phi, -G1 sin phi, G2 cos phi, -G2 sin phi)).
+  Vec4 gravity = Vec4::Zero();
+  // N m per joint: Coulomb friction fc_i s(dth_i), s a smooth sign of the
+  // filtered velocity (its width a setting, momentum_coulomb_width).
+  Vec2 coulomb = Vec2::Zero();
+#endif
 
-  // Finite and not negative: a physical arm's (with a physical ArmParams, M
-  // stays positive definite: a2 >= 0 only adds to M22).
-  bool is_physical() const noexcept { return std::isfinite(armature2) && armature2 >= 0.0; }
+  // Finite, the rotor inertia and the friction not negative: a physical
+  // arm's (with a physical ArmParams, M stays positive definite: a2 >= 0
+  // only adds to M22; gravity can pull any way).
+  bool is_physical() const noexcept {
+#if ANMPC_ARM_TERMS
+    if (!gravity.allFinite() || !coulomb.allFinite() || !(coulomb.array() >= 0.0).all()) return false;
+#endif
+    return std::isfinite(armature2) && armature2 >= 0.0;
+  }
+  // Whether the terms add a torque (JointTerms::torque) to the paper's model
+  // (never in a build without them).
+  bool add_torque() const noexcept {
+#if ANMPC_ARM_TERMS
+    return !gravity.isZero(0.0) || !coulomb.isZero(0.0);
+#else
+    return false;
+#endif
+  }
+  // g(theta) + fc s(dtheta): what the real arm's terms take of the torque
+  // (the rotor inertia's aside, which acts through the acceleration), at
+  // joint 1's angle `theta1` and the elbow's trig; each part only where it
+  // is not zero (the pose's trig costs a sincos).
+  Vec2 torque(Real theta1, const ElbowAngle& elbow, const Vec2& velocity, Real coulomb_width) const noexcept {
+    Vec2 out = Vec2::Zero();
+#if ANMPC_ARM_TERMS
+    if (!coulomb.isZero(0.0)) {
+      out << coulomb(0) * smooth_sign(velocity(0), coulomb_width), coulomb(1) * smooth_sign(velocity(1), coulomb_width);
+    }
+    if (!gravity.isZero(0.0)) {
+      const BaseAngle base(theta1, elbow);
+      const Real outer = gravity(2) * base.sin12 + gravity(3) * base.cos12;
+      out += Vec2(gravity(0) * base.sin1 + gravity(1) * base.cos1 + outer, outer);
+    }
+#else
+    static_cast<void>(theta1), static_cast<void>(elbow), static_cast<void>(velocity), static_cast<void>(coulomb_width);
+#endif
+    return out;
+  }
 };
+
+// Each joint's row of the dynamics as the momentum chain fits it: joint 1's
+// parameters (c1, c2, c3, mu1, fc1, G(0), G(1), G(2), G(3)) and joint 2's
+// (c2, c3, mu2, a2, fc2, G(2), G(3)), the paper's first, then the real arm's
+// terms (JointTerms), gravity last (a fit without it is smaller); the
+// paper's alone in a build without the terms (ANMPC_ARM_TERMS).
+constexpr int row1_parameters = ANMPC_ARM_TERMS ? 9 : 4;
+constexpr int row2_parameters = ANMPC_ARM_TERMS ? 7 : 4;
+using Row1Params = Eigen::Matrix<Real, row1_parameters, 1>;
+using Row2Params = Eigen::Matrix<Real, row2_parameters, 1>;
 
 using Regressor1 = Eigen::Matrix<Real, 1, 4>;
 using Regressor2 = Eigen::Matrix<Real, 1, 3>;

@@ -9,7 +9,7 @@
 //   void estimate(const ChainStep&, StepInfo&) noexcept;  // raw estimates and their statuses
 //   Vec4 law_p1() const noexcept;                   // the P1, P2 the law uses
 //   Vec3 law_p2() const noexcept;
-//   JointTerms fitted_terms() const noexcept;       // the real arm's terms (the law leaves them out)
+//   JointTerms fitted_terms() const noexcept;       // the real arm's terms (the law feeds gravity forward)
 //   int estimates_needed() const noexcept;  // estimates an excitation waits for before the law runs again
 //   // The verdict into info (flags, kinds, h_hat, statistics); p1, p2: this
 //   // step's law_p1(), law_p2(), which the controller has read already.

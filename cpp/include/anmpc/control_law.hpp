@@ -22,8 +22,16 @@ inline Vec2 predictive_acceleration(const Measurement& m, const Vec2& reference,
          (reference - m.velocity * horizon_time - m.theta);
 }
 
+// n + the real arm's terms: the model's torques that are not inertia's. The
+// terms are left out when zero rather than added (a sum keeps no zero's
+// sign, and the paper's chain's recorded torques keep theirs).
+inline Vec2 with_terms(const Vec2& torque, const Vec2& terms) noexcept {
+  return terms.isZero(0.0) ? torque : Vec2(torque + terms);
+}
+
 // tau of (10), with the erratum (row i of M theta_ddot*, a plus between the terms).
-// `elbow` is the trig of m.theta(1).
+// `elbow` is the trig of m.theta(1). The real arm's terms, where modelled,
+// are added to it by the caller.
 inline Vec2 predictive_torque(const ArmParams& estimate, const Measurement& m,
                               const ElbowAngle& elbow, const Vec2& reference,
                               Real horizon_time) noexcept {
@@ -35,12 +43,14 @@ inline Vec2 predictive_torque(const ArmParams& estimate, const Measurement& m,
 // model says it will under zero torque (row free of M a + n = tau), and the
 // other joint's torque reaches its acceleration with the free link's
 // coupling in it. The free joint's own acceleration is not steered.
+// `terms`: the real arm's terms' torque at m (JointTerms::torque; zero for
+// the paper's arm), which acts on the free link too.
 inline Vec2 predictive_torque_one_free(const ArmParams& estimate, const Measurement& m,
                                        const ElbowAngle& elbow, const Vec2& reference,
-                                       Real horizon_time, int free_joint) noexcept {
+                                       Real horizon_time, int free_joint, const Vec2& terms) noexcept {
   const Vec2 wanted = predictive_acceleration(m, reference, horizon_time);
   const Mat2 mass = mass_matrix(estimate, elbow);
-  const Vec2 bias = coriolis(estimate, elbow, m.velocity) + friction(estimate, m.velocity);
+  const Vec2 bias = with_terms(coriolis(estimate, elbow, m.velocity) + friction(estimate, m.velocity), terms);
   const int driven = 1 - free_joint;
   const Real free_acceleration =
       -(mass(free_joint, driven) * wanted(driven) + bias(free_joint)) / mass(free_joint, free_joint);

@@ -135,6 +135,9 @@ class Controller {
     return law_torque_from(measurement_, elbow, desired, desired_ahead, free_joint, shaped);
   }
   // The law from the measurement `m` (`elbow` its trig of theta2).
+  // The real arm's terms' torque (JointTerms::torque) at m's pose (`elbow`
+  // its trig), its friction at `velocity`.
+  Vec2 terms_torque(const Measurement& m, const ElbowAngle& elbow, const Vec2& velocity) const noexcept;
   Vec2 law_torque_from(const Measurement& m, const ElbowAngle& elbow, const Vec2& desired,
                        const Vec2& desired_ahead, int free_joint, bool shaped) const noexcept;
   // law_actuator = predict (docs/design.md §12, "The law through the
@@ -167,7 +170,6 @@ class Controller {
   Supervisor supervisor_;
   ReferenceGovernor governor_;
   StopPath stop_path_;
-  StopCategory stop_category_ = StopCategory::torque_off;  // the stop under way's
   Real last_moving_ = 0.0;  // the stop's last step with a joint faster than its rest speed
 
   Measurement measurement_;
@@ -183,6 +185,7 @@ class Controller {
   Real last_time_ = 0.0;
   bool has_stepped_ = false;
   bool built_invalid_ = false;  // no-exceptions builds: made from an invalid config
+  StopCategory stop_category_ = StopCategory::torque_off;  // the stop under way's (beside the bools: unpadded)
 };
 
 ANMPC_NAMESPACE_END

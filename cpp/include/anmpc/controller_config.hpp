@@ -84,20 +84,19 @@ struct ControllerConfig {
   Differentiation differentiation = Differentiation::backward;
 
   OnFault on_fault = OnFault::stop_all;
+  OnLostTracking on_lost_tracking = OnLostTracking::excite;
 
   Real trip_error = 0.5;
   Real trip_velocity = unbounded;
   Vec2 excitation_amplitude{10.0, 6.0};
   Real excitation_frequency = 5.0;
   Real excitation_duration = 1.0;
-  OnLostTracking on_lost_tracking = OnLostTracking::excite;
 
   Vec2 tau_max{unbounded, unbounded};
   // Joint limits (docs/design.md §7, "Limits"); unbounded = none.
   Vec2 theta_min{-unbounded, -unbounded};
   Vec2 theta_max{unbounded, unbounded};
   Vec2 velocity_max{unbounded, unbounded};
-  StopCategory stop = StopCategory::torque_off;
   Real stop_deceleration = 40.0;
 
   Real hold_horizon = 0.0;
@@ -105,6 +104,9 @@ struct ControllerConfig {
 
   ChainKind chain = ChainKind::paper;
   OnPartial on_partial = OnPartial::compensate;
+  StopCategory stop = StopCategory::torque_off;
+  // (The one-byte choices side by side: the microcontroller image's 8 KB of
+  // RAM has no bytes to pad between them.)
   MomentumConfig momentum{};
   ResidualConfig residual{};
 
@@ -184,6 +186,9 @@ struct ControllerConfig {
   X(momentum_change_history, momentum.change_history, "s", ANMPC_POSITIVE, "time constant of the prediction error's usual level") \
   X(momentum_prior, momentum.prior, "", ANMPC_NON_NEGATIVE, "relative standard deviation of the initial estimate as the fits' prior (0: none)") \
   X(momentum_armature_sd, momentum.armature_sd, "kg m²", ANMPC_NON_NEGATIVE, "prior standard deviation of joint 2's rotor inertia (0: not in the model)") \
+  X(momentum_gravity_sd, momentum.gravity_sd, "N m", ANMPC_NON_NEGATIVE, "prior standard deviation of each of a tilted base's four gravity coefficients (0: not in the model)") \
+  X(momentum_coulomb_sd, momentum.coulomb_sd, "N m", ANMPC_NON_NEGATIVE, "prior standard deviation of each joint's Coulomb friction (0: not in the model)") \
+  X(momentum_coulomb_width, momentum.coulomb_width, "rad/s", ANMPC_POSITIVE, "width of the smooth sign of the velocity in the model's Coulomb friction") \
   X(residual_bandwidth, residual.bandwidth, "1/s", ANMPC_POSITIVE, "the momentum observer's gain K") \
   X(residual_window, residual.window, "s", ANMPC_POSITIVE, "time constant of the hypothesis test's weighting") \
   X(residual_confirm_time, residual.confirm_time, "s", ANMPC_NON_NEGATIVE, "how long the test must hold before a flag") \

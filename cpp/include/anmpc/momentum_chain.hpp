@@ -18,9 +18,19 @@ class MomentumChain {
   void reset(const ArmParams& initial_estimate) noexcept;
   Measurement measure(const Vec2& theta) noexcept { return velocity_filter_.update(theta); }
   void estimate(const ChainStep& step, StepInfo& info) noexcept;
-  Vec4 law_p1() const noexcept { return fitted_p1_; }
+  Vec4 law_p1() const noexcept { return fitted_p1_.head<4>(); }
   Vec3 law_p2() const noexcept { return fitted_p2_.head<3>(); }
-  JointTerms fitted_terms() const noexcept { return {fitted_p2_(3)}; }  // a2, from P2
+  // a2 from P2; gravity's G(0), G(1) from P1 and G(2), G(3) from P2, as the
+  // law takes c2, c3 from the better-conditioned P2; each joint's friction
+  // from its own row.
+  JointTerms fitted_terms() const noexcept {
+#if ANMPC_ARM_TERMS
+    return {fitted_p2_(3), Vec4(fitted_p1_(5), fitted_p1_(6), fitted_p2_(5), fitted_p2_(6)),
+            Vec2(fitted_p1_(4), fitted_p2_(4))};
+#else
+    return {fitted_p2_(3)};
+#endif
+  }
   // Both fits accepted once: their solutions are the estimates themselves
   // (no filter fills behind them), and the law takes them at once.
   int estimates_needed() const noexcept { return 1; }
@@ -28,7 +38,7 @@ class MomentumChain {
 
  private:
   // The fits start again from the initial estimate (at reset, and when the arm
-  // changed), joint 2's rotor inertia as it was.
+  // changed), the real arm's terms as they were.
   void restart_fits(const ArmParams& initial_estimate) noexcept;
   void record_verdict(StepInfo& info) const noexcept;
 
@@ -39,8 +49,8 @@ class MomentumChain {
   KinematicFilter torque_filter_;
   MomentumEstimator momentum_;
   ResidualDetector residual_;
-  Vec4 fitted_p1_;  // the last accepted solutions: (c1, c2, c3, mu1)
-  Vec4 fitted_p2_;  // and (c2, c3, mu2, a2)
+  Row1Params fitted_p1_;  // the last accepted solutions
+  Row2Params fitted_p2_;
   // Periods left in which, after the start or a restart of the fits, the
   // residual test waits for both joints to be (re-)fitted.
   std::int64_t refit_wait_ = 0;

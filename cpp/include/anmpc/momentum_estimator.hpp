@@ -1,15 +1,19 @@
 // The momentum regressor: parameter estimation without acceleration.
 //
 // The generalized momentum p = M(theta) dtheta obeys, for this arm,
-//   dp1/dt = h1 tau1 - mu1 dtheta1
-//   dp2/dt = h2 tau2 - c3 sin(theta2) dtheta1 (dtheta1 + dtheta2) - mu2 dtheta2,
-// with p2 holding joint 2's rotor inertia too (a2 dtheta2), so over any
-// interval [a, b] one row per joint is linear in P1 = (c1, c2, c3, mu1) / h1
-// and P2 = (c2, c3, mu2, a2) / h2:
-//   [D dth1, D dth2, D(cos th2 (2 dth1 + dth2)), D th1] P1 = int tau1 dt
-//   [D(dth1 + dth2), D(cos th2 dth1) + int sin th2 dth1 (dth1 + dth2) dt, D th2, D dth2] P2 = int tau2 dt
-// (D: value at b minus value at a). Only velocities appear, at the ends of
-// the interval and in one integral (trapezoidal rule); see docs/design.md.
+//   dp1/dt = h1 tau1 - mu1 dtheta1 - g1(theta) - fc1 s(dtheta1)
+//   dp2/dt = h2 tau2 - c3 sin(theta2) dtheta1 (dtheta1 + dtheta2) - mu2 dtheta2 - g2(theta) - fc2 s(dtheta2),
+// with p2 holding joint 2's rotor inertia too (a2 dtheta2), g a tilted
+// base's gravity and fc s Coulomb friction (JointTerms), so over any
+// interval [a, b] one row per joint is linear in P1 = (c1, c2, c3, mu1, fc1,
+// G) / h1 and P2 = (c2, c3, mu2, a2, fc2, G(2), G(3)) / h2:
+//   [D dth1, D dth2, D(cos th2 (2 dth1 + dth2)), D th1, int s(dth1), int s1, int c1, int s12, int c12] P1
+//     = int tau1 dt
+//   [D(dth1 + dth2), D(cos th2 dth1) + int sin th2 dth1 (dth1 + dth2) dt, D th2, D dth2, int s(dth2),
+//    int s12, int c12] P2 = int tau2 dt
+// (D: value at b minus value at a; s1, c12: sin th1, cos(th1 + th2), ...).
+// Only velocities and angles appear, at the ends of the interval and in
+// integrals (trapezoidal rule); see docs/design.md.
 //
 // Intervals end at the current sample and start at the oldest of a ring of
 // block boundaries, so every sum is rebuilt from stored block sums: nothing is
@@ -31,6 +35,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <variant>
 
 #include <Eigen/Core>
 
@@ -72,6 +77,16 @@ struct MomentumConfig {
   // `prior`: a term the arm may lack cannot be gated on its relative
   // error), 0 leaving it out of the model.
   Real armature_sd = 0.0;
+  // A tilted base's gravity and Coulomb friction (JointTerms), likewise:
+  // the prior's standard deviation of each of gravity's four coefficients
+  // and of each joint's friction [N m], 0 leaving it out; and the width of
+  // the friction's smooth sign [rad/s].
+  Real gravity_sd = 0.0;
+  Real coulomb_sd = 0.0;
+  Real coulomb_width = 0.05;
+
+  bool models_gravity() const noexcept { return ANMPC_ARM_TERMS && gravity_sd > 0.0; }
+  bool models_coulomb() const noexcept { return ANMPC_ARM_TERMS && coulomb_sd > 0.0; }
 };
 
 // Samples per block, and blocks per interval, as the rows count them: each
@@ -82,8 +97,11 @@ int momentum_block_samples(const MomentumConfig& config, Real dt) noexcept;
 int momentum_interval_blocks(const MomentumConfig& config, Real dt) noexcept;
 
 // An exponentially weighted least-squares fit of N parameters, some of which
-// may be left out of the model (held at zero, their columns unused).
-template <int N>
+// may be left out of the model (held at zero, their columns unused). The
+// first `Motion` columns measure motion (differences of velocities and
+// angles); the others (the integrals of the real arm's terms) do not, and a
+// row counts as fast or slow by its motion alone.
+template <int N, int Motion = N>
 class ForgettingLeastSquares {
  public:
   using Row = Eigen::Matrix<Real, 1, N>;
@@ -133,9 +151,12 @@ class ForgettingLeastSquares {
 
   Real weight() const noexcept { return weight_; }
 
-  // Each row enters scaled to unit norm (rows shorter than `floor` are not
-  // scaled up): a burst of large rows, as after a fault, then weighs as many
-  // rows as it holds, not as its size. A left-out parameter's column must be zero.
+  // Each row enters scaled to unit norm (rows whose motion is shorter than
+  // `floor` are not scaled up, but down by their motion's share of it): a
+  // burst of large rows, as after a fault, then weighs as many rows as it
+  // holds, not as its size, and a still arm's rows, whose gravity columns
+  // alone are large, weigh as little as their motion (at rest, static
+  // friction holds any torque within it). A left-out parameter's column must be zero.
   void add(const Row& row, Real target, Real floor) noexcept {
     // The sums in index order, here and in residual_variance, not Eigen's
     // (which in single precision sums a 4-vector as one SIMD packet): the
@@ -143,17 +164,22 @@ class ForgettingLeastSquares {
     // that order alone took the paper run's steady tracking from 1.1e-5 to
     // 4e-4 rad (cpp/tests/test_single_precision.cpp).
     Real energy = 0.0;
-    for (int i = 0; i < N; ++i) energy += row(i) * row(i);
-    const Real scale = 1.0 / std::max(std::sqrt(energy), floor);
+    for (int i = 0; i < Motion; ++i) energy += row(i) * row(i);
+    const Real motion = energy;
+    for (int i = Motion; i < N; ++i) energy += row(i) * row(i);
+    // Without such columns (or with them zero) this is 1 / max(|row|, floor).
+    const Real length = std::sqrt(energy);
+    const Real scale = motion == energy ? 1.0 / std::max(length, floor)
+                                        : std::sqrt(motion) / (length * std::max(std::sqrt(motion), floor));
     const Row unit = scale * row;
     information_ = forgetting_ * information_ + unit.transpose() * unit;
-    row_energy_ = forgetting_ * row_energy_ + energy;
+    row_energy_ = forgetting_ * row_energy_ + motion;
     moment_ = forgetting_ * moment_ + unit.transpose() * (scale * target);
     target_energy_ = forgetting_ * target_energy_ + scale * scale * target * target;
     weight_ = forgetting_ * weight_ + 1.0;
   }
 
-  // RMS norm of the rows as they came, before scaling.
+  // RMS norm of the rows' motion as they came, before scaling.
   Real row_rms() const noexcept { return weight_ > 0.0 ? std::sqrt(row_energy_ / weight_) : 0.0; }
 
   // Solves the normal equations into `estimate` when well conditioned and
@@ -269,18 +295,32 @@ class ForgettingLeastSquares {
   Real weight_ = 0.0;
 };
 
-// The momentum rows' parameters: joint 1's (c1, c2, c3, mu1) and joint 2's
-// (c2, c3, mu2, a2), its rotor inertia (JointTerms) after the paper's.
-using MomentumRow1 = Regressor1;
-using MomentumRow2 = Eigen::Matrix<Real, 1, 4>;
+// What the rows integrate for the real arm's terms: sin th1, cos th1,
+// sin(th1 + th2), cos(th1 + th2), s(dth1), s(dth2) (none in a build without
+// them, ANMPC_ARM_TERMS).
+constexpr int arm_terms = ANMPC_ARM_TERMS ? 6 : 0;
+using ArmTermValues = Eigen::Matrix<Real, arm_terms, 1>;
 
-// The quantities of one sample whose differences make the momentum rows.
+// The momentum rows, of Row1Params and Row2Params (as far as the build holds
+// them); the first four columns of each are motion, the rest the integrals
+// of the real arm's terms.
+using MomentumRow1 = Eigen::Matrix<Real, 1, ANMPC_ARM_TERMS ? 9 : 4>;
+using MomentumRow2 = Eigen::Matrix<Real, 1, ANMPC_ARM_TERMS ? 7 : 4>;
+
+// The quantities of one sample whose differences and integrals make the
+// momentum rows.
 struct MomentumSample {
   Eigen::Matrix<Real, 7, 1> ends;  // dth1, dth2, cos th2 (2 dth1 + dth2), th1, dth1 + dth2, cos th2 dth1, th2
   Real coriolis = 0.0;             // sin th2 dth1 (dth1 + dth2), integrated along the interval
+#if ANMPC_ARM_TERMS  // (a member of no size still takes its alignment's bytes, in every block)
+  ArmTermValues terms = ArmTermValues::Zero();  // the real arm's terms' (arm_terms), likewise
+#endif
 
-  // `elbow` is the trig of m.theta(1).
-  static MomentumSample of(const Measurement& m, const ElbowAngle& elbow) noexcept;
+  // `elbow` is the trig of m.theta(1). The pose's terms are zero unless
+  // `gravity`; the signs, unless `coulomb_width` > 0 (the friction's smooth
+  // sign's width; zero: friction not modelled).
+  static MomentumSample of(const Measurement& m, const ElbowAngle& elbow, bool gravity,
+                           Real coulomb_width) noexcept;
 };
 
 class MomentumRows {
@@ -300,9 +340,15 @@ class MomentumRows {
     MomentumSample start;
     Vec2 torque_sum = Vec2::Zero();  // torques applied from its start sample on
     Real coriolis_sum = 0.0;       // coriolis at its samples
+#if ANMPC_ARM_TERMS
+    ArmTermValues terms_sum = ArmTermValues::Zero();  // and the terms
+#endif
   };
 
   Real dt_;
+#if ANMPC_ARM_TERMS  // (the microcontroller images' RAM: no member they do not use)
+  bool with_terms_;   // whether the model holds any of the real arm's terms (else their sums stay zero)
+#endif
   int block_length_;  // samples per block
   int blocks_;        // blocks per interval
   std::array<Block, MomentumConfig::max_blocks> ring_{};
@@ -315,7 +361,31 @@ class MomentumRows {
   // Sums over the stored blocks, rebuilt whenever the ring changes.
   Vec2 stored_torque_ = Vec2::Zero();
   Real stored_coriolis_ = 0.0;
+#if ANMPC_ARM_TERMS
+  ArmTermValues stored_terms_ = ArmTermValues::Zero();
+#endif
 };
+
+// The two fits, sized at build time for the terms the model holds: 4 and 4
+// parameters without gravity and Coulomb friction (a2's column zero unless
+// modelled), 5 and 5 with friction alone, 9 and 7 with gravity (a left-out
+// term's columns zero). Each size costs what it solves (docs/performance.md):
+// a model pays only for the terms it holds.
+template <int N1, int N2>
+struct MomentumFits {
+  static constexpr int parameters1 = N1;
+  static constexpr int parameters2 = N2;
+  ForgettingLeastSquares<N1, 4> fit1;
+  ForgettingLeastSquares<N2, 4> fit2;
+};
+using PaperTermFits = MomentumFits<4, 4>;
+#if ANMPC_ARM_TERMS
+using FrictionFits = MomentumFits<5, 5>;
+using ArmTermFits = MomentumFits<9, 7>;
+using AnyMomentumFits = std::variant<PaperTermFits, FrictionFits, ArmTermFits>;
+#else
+using AnyMomentumFits = PaperTermFits;  // the one size: no variant to dispatch on
+#endif
 
 // Both joints' rows, the two fits and their latest solutions (the rows'
 // parameters).
@@ -333,30 +403,56 @@ class MomentumEstimator {
   // sample (a change of the arm).
   // `elbow` is the trig of estimate.theta(1).
   bool update(const Measurement& estimate, const ElbowAngle& elbow, const Vec2& effective_torque,
-              const Vec4& model1, const Vec4& model2, bool test_changes) noexcept;
+              const Row1Params& model1, const Row2Params& model2, bool test_changes) noexcept;
 
   // The initial estimate as the fits' prior (MomentumConfig::prior, and
-  // a2's sd), until reset or the first change of the arm; after a change a2
-  // alone keeps a prior, about the model in use when it came: a payload
-  // changes the links, not the joint's rotor.
-  void set_prior(const Vec4& p1, const Vec4& p2) noexcept;
+  // the real arm's terms' sd), until reset or the first change of the arm;
+  // after a change those terms alone keep a prior, about the model in use
+  // when it came: a payload changes the links, not the joint's rotor or
+  // friction, and a tilted base's pull only by the payload's weight.
+  void set_prior(const Row1Params& p1, const Row2Params& p2) noexcept;
+
 
   // The solutions of this step, valid when the status is ok.
-  const Vec4& p1() const noexcept { return p1_; }
-  const Vec4& p2() const noexcept { return p2_; }
+  const Row1Params& p1() const noexcept { return p1_; }
+  const Row2Params& p2() const noexcept { return p2_; }
   EstimateStatus status_p1() const noexcept { return status1_; }
   EstimateStatus status_p2() const noexcept { return status2_; }
 
  private:
   EstimateStatus gate(Real weight, Real speed) const noexcept;
   bool changed(const MomentumRow1& row1, const MomentumRow2& row2, const Vec2& integral,
-               const Vec4& model1, const Vec4& model2) noexcept;
+               const Row1Params& model1, const Row2Params& model2) noexcept;
   void restart() noexcept;
+  static AnyMomentumFits make_fits(Real dt, const MomentumConfig& config) noexcept;
+  // f(fits) on the fits this model has.
+  template <class F>
+  void with_fits(F&& f) noexcept {
+#if ANMPC_ARM_TERMS
+    if (auto* friction = std::get_if<FrictionFits>(&fits_)) return f(*friction);
+    if (auto* terms = std::get_if<ArmTermFits>(&fits_)) return f(*terms);
+    f(*std::get_if<PaperTermFits>(&fits_));
+#else
+    f(fits_);
+#endif
+  }
+  // This row into both fits, and one of them solved.
+  template <class Fits>
+  void fit(Fits& fits, const MomentumRow1& row1, const MomentumRow2& row2, const Vec2& integral) noexcept;
+  // The prior's sd of the real arm's terms (zero where left out), and of
+  // the paper's parameters when `relative` > 0.
+  Row1Params prior_sd1(const Row1Params& mean, Real relative) const noexcept;
+  Row2Params prior_sd2(const Row2Params& mean, Real relative) const noexcept;
 
   MomentumRows rows_;
   Real armature_sd_;  // the prior's sd of a2; zero: a2 left out of the model
-  ForgettingLeastSquares<4> fit1_;
-  ForgettingLeastSquares<4> fit2_;
+#if ANMPC_ARM_TERMS
+  Real gravity_sd_;   // and of each gravity coefficient
+  Real coulomb_sd_;   // and of each joint's Coulomb friction
+  bool models_gravity_;
+  Real sign_width_;  // the friction's smooth sign's width; zero: friction not modelled
+#endif
+  AnyMomentumFits fits_;
   Real min_speed_;
   Real min_weight_;
   Real change_decay_;
@@ -367,15 +463,15 @@ class MomentumEstimator {
   Real prior_;
   int skip_rows_;  // rows to drop after a restart: those that span the change
   int skipping_ = 0;
-  bool fit2_turn_ = true;  // whose turn the next row is (the fits alternate)
   Vec2 error_energy_ = Vec2::Zero();   // EW sums of squared prediction errors
   Vec2 target_energy_ = Vec2::Zero();  // and of squared targets
   Vec2 usual_error_ = Vec2::Zero();    // slow EW means of the relative squared error
   Vec2 usual_weight_ = Vec2::Zero();
-  Vec4 p1_ = Vec4::Zero();
-  Vec4 p2_ = Vec4::Zero();
+  Row1Params p1_ = Row1Params::Zero();
+  Row2Params p2_ = Row2Params::Zero();
   EstimateStatus status1_ = EstimateStatus::filling;
   EstimateStatus status2_ = EstimateStatus::filling;
+  bool fit2_turn_ = true;  // whose turn the next row is (the fits alternate); beside the statuses, unpadded
 };
 
 ANMPC_NAMESPACE_END

@@ -66,19 +66,21 @@ class ResidualDetector {
   // `config` gives the detector its time constants; its thresholds are read
   // from the config each call passes (the controller's, held once: a copy
   // here would cost the microcontroller image 160 B of its 8 KB).
-  ResidualDetector(Real dt, Real link1_length, const ResidualConfig& config) noexcept;
+  // `coulomb_width`: the model's smooth sign of Coulomb friction (JointTerms).
+  ResidualDetector(Real dt, Real link1_length, Real coulomb_width, const ResidualConfig& config) noexcept;
 
   void reset() noexcept;
 
   // One sample of the velocity estimate, each joint's own current estimate
-  // (P1 = (c1, c2, c3, mu1) for joint 1, P2 = (c2, c3, mu2) for joint 2: a
-  // fault on one joint then leaves the other's residual alone), the real
-  // arm's terms, and the commanded torque applied since the previous sample. `models_current`
+  // (P1 for joint 1, P2 for joint 2, each with its real arm's terms: a
+  // fault on one joint then leaves the other's residual alone), and the
+  // commanded torque applied since the previous sample. `models_current`
   // false (the estimator restarted after a change of the arm and has not
   // re-fitted both joints) suspends the test: a residual on a stale model
-  // reads the change itself as a fault. `elbow` is the trig of estimate.theta(1).
-  void update(const Measurement& estimate, const ElbowAngle& elbow, const Vec4& p1, const Vec3& p2,
-              const JointTerms& terms, const Vec2& commanded, bool models_current,
+  // reads the change itself as a fault. `elbow` is the trig of
+  // estimate.theta(1).
+  void update(const Measurement& estimate, const ElbowAngle& elbow, const Row1Params& p1,
+              const Row2Params& p2, const Vec2& commanded, bool models_current,
               const ResidualConfig& config) noexcept;
 
   // The slow, structural test: both joints' fits estimate c2 and c3, and a
@@ -156,9 +158,12 @@ class ResidualDetector {
   Real refine_decay_;
   Real noise_decay_;
   int confirm_steps_;
+  bool primed_ = false;  // (beside the int: the microcontroller image's RAM has no byte to pad with)
   Real link1_;
+#if ANMPC_ARM_TERMS
+  Real coulomb_width_;
+#endif
 
-  bool primed_ = false;
   Measurement previous_;
   ElbowAngle previous_elbow_{0.0};
   std::array<Momentum, basis> previous_directions_{};  // the directions' momenta at previous_

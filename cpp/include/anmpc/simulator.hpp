@@ -94,6 +94,8 @@ enum class LogOf { every_chain, paper, momentum };
   X(tau_applied, Real, 2, every_chain)        \
   X(estimate, Real, 5, every_chain)           \
   X(armature2, Real, 1, every_chain)          \
+  X(gravity, Real, 4, every_chain)            \
+  X(coulomb, Real, 2, every_chain)            \
   X(true_params, Real, 5, every_chain)        \
   X(gains, Real, 2, every_chain)              \
   X(v, Real, 2, paper)                        \
