@@ -9,8 +9,9 @@ namespace {
 // Joint 1's row describes a whole arm (c1, c2, c3 and mu1): physical when that
 // arm is, whatever mu2. Joint 2's row (c2, c3, mu2) fits some physical arm
 // whenever c2 > 0 and mu2 >= 0 (any c3 with a large enough c1). Their a2 and
-// Coulomb friction are projected onto the physical set before (projected);
-// gravity may pull any way: finite is physical.
+// Coulomb friction are projected onto the physical set before
+// (projected_row1, projected_row2); gravity may pull any way: finite is
+// physical.
 bool physical_row1(const Row1Params& p1) noexcept {
 #if ANMPC_ARM_TERMS
   if (!p1.tail<row1_parameters - 4>().allFinite()) return false;

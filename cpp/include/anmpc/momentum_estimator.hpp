@@ -304,8 +304,8 @@ using ArmTermValues = Eigen::Matrix<Real, arm_terms, 1>;
 // The momentum rows, of Row1Params and Row2Params (as far as the build holds
 // them); the first four columns of each are motion, the rest the integrals
 // of the real arm's terms.
-using MomentumRow1 = Eigen::Matrix<Real, 1, ANMPC_ARM_TERMS ? 9 : 4>;
-using MomentumRow2 = Eigen::Matrix<Real, 1, ANMPC_ARM_TERMS ? 7 : 4>;
+using MomentumRow1 = Eigen::Matrix<Real, 1, row1_parameters>;
+using MomentumRow2 = Eigen::Matrix<Real, 1, row2_parameters>;
 
 // The quantities of one sample whose differences and integrals make the
 // momentum rows.
