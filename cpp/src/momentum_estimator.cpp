@@ -171,8 +171,12 @@ AnyMomentumFits MomentumEstimator::make_fits(Real dt, const MomentumConfig& c) n
 }
 
 void MomentumEstimator::set_prior(const Row1Params& p1, const Row2Params& p2) noexcept {
-  const Row1Params sd1 = prior_sd1(p1, prior_);
-  const Row2Params sd2 = prior_sd2(p2, prior_);
+  set_priors(p1, p2, prior_);
+}
+
+void MomentumEstimator::set_priors(const Row1Params& p1, const Row2Params& p2, Real relative) noexcept {
+  const Row1Params sd1 = prior_sd1(p1, relative);
+  const Row2Params sd2 = prior_sd2(p2, relative);
   with_fits([&](auto& fits) {
     constexpr int n1 = std::decay_t<decltype(fits)>::parameters1, n2 = std::decay_t<decltype(fits)>::parameters2;
     fits.fit1.set_prior(p1.head<n1>(), sd1.head<n1>());
@@ -258,13 +262,7 @@ bool MomentumEstimator::update(const Measurement& estimate, const ElbowAngle& el
   if (!(armature_sd_ > 0.0)) row2(3) = 0.0;  // left out: no column
   if (test_changes && changed(row1, row2, integral, model1, model2)) {
     restart();
-    const Row1Params sd1 = prior_sd1(model1, 0.0);
-    const Row2Params sd2 = prior_sd2(model2, 0.0);
-    with_fits([&](auto& fits) {
-      constexpr int n1 = std::decay_t<decltype(fits)>::parameters1, n2 = std::decay_t<decltype(fits)>::parameters2;
-      fits.fit1.set_prior(model1.head<n1>(), sd1.head<n1>());
-      fits.fit2.set_prior(model2.head<n2>(), sd2.head<n2>());
-    });
+    set_priors(model1, model2, 0.0);  // the real arm's terms alone, about the model in use
     skipping_ = skip_rows_;
     return true;
   }

@@ -439,6 +439,8 @@ class MomentumEstimator {
   // This row into both fits, and one of them solved.
   template <class Fits>
   void fit(Fits& fits, const MomentumRow1& row1, const MomentumRow2& row2, const Vec2& integral) noexcept;
+  // Both fits' priors about p1, p2: sd prior_sd1, prior_sd2 of `relative`.
+  void set_priors(const Row1Params& p1, const Row2Params& p2, Real relative) noexcept;
   // The prior's sd of the real arm's terms (zero where left out), and of
   // the paper's parameters when `relative` > 0.
   Row1Params prior_sd1(const Row1Params& mean, Real relative) const noexcept;
