@@ -190,6 +190,14 @@ def test_paper_scenario_total_fault_flagged_fast_and_isolated(sensor):
     assert np.sqrt(np.mean(r.error[before] ** 2, axis=0)).max() < 3e-3
 
 
+@pytest.mark.parametrize("confirm_time", [2.2e6, 1e12])
+def test_a_confirm_time_beyond_an_ints_periods_never_flags(confirm_time):
+    # 2.2e9 periods wrapped to a negative int once, which confirmed a flag
+    # after one period: the paper's total fault was flagged as fast as at 5 ms.
+    config = dataclasses.replace(CHAIN, residual_confirm_time=confirm_time)
+    assert not run(config=config).fault.any()
+
+
 def test_payload_phases_raise_no_flag_and_estimates_follow():
     r = run(scenario_kwargs=dict(fault_time=None), sensor=anmpc.Encoder(counts_per_rev=2**16))
     assert not r.fault.any()

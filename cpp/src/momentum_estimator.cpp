@@ -6,14 +6,6 @@
 
 ANMPC_NAMESPACE_BEGIN
 
-namespace {
-
-// Bounded first, so that the rounding stays defined for any config the
-// validation is still to refuse (a zero dt, a huge span).
-int at_least_one(Real periods) { return std::max(1, static_cast<int>(std::lround(std::fmin(periods, 1e9)))); }
-
-}  // namespace
-
 MomentumSample MomentumSample::of(const Measurement& m, const ElbowAngle& elbow, bool gravity,
                                   Real coulomb_width) noexcept {
   const Vec2& v = m.velocity;
@@ -34,10 +26,10 @@ MomentumSample MomentumSample::of(const Measurement& m, const ElbowAngle& elbow,
   return s;
 }
 
-int momentum_block_samples(const MomentumConfig& c, Real dt) noexcept { return at_least_one(c.block / dt); }
+int momentum_block_samples(const MomentumConfig& c, Real dt) noexcept { return periods_at_least_one(c.block / dt); }
 
 int momentum_interval_blocks(const MomentumConfig& c, Real dt) noexcept {
-  return at_least_one(c.span / (momentum_block_samples(c, dt) * dt));
+  return periods_at_least_one(c.span / (momentum_block_samples(c, dt) * dt));
 }
 
 MomentumRows::MomentumRows(Real dt, const MomentumConfig& c) noexcept
@@ -138,7 +130,7 @@ MomentumEstimator::MomentumEstimator(Real dt, const MomentumConfig& c) noexcept
       history_decay_(std::exp(-dt / c.change_history)),
       change_ratio_(c.change_ratio),
       prior_(c.prior),
-      skip_rows_(at_least_one((c.span + c.block) / dt)) {}
+      skip_rows_(periods_at_least_one((c.span + c.block) / dt)) {}
 
 void MomentumEstimator::reset() noexcept {
   rows_.reset();

@@ -27,7 +27,7 @@ ResidualDetector::ResidualDetector(Real dt, Real link1_length, Real coulomb_widt
       window_decay_(std::exp(-dt / c.window)),
       refine_decay_(std::exp(-dt / c.refine_time)),
       noise_decay_(std::exp(-dt / c.noise_time)),
-      confirm_steps_(std::max(1, static_cast<int>(std::lround(c.confirm_time / dt)))),
+      confirm_steps_(periods_at_least_one(c.confirm_time / dt)),
 #if ANMPC_ARM_TERMS
       link1_(link1_length),
       coulomb_width_(coulomb_width) {

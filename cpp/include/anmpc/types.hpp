@@ -1,6 +1,8 @@
 // Fixed-size vector types shared by every stage of the core.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <Eigen/Core>
@@ -20,6 +22,13 @@ constexpr Real two_pi = 6.283185307179586;
 // overflowing (2^31 periods is 25 days at 1 kHz).
 constexpr int saturating_increment(int count) noexcept {
   return count < std::numeric_limits<int>::max() ? count + 1 : count;
+}
+
+// A time in periods, rounded, at least 1 and at most 10^9 (11.6 days at
+// 1 kHz): bounded first, so that the rounding stays defined for any config
+// the validation is still to refuse (a zero dt, a huge span or confirm time).
+inline int periods_at_least_one(Real periods) noexcept {
+  return std::max(1, static_cast<int>(std::lround(std::fmin(periods, 1e9))));
 }
 
 // Whether every entry is finite, as Eigen's allFinite() tells, with one sum
