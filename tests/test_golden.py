@@ -54,7 +54,7 @@ def _runs():
     # With joint 2's rotor inertia in the model (opt-in).
     runs.update(_momentum_runs("momentum_armature", anmpc.ControllerConfig.momentum_chain(momentum_armature_sd=0.01)))
     # The preset without Coulomb friction in the model (the preset before
-    # 2026-12-18 evening, bit for bit), and with a tilted base's gravity (opt-in).
+    # 2026-12-18 night), and with a tilted base's gravity (opt-in).
     runs.update(_momentum_runs("momentum_frictionless", anmpc.ControllerConfig.momentum_chain(momentum_coulomb_sd=0.0)))
     runs.update(_momentum_runs("momentum_gravity", anmpc.ControllerConfig.momentum_chain(momentum_gravity_sd=0.2)))
     return runs
@@ -79,42 +79,45 @@ RUNS = _runs()
 # momentum_frictionless_* hold the hashes of the preset before it, bit for
 # bit through the wider rows, and momentum_no_prior_random_0, 2, 3 and 4
 # kept theirs.
+# 2026-12-18, 20:00: every momentum_* run moved
+# with the fits' solves every 8 rows instead of every other (the step's
+# cost, which the real-arms issue bounds: docs/design.md §12, "Fit").
 GOLDEN = {
-    "momentum_armature_paper": "8d717aa59e567a21f04cde86bbf6375272401c4d96560bb9b567e3f22eb00e08",
-    "momentum_armature_paper_encoder": "59a64a95659b28f5a507b0c4894ceafad8cfb8aac53717823e57cd0c12d2dcdc",
-    "momentum_armature_random_0": "de5ae125b40d9df995b9ed6069d1abe26ae9a791c6c5d33f00fcacf6540f39e9",
-    "momentum_armature_random_1": "05e72d50017d481eb5a141d96f7836aec6d5dbc9141a102e7efaaee87fc7ee61",
-    "momentum_armature_random_2": "0edc11f53fb9695f5ce7f36393b55779c7d9d6151a91e08e80663f27c97ee536",
-    "momentum_armature_random_3": "ef353a0e50d801d722176554e270984f34e9b905d5969ee99786aa23c03efb7d",
-    "momentum_armature_random_4": "6226b16af0de10de1b93ce95828ab30a254d1987d6ca2d2bb9faa6b6051ee573",
-    "momentum_frictionless_paper": "af6404017ddb07367845c65306c8b1b5d8c5af45155fa27ec14312fb07146fa0",
-    "momentum_frictionless_paper_encoder": "0231c05de78909cdbc0afc0c4d2fdd84eb983a5dcfa635fee80287a3e74cbabd",
-    "momentum_frictionless_random_0": "6d239aa41d8b8703b9cab6c7a10d9798eac0f800678c9015698338d974cd0819",
-    "momentum_frictionless_random_1": "05883bac2d88ba105d095ce36caa9694feb78c544f936b0497b9c8cf7abded47",
-    "momentum_frictionless_random_2": "39f84472a0ffa9525e88409b9cd50efd0881cab483879bb27e84bb72ef812271",
-    "momentum_frictionless_random_3": "4e48b51c4dcc6924d021ccd38dbdf5756765595f9bc7ec478647b2c35a5cb5e5",
-    "momentum_frictionless_random_4": "3ada0cb81f0dcb8f83d04df453d06228f41f9176aeb0f3611efdd386ef6206f6",
-    "momentum_gravity_paper": "160cf15a3c71ad02c6283f2abe9defe9e43be75913a816702269530a0ae9326e",
-    "momentum_gravity_paper_encoder": "8688799f204c27af55f4be2b27bcb401c1bf80f8b33a7eca7113b1984a4360a1",
-    "momentum_gravity_random_0": "79a6080e524c6b190461d7911d10bc36ffecefe2d448a153be336b8c0cbffe32",
-    "momentum_gravity_random_1": "d7dcfe685996d7ad34fd4f5a2a7a4294275c6cd6618286307308a4ad2fe20b26",
-    "momentum_gravity_random_2": "0c906d07a553a19826189dcdbeb3cd90a47d7ffd73118d0183f5ba77bb3a04c8",
-    "momentum_gravity_random_3": "fd5dd19863a4f7dc8cb1d1d7522d82f34d9074abee185baee4d053b4334116e8",
-    "momentum_gravity_random_4": "57a258aa56aeabb8bf3fd0117a67a803c84c97ee20ee06b0361dc2773b6daadb",
-    "momentum_no_prior_paper": "283d5a579973c7b6a8f2107f0e6fcbca5eb9308e6311efa08fae2a48b09b2569",
-    "momentum_no_prior_paper_encoder": "56a5a472eba6eda7f198636b5bec14fca370ff18e96d2e88af208d75e2820bdf",
+    "momentum_armature_paper": "fc13d029158b06065e2391b02b409b72d94e381c37533b530321ce3e69094af5",
+    "momentum_armature_paper_encoder": "03ffba105f5e704f9d617b3233a4aa7efd4c267e2428422e6870f3c69c11e860",
+    "momentum_armature_random_0": "49905a879d97d2d01eacef2c69594c6bc87b3c697913654caec763700ac0b466",
+    "momentum_armature_random_1": "e1ef0829ca62ae6c0cad7e0d0842e256859d7ac896ea84e36ba9db8b39dd703c",
+    "momentum_armature_random_2": "ec9a77a8161c91e7c969ad28da70ba7dfc6ea37b8146dc265983bbf9fe919268",
+    "momentum_armature_random_3": "55979c509c87ec729f8a56d786f0c6d5d0ef7549f05a83781379355cde4df1e1",
+    "momentum_armature_random_4": "e7ef93b07f0b94198d99dfaeb8ad155c3ef4fd1646937348a3ceae5bd71a9924",
+    "momentum_frictionless_paper": "97d0e160455ab5447b3a340822f3378ae47c029a6fe34570a94c2faddabcf1cd",
+    "momentum_frictionless_paper_encoder": "860df709ad9fe1ad0c9430a16b38fec5ba0809c73bbd6ea6f95e79b11e98c99c",
+    "momentum_frictionless_random_0": "76ce77bc94404d71a6cc0dd7683e32b06586b7a34904fbe6120029073e29dfcc",
+    "momentum_frictionless_random_1": "a10fab35c78a425d56f90379b8119f6723d0f5e2581b30b1da16fa46200f023d",
+    "momentum_frictionless_random_2": "37f0445a1983431bacff6761c2abfc9fe834575688010ea28d6d7f41b6b2188e",
+    "momentum_frictionless_random_3": "9a4d5a0e946c03ed524de549a075b13319900d157266f940cab34e818d246c36",
+    "momentum_frictionless_random_4": "3411c2cd9cfa72a2b52c867cabbf0603cc2dbe55e65e10d197876fb0b43a32d8",
+    "momentum_gravity_paper": "5c94378275e1d89dacd07950db4eabda6c5543b4254ea1abe29d004ff415e6a5",
+    "momentum_gravity_paper_encoder": "5151eb8e2eb241f1926663b251ef13bf41523e07740e301b7a28a41e24544bda",
+    "momentum_gravity_random_0": "c7468cdee635265ac58715a28c6a844ee3034319e2b18dca0133f3bce2e6fb7a",
+    "momentum_gravity_random_1": "a0b48ef35ce72f3adb87159e3a8fa7bb8f4677fa8d85558586646c1dc6f9af15",
+    "momentum_gravity_random_2": "d6797c0e1a4d068bc59fea7717dc2b0af464c36d8e76773d29ddd5fcc5265952",
+    "momentum_gravity_random_3": "6b1696c47039f745ae1b854f108d48dbf0a6bafeb78392103366a2ede4e0a70b",
+    "momentum_gravity_random_4": "5e0a9d38f8d0b6082aa15ad792396225321e33294fb2d18cb101e4e6481a178e",
+    "momentum_no_prior_paper": "542bacb79c57cfc1ac8819841eec768b44ea5d8f7eb87190ab9db3fd6252d6ca",
+    "momentum_no_prior_paper_encoder": "716d7cf86a700cd1c1f1f226f0341c913187bf1a327ea8b14f6da6af19a9140b",
     "momentum_no_prior_random_0": "8ce98501d4c90dcee9a8618f8f1407ab405a1cf1d4a4b9a19f3c6a281e7f7567",
     "momentum_no_prior_random_1": "0db9cb2fceea09e55dc2995c75e4172e9b06a45f10701fec04729134894bcd4f",
     "momentum_no_prior_random_2": "6bdc5c3395a0fb26399cecf689399579236c94b3d8fdfb372c210089128ed650",
     "momentum_no_prior_random_3": "be9fae8c4c97e4c4b095a2cfcd0c0ad4f02e39499412239384eed71fab6da97d",
     "momentum_no_prior_random_4": "40621e3062900d93d2f077ec1c739c92730c7a8c0a899e6102c490da606fa166",
-    "momentum_paper": "ca3960252d7ecaaee1eb43593d52af8364483cdf06ad919234f3e2b15ac8481e",
-    "momentum_paper_encoder": "5e449363691145f8405e45bfc5d5d83ae596765e7265ddc3c2eab375b47e7068",
-    "momentum_random_0": "4059800542dbfb2e20f75c6159ae61237660185899dd2838a33e3b591dce4816",
-    "momentum_random_1": "fb5bea949054470759ab47c1c4371bdd28e104c8b61e35c03c4c533121b53959",
-    "momentum_random_2": "c13f18a23ec0de3d062b816ba032c03ade2283ff626c724d7579a4bdb3562837",
-    "momentum_random_3": "461947cb3f0bf91b8df2454921d03079ba95c698647a42a5873f31fe9dca611d",
-    "momentum_random_4": "a35cd65c23082b154f8c348f86af42e011e9c66c93e3bde34c6e5e0c9b95e6de",
+    "momentum_paper": "8869cab31f6a3b5c0e1246d1d29c277ec0cdd11b306711d83d6137d623301dfa",
+    "momentum_paper_encoder": "b31c279aefe4d3518554b3867f4a194b9485f3210da76f9b350e742210e9a3ca",
+    "momentum_random_0": "3a4584de82fa50af413e9825016238ae148e6ff146660685263670bf83bee960",
+    "momentum_random_1": "19594f842a64ba67ee2cecb26c358dc5e76a2b74d37fbe3b21fffb8fdf7acb58",
+    "momentum_random_2": "ff41a4c9ad6a4d1cf7822014c3be2853bd4882d6bd554d858b1155f140765d78",
+    "momentum_random_3": "d1d33de5085915894f6d3e38a968da8e351beefaa13b03eda84339e456af1745",
+    "momentum_random_4": "04542ff0e3733ee06e3a47e65a98d4f793772ff844026629943f8a2c1a01898a",
     "paper": "d350a0c68e2a3ddf7b630489ae06883573b540365df1449579e324c519c9b4b3",
     "paper_fault_joint1": "562ecdd9bb139eaf1d12a67b3fdab7e41f59c59eb8aad970f35a07948a5abda4",
     "paper_no_fault": "c4015381e1db8e2440d59826405cddac6cb2e81aeea244159fc6745172e791fc",

@@ -112,9 +112,9 @@ ControllerConfig momentum_chain_config() noexcept {
   // Coulomb friction in the model (rows, residual and the law's feed-forward
   // at the path's velocity), each joint's with a zero prior mean and sd
   // 0.3 N m: on realistic arms from +-30 %, 1,000 runs each, false alarms
-  // 166 -> 84 (seeds 10000-10999), 176 -> 111 (0-999) and 172 -> 95
-  // (20000-20999, not looked at while choosing); on the ideal arm 6 -> 8,
-  // and 56 -> 62 of 582 partial faults missed (docs/momentum.md). Not in a
+  // 166 -> 106 (seeds 10000-10999), 176 -> 118 (0-999) and 172 -> 119
+  // (20000-20999, not looked at while choosing); on the ideal arm 6 -> 6,
+  // and 56 -> 63 of 582 partial faults missed (docs/momentum.md). Not in a
   // build without the real arm's terms (the microcontroller images').
   config.momentum.coulomb_sd = ANMPC_ARM_TERMS ? 0.3 : 0.0;
   // Static friction and a tilted base's weight hold a joint at rest with a

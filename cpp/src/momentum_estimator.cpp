@@ -136,7 +136,7 @@ void MomentumEstimator::reset() noexcept {
   rows_.reset();
   restart();
   skipping_ = 0;
-  fit2_turn_ = true;
+  turn_ = 0;
 }
 
 AnyMomentumFits MomentumEstimator::make_fits(Real dt, const MomentumConfig& c) noexcept {
@@ -268,17 +268,18 @@ void MomentumEstimator::fit(Fits& fits, const MomentumRow1& row1, const Momentum
   constexpr int n1 = Fits::parameters1, n2 = Fits::parameters2;
   fits.fit1.add(row1.template head<n1>(), integral(0), min_speed_);
   fits.fit2.add(row2.template head<n2>(), integral(1), min_speed_);
-  // The fits take turns to be solved, one per row: a row changes a fit's
-  // information by about dt / memory, so a solution one row old is as good,
-  // and a step holds one solve, at worst as on average (docs/design.md §12).
-  if (fit2_turn_) {
+  // The fits take turns to be solved, each once every solve_period rows (P2
+  // first, P1 half of it later): a row changes a fit's information by about
+  // dt / memory, so a solution a few rows old is as good, and a step holds
+  // one solve at most, whatever the fits' state (docs/design.md §12).
+  if (turn_ == 0) {
     status2_ = gate(fits.fit2.weight(), fits.fit2.row_rms());
     if (status2_ == EstimateStatus::ok) {
       Eigen::Matrix<Real, n2, 1> solution = p2_.template head<n2>();
       status2_ = fits.fit2.solve(solution);
       p2_.template head<n2>() = solution;
     }
-  } else {
+  } else if (turn_ == solve_period / 2) {
     status1_ = gate(fits.fit1.weight(), fits.fit1.row_rms());
     if (status1_ == EstimateStatus::ok) {
       Eigen::Matrix<Real, n1, 1> solution = p1_.template head<n1>();
@@ -286,7 +287,7 @@ void MomentumEstimator::fit(Fits& fits, const MomentumRow1& row1, const Momentum
       p1_.template head<n1>() = solution;
     }
   }
-  fit2_turn_ = !fit2_turn_;
+  turn_ = static_cast<std::uint8_t>((turn_ + 1) % solve_period);
 }
 
 EstimateStatus MomentumEstimator::gate(Real weight, Real speed) const noexcept {

@@ -473,7 +473,9 @@ class MomentumEstimator {
   Row2Params p2_ = Row2Params::Zero();
   EstimateStatus status1_ = EstimateStatus::filling;
   EstimateStatus status2_ = EstimateStatus::filling;
-  bool fit2_turn_ = true;  // whose turn the next row is (the fits alternate); beside the statuses, unpadded
+  // Rows from one solve of a fit to its next (fit()).
+  static constexpr int solve_period = 8;
+  std::uint8_t turn_ = 0;  // the row's place in the turns; beside the statuses, unpadded
 };
 
 ANMPC_NAMESPACE_END
