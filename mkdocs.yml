@@ -43,6 +43,7 @@ nav:
       - The momentum chain: momentum.md
       - From C++: cpp.md
       - On a microcontroller: embedded.md
+      - Any arm from its URDF: nlink.md
   - Reference:
       - API: api.md
       - Settings: settings.md

@@ -27,6 +27,7 @@ from .config import ControllerConfig
 from .controller import Controller
 from .plant import Plant, PlantEffects
 from .results import SimResult
+from .robot import Robot
 from .sensor import Encoder
 from .sweeps import sweep
 from .events import ActuatorFault, ParamChange, SensorFault
@@ -52,6 +53,7 @@ __all__ = [
     "SampledTrajectory",
     "Scenario",
     "SensorFault",
+    "Robot",
     "SimResult",
     "SineSumTrajectory",
     "StepInfo",
