@@ -145,6 +145,7 @@ if(ANMPC_BUILD_PYTHON)
     cpp/bindings/expose_arm.cpp
     cpp/bindings/expose_controller.cpp
     cpp/bindings/expose_simulator.cpp
+    cpp/bindings/expose_serial_arm.cpp
     cpp/bindings/construction_guard.cpp
     cpp/bindings/conversions.cpp)
   target_link_libraries(_core PRIVATE anmpc_core)

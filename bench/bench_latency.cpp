@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -32,6 +33,7 @@
 
 #include "anmpc/paper_loop.hpp"
 #include "anmpc/physical_plant.hpp"
+#include "anmpc/serial_arm.hpp"
 #include "anmpc/control_law.hpp"
 
 namespace {
@@ -212,6 +214,41 @@ ControllerConfig frictionless_momentum_config() {
   return config;
 }
 
+// The Franka Panda's joint frames (example-robot-data's panda.urdf: each
+// joint's origin xyz and roll about x, every axis z): the 7-joint arm whose
+// rows the n-joint chain needs each period. The rows' cost does not depend
+// on the inertias.
+SerialArm<7> panda_arm() {
+  constexpr double half_turn = 1.5707963267948966;
+  const double xyz[7][3] = {{0, 0, 0.333}, {0, 0, 0}, {0, -0.316, 0}, {0.0825, 0, 0},
+                            {-0.0825, 0.384, 0}, {0, 0, 0}, {0.088, 0, 0}};
+  const double roll[7] = {0, -half_turn, half_turn, half_turn, -half_turn, half_turn, half_turn};
+  SerialArm<7>::Joints joints;
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    joints[i].translation << xyz[i][0], xyz[i][1], xyz[i][2];
+    joints[i].rotation << 1, 0, 0, 0, std::cos(roll[i]), -std::sin(roll[i]), 0, std::sin(roll[i]), std::cos(roll[i]);
+  }
+  return SerialArm<7>(joints, serial_arm::Vec3(0.0, 0.0, -9.81));
+}
+
+// One period's rows of the 7-joint arm: momentum, gravity and dT/dq.
+Component serial_arm_rows_component() {
+  return [] {
+    auto arm = std::make_shared<SerialArm<7>>(panda_arm());
+    auto y = std::make_shared<SerialArm<7>::Regressor>();
+    return std::function<void(long)>([arm, y](long i) {
+      const SerialArm<7>::Vector q = SerialArm<7>::Vector::LinSpaced(-1.0, 1.0) * std::sin(1e-3 * static_cast<double>(i));
+      const SerialArm<7>::Vector v = SerialArm<7>::Vector::LinSpaced(0.5, -0.5);
+      arm->momentum_regressor(q, v, *y);
+      do_not_optimize(y->sum());
+      arm->gravity_regressor(q, *y);
+      do_not_optimize(y->sum());
+      arm->kinetic_gradient_regressor(q, v, *y);
+      do_not_optimize(y->sum());
+    });
+  };
+}
+
 // Each entry builds fresh state and returns the per-call function over the recording.
 std::vector<std::pair<std::string, Component>> components(const Recording& r, const ControllerConfig& config,
                                                           const Recording& momentum) {
@@ -223,6 +260,7 @@ std::vector<std::pair<std::string, Component>> components(const Recording& r, co
       {"controller_momentum", controller_component(momentum, momentum_chain_config(), "controller_momentum")},
       {"controller_momentum_frictionless",
        controller_component(momentum, frictionless_momentum_config(), "controller_momentum_frictionless")},
+      {"serial_arm_rows_panda", serial_arm_rows_component()},
       {"plant", plant_component<Plant>(r)},
       {"physical_plant", plant_component<PhysicalPlant>(r)},
       {"physical_plant_effects", plant_component<PhysicalPlant>(r, every_effect())},

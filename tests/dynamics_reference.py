@@ -26,3 +26,9 @@ def rhs(x, tau, p, h):
 def kinetic_energy(p, x):
     w = x[2:]
     return 0.5 * w @ mass(p, x[1]) @ w
+
+
+def table_ii_c(p):
+    """(c1, c2, c3, mu1, mu2) of a physical two-link arm (dict as plant.TABLE_II), by hand."""
+    c1 = p["m1"] * p["lc1"] ** 2 + p["m2"] * (p["l1"] ** 2 + p["lc2"] ** 2) + p["I1"] + p["I2"]
+    return np.array([c1, p["m2"] * p["lc2"] ** 2 + p["I2"], p["m2"] * p["l1"] * p["lc2"], p["mu1"], p["mu2"]])

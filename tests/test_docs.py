@@ -5,11 +5,14 @@ printed output and metrics they quote are compared with a fresh run.
 A block may be preceded by one HTML comment that says how it is run:
   <!-- not run by tests: REASON -->   (e.g. the set-up, which .ci/run runs)
   <!-- needs: PATH-OR-COMMAND -->     skipped with a message where it is missing
-  <!-- long tier: PATH-OR-COMMAND --> the same, in the long tier (it builds C++)
+                                      (python:MODULE: a module Python cannot import)
+  <!-- long tier: PATH-OR-COMMAND --> the same, in the long tier (it builds C++, or
+                                      needs an extra that .ci/run installs for it)
   <!-- output of: COMMAND -->         a plain block, compared with COMMAND's output
   <!-- same as: FILE -->               a block quoting the repository's FILE (toml: its data)
 """
 
+import importlib.util
 import json
 import os
 import pathlib
@@ -60,6 +63,12 @@ def test_every_block_is_accounted_for():
                 f"{block['where']}: a block that is not run must be an output or a repository file"
 
 
+def _available(need: str) -> bool:
+    if need.startswith("python:"):
+        return importlib.util.find_spec(need.removeprefix("python:")) is not None
+    return bool(pathlib.Path(need).exists() if need.startswith("/") else shutil.which(need))
+
+
 @pytest.fixture(scope="module")
 def source_copy(tmp_path_factory):
     """The tracked sources, so that blocks that build (cmake -S .) never write into the checkout."""
@@ -74,7 +83,7 @@ def test_block_runs(block, source_copy, tmp_path, progress):
         pytest.skip(block["value"])
     if block["key"] in ("needs", "long tier"):
         need = block["value"]
-        if not (pathlib.Path(need).exists() if need.startswith("/") else shutil.which(need)):
+        if not _available(need):
             pytest.skip(f"needs {need}")
     home = tmp_path / "home"
     home.mkdir()

@@ -4,6 +4,7 @@ against scipy-integrated dynamics, the base parameters, the physical check.
 In the long tier, which .ci/run runs with the `nlink` extra installed."""
 
 import dataclasses
+import re
 
 import numpy as np
 import pytest
@@ -18,6 +19,14 @@ pytestmark = pytest.mark.long
 pin = pytest.importorskip("pinocchio")
 
 GRAVITY = 9.81
+
+
+def example(name):
+    """An example-robot-data arm; skipped where that package is missing (.ci/run installs it)."""
+    try:
+        return robot.Robot.from_example(name)
+    except ValueError as missing:
+        pytest.skip(str(missing))
 
 
 def table_ii():
@@ -67,6 +76,97 @@ def test_the_gravity_and_kinetic_gradient_regressors_against_closed_forms():
         gradient = np.array([0.0, -params.c3 * np.sin(q[1]) * (v[0] ** 2 + v[0] * v[1])])
         np.testing.assert_allclose(arm.kinetic_gradient_regressor(q, v) @ arm.parameters(), gradient,
                                    rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("name", ["paper_arm", "ur5", "panda"])
+def test_the_cores_serial_arm_is_pinocchios(name):
+    """The C++ core's Newton-Euler regressors against Pinocchio's: the torque,
+    momentum and gravity rows to round-off; the exact kinetic gradient
+    against C(q, v)^T v (Pinocchio's Coriolis matrix, for which dM/dt = C + C^T)
+    and against the central differences of kinetic_gradient_regressor."""
+    arm = robot.Robot.paper_arm() if name == "paper_arm" else example(name)
+    core, pi, data = arm.serial_arm(), arm.parameters(), arm.model.createData()
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        q, v, a = arm.random_q(rng), rng.normal(0, 1.5, arm.dof), rng.normal(0, 3.0, arm.dof)
+        for mine, theirs in ((core.torque_regressor(q, v, a, 0.05), arm.torque_regressor(q, v, a, 0.05)),
+                             (core.momentum_regressor(q, v), arm.momentum_regressor(q, v)),
+                             (core.gravity_regressor(q), arm.gravity_regressor(q))):
+            np.testing.assert_allclose(mine, theirs, rtol=0, atol=1e-12 * max(1.0, np.abs(theirs).max()))
+        gradient = core.kinetic_gradient_regressor(q, v)
+        coriolis = pin.computeCoriolisMatrix(arm.model, data, q, v)
+        np.testing.assert_allclose(gradient @ pi, coriolis.T @ v, rtol=0, atol=1e-12 * max(1.0, np.abs(v).max() ** 2))
+        np.testing.assert_allclose(gradient, arm.kinetic_gradient_regressor(q, v), rtol=0, atol=1e-8)
+
+
+@pytest.mark.parametrize("name", ["paper_arm", "ur5", "panda"])
+def test_the_cores_dynamics_are_pinocchios(name):
+    """rigid_torque, mass_matrix and acceleration from the parameters against
+    Pinocchio's rnea, crba and aba, with rotor inertias on every joint."""
+    arm = robot.Robot.paper_arm() if name == "paper_arm" else example(name)
+    core, rng, n = arm.serial_arm(), np.random.default_rng(5), arm.dof
+    pi = arm.parameters()
+    pi[10 * n + 2::3] = rng.uniform(0.01, 0.1, n)
+    model = arm.model.copy()
+    model.armature = pi[10 * n + 2::3].copy()
+    data = model.createData()
+    for _ in range(20):
+        q, v, a, tau = arm.random_q(rng), rng.normal(0, 1.5, n), rng.normal(0, 3.0, n), rng.normal(0, 5.0, n)
+        mass = pin.crba(model, data, q)
+        mass = np.triu(mass) + np.triu(mass, 1).T
+        for mine, theirs in ((core.rigid_torque(pi, q, v, a), pin.rnea(model, data, q, v, a)),
+                             (core.mass_matrix(pi, q), mass), (core.acceleration(pi, q, v, tau), pin.aba(model, data, q, v, tau))):
+            np.testing.assert_allclose(mine, theirs, rtol=0, atol=1e-12 * max(1.0, np.abs(theirs).max()))
+
+
+@pytest.mark.parametrize("name", ["ur5", "panda"])
+def test_the_cores_dynamics_are_mujocos(name):
+    """The same URDF in MuJoCo, another physics engine (meshes dropped, its
+    inertias as written): M(q) and the bias forces C(q, v) v + g(q)."""
+    mujoco = pytest.importorskip("mujoco")
+    arm = example(name)
+    text = re.sub(r"<visual>.*?</visual>|<collision>.*?</collision>", "", robot.example_urdf(name).read_text(), flags=re.S)
+    text = re.sub(r"(<robot[^>]*>)", r'\1<mujoco><compiler fusestatic="false" balanceinertia="false"/></mujoco>',
+                  text, count=1)
+    model = mujoco.MjModel.from_xml_string(text)
+    data, core, n = mujoco.MjData(model), arm.serial_arm(), arm.dof
+    pi, rng = arm.parameters(), np.random.default_rng(6)
+    for _ in range(10):
+        q, v = arm.random_q(rng), rng.normal(0, 1.5, n)
+        data.qpos[:], data.qvel[:] = 0.0, 0.0  # the Panda's fingers (locked in the arm) at zero
+        data.qpos[:n], data.qvel[:n] = q, v
+        mujoco.mj_forward(model, data)
+        mass = np.zeros((model.nv, model.nv))
+        mujoco.mj_fullM(model, data, mass)
+        np.testing.assert_allclose(core.mass_matrix(pi, q), mass[:n, :n], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(core.rigid_torque(pi, q, v, np.zeros(n)), data.qfrc_bias[:n], rtol=0, atol=1e-11)
+
+
+def test_unaligned_and_sliding_joints_reach_the_core():
+    """A Pinocchio model built in code: a revolute joint about a tilted axis,
+    then a prismatic one along another, with rotated placements."""
+    model = pin.Model()
+    first = model.addJoint(0, pin.JointModelRevoluteUnaligned(np.array([0.0, 0.6, 0.8])),
+                           pin.SE3(pin.utils.rotate("x", 0.3), np.array([0.1, 0.0, 0.2])), "turn")
+    model.appendBodyToJoint(first, pin.Inertia.Random(), pin.SE3.Identity())
+    second = model.addJoint(first, pin.JointModelPrismaticUnaligned(np.array([0.8, 0.0, 0.6])),
+                            pin.SE3(pin.utils.rotate("z", -0.7), np.array([0.0, 0.4, 0.0])), "slide")
+    model.appendBodyToJoint(second, pin.Inertia.Random(), pin.SE3.Identity())
+    arm = robot.Robot(model, "tilted")
+    core, rng = arm.serial_arm(), np.random.default_rng(2)
+    for _ in range(10):
+        q, v, a = rng.normal(size=2), rng.normal(size=2), rng.normal(size=2)
+        np.testing.assert_allclose(core.torque_regressor(q, v, a, 0.05), arm.torque_regressor(q, v, a, 0.05),
+                                   rtol=0, atol=1e-12)
+
+
+def test_a_tree_is_not_a_serial_arm():
+    model = pin.Model()
+    for name in ("left", "right"):  # both on the base
+        joint = model.addJoint(0, pin.JointModelRZ(), pin.SE3.Identity(), name)
+        model.appendBodyToJoint(joint, pin.Inertia.Random(), pin.SE3.Identity())
+    with pytest.raises(ValueError, match="model: joint 'right' is not on a serial chain"):
+        robot.Robot(model, "tree").serial_arm()
 
 
 def test_the_integrated_momentum_row_holds_on_scipy_integrated_dynamics():

@@ -12,5 +12,6 @@ PYBIND11_MODULE(_core, m) {
   anmpc::bindings::expose_arm(m);
   anmpc::bindings::expose_controller(m);
   anmpc::bindings::expose_simulator(m);
+  anmpc::bindings::expose_serial_arm(m);
   anmpc::bindings::guard_inits(m);
 }

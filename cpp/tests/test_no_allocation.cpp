@@ -6,6 +6,7 @@
 #include <new>
 
 #include "anmpc/paper_loop.hpp"
+#include "anmpc/serial_arm.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -35,11 +36,50 @@ long allocations_in_loop(const anmpc::ControllerConfig& config) {
   return allocations.load();
 }
 
+// 1e4 evaluations of a 7-joint arm's four regressors (the n-joint chain's rows)
+// and of its dynamics from the parameters (a plant's).
+long allocations_in_serial_arm() {
+  using Arm = anmpc::SerialArm<7>;
+  Arm::Joints joints;
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    joints[i].translation << 0.0, 0.1 * static_cast<double>(i), 0.3;
+    joints[i].axis = i % 2 == 0 ? anmpc::serial_arm::Vec3::UnitZ() : anmpc::serial_arm::Vec3::UnitY();
+  }
+  const Arm arm(joints, anmpc::serial_arm::Vec3(0.0, 0.0, -9.81));
+  Arm::Parameters parameters = Arm::Parameters::Zero();
+  for (int j = 0; j < 7; ++j) {
+    parameters(10 * j) = 1.0;                                          // m
+    parameters(10 * j + 4) = parameters(10 * j + 6) = parameters(10 * j + 9) = 0.01;  // I_xx, I_yy, I_zz
+  }
+  Arm::Regressor y;
+  double checksum = 0.0;
+  allocations = 0;
+  counting = true;
+  for (int i = 0; i < 10000; ++i) {
+    const Arm::Vector q = Arm::Vector::Constant(1e-4 * i), v = Arm::Vector::Constant(0.5);
+    arm.torque_regressor(q, v, v, 0.05, y);
+    checksum += y.sum();
+    arm.momentum_regressor(q, v, y);
+    checksum += y.sum();
+    arm.gravity_regressor(q, y);
+    checksum += y.sum();
+    arm.kinetic_gradient_regressor(q, v, y);
+    checksum += y.sum();
+    checksum += arm.acceleration(parameters, q, v, arm.rigid_torque(parameters, q, v, v)).sum();
+  }
+  counting = false;
+  CHECK(std::isfinite(checksum));
+  return allocations.load();
+}
+
 int main() {
   const long paper_chain = allocations_in_loop(anmpc::ControllerConfig{});
   const long momentum_chain = allocations_in_loop(anmpc::momentum_chain_config());
   CHECK(paper_chain == 0);
   CHECK(momentum_chain == 0);
+  const long serial_arm = allocations_in_serial_arm();
+  CHECK(serial_arm == 0);
+  std::printf("no_allocation: %ld allocations in 1e4 evaluations of a 7-joint arm's regressors and dynamics\n", serial_arm);
   std::printf("no_allocation: %ld (paper chain) and %ld (momentum chain) allocations in 1e5 closed-loop steps\n",
               paper_chain, momentum_chain);
   return anmpc_test::failures == 0 ? 0 : 1;

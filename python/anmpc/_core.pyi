@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'ChainKind', 'Controller', 'CoreArmModel', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Differentiation', 'EstimateStatus', 'FaultKind', 'LawActuator', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnLostTracking', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopCategory', 'StopPhase', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_field_docs', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
+__all__: list[str] = ['ArmParams', 'ChainKind', 'Controller', 'CoreArmModel', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Differentiation', 'EstimateStatus', 'FaultKind', 'LawActuator', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnLostTracking', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'SerialArm', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopCategory', 'StopPhase', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_field_docs', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
 class CoreArmModel:
     """
     The arm's fixed part, as the core holds it (anmpc.ArmModel).
@@ -1376,6 +1376,50 @@ class SimulationSetup:
         ...
     @steps.setter
     def steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class SerialArm:
+    """
+    Any serial arm's regressors and dynamics (anmpc/serial_arm.hpp), 1 to 8 joints: each joint's pose in its parent's at q = 0, its unit axis, whether it slides, and gravity.
+    """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
+    def __init__(self, rotations: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"]], translations: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]], axes: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]], prismatic: collections.abc.Sequence[bool], gravity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    def __reduce__(self) -> typing.Any:
+        ...
+    def acceleration(self, parameters: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], v: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        M(q)^-1 (tau - C(q, v) v - g(q)): the joints' acceleration, friction already in tau (physical parameters: Robot.is_physical).
+        """
+    def gravity_regressor(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Y_g with Y_g @ parameters = g(q).
+        """
+    def kinetic_gradient_regressor(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], v: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        dT/dq as a regressor, exact (no finite differences).
+        """
+    def mass_matrix(self, parameters: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        M(q), rotor inertia included.
+        """
+    def momentum_regressor(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], v: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Y_p with Y_p @ parameters = M(q) v.
+        """
+    def rigid_torque(self, parameters: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], v: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        M(q) a + C(q, v) v + g(q), rotor inertia included, friction left out.
+        """
+    def torque_regressor(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], v: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], coulomb_width: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Y with Y @ parameters = the joint torques of motion (q, v, a), gravity included.
+        """
+    @property
+    def dof(self) -> int:
         ...
 def coriolis(params: ArmParams, theta2: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
     ...

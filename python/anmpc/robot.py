@@ -35,6 +35,20 @@ EXAMPLES = {
 }
 
 
+def example_urdf(name: str) -> pathlib.Path:
+    """The URDF file of one of example-robot-data's arms (`EXAMPLES`)."""
+    if name not in EXAMPLES:
+        raise ValueError(f"name: must be one of {tuple(EXAMPLES)}, got {name!r}")
+    relative = EXAMPLES[name][0]
+    # The example-robot-data wheel has no Python module: its URDFs are in
+    # its cmeel prefix, beside the packages.
+    folders = (pathlib.Path(entry) / "cmeel.prefix" / "share" / "example-robot-data" / "robots" for entry in sys.path)
+    path = next((folder / relative for folder in folders if (folder / relative).is_file()), None)
+    if path is None:
+        raise ValueError("name: example arms need example-robot-data: pip install example-robot-data")
+    return path
+
+
 def _pinocchio():
     return require("pinocchio", "nlink", "arms from a URDF")
 
@@ -94,16 +108,7 @@ class Robot:
     @classmethod
     def from_example(cls, name: str) -> "Robot":
         """One of example-robot-data's arms (`EXAMPLES`), its fingers locked."""
-        if name not in EXAMPLES:
-            raise ValueError(f"name: must be one of {tuple(EXAMPLES)}, got {name!r}")
-        relative, locked = EXAMPLES[name]
-        # The example-robot-data wheel has no Python module: its URDFs are in
-        # its cmeel prefix, beside the packages.
-        folders = (pathlib.Path(entry) / "cmeel.prefix" / "share" / "example-robot-data" / "robots" for entry in sys.path)
-        path = next((folder / relative for folder in folders if (folder / relative).is_file()), None)
-        if path is None:
-            raise ValueError("name: example arms need example-robot-data: pip install example-robot-data")
-        return cls.from_urdf(path, locked_joints=locked, name=name)
+        return cls.from_urdf(example_urdf(name), locked_joints=EXAMPLES[name][1], name=name)
 
     @classmethod
     def paper_arm(cls) -> "Robot":
@@ -162,6 +167,23 @@ class Robot:
             rows[j] = (np.ravel(ahead) - np.ravel(behind)) / (2 * GRADIENT_STEP)
         return np.hstack([rows, np.zeros((self.dof, 3 * self.dof))])
 
+    def serial_arm(self) -> _core.SerialArm:
+        """The C++ core's regressors of this arm (anmpc/serial_arm.hpp): its
+        own Newton-Euler recursion on the joint table read from the model,
+        exact where kinetic_gradient_regressor differences, and what the
+        n-joint chain is to run on."""
+        rotations, translations, axes, prismatic = [], [], [], []
+        for i in range(1, self.model.njoints):
+            if self.model.parents[i] != i - 1:
+                raise ValueError(f"model: joint {self.model.names[i]!r} is not on a serial chain")
+            placement = self.model.jointPlacements[i]
+            rotations.append(placement.rotation)
+            translations.append(placement.translation)
+            axis, slides = _joint_axis(self.model.joints[i])
+            axes.append(axis)
+            prismatic.append(slides)
+        return _core.SerialArm(rotations, translations, axes, prismatic, self.model.gravity.linear)
+
     def base_parameters(self, samples: int = 200, seed: int = 0, tolerance: float = 1e-8) -> BaseParameters:
         """The base set, from the torque regressor stacked over `samples`
         random states within the joint limits (QR with column pivoting; a
@@ -219,6 +241,18 @@ class Robot:
         if x.shape != (self.dof,) or not np.all(np.isfinite(x)):
             raise ValueError(f"{name}: needs {self.dof} finite numbers, got {x!r}")
         return x
+
+
+def _joint_axis(joint) -> Tuple[np.ndarray, bool]:
+    """A one-coordinate joint's unit axis in its frame, and whether it slides."""
+    kind = joint.shortname()
+    aligned = {"JointModelRX": 0, "JointModelRY": 1, "JointModelRZ": 2,
+               "JointModelPX": 0, "JointModelPY": 1, "JointModelPZ": 2}
+    if kind in aligned:
+        return np.eye(3)[aligned[kind]], kind.startswith("JointModelP")
+    if kind in ("JointModelRevoluteUnaligned", "JointModelPrismaticUnaligned"):
+        return np.asarray(joint.extract().axis, dtype=float), kind.startswith("JointModelPrismatic")
+    raise ValueError(f"model: joint type {kind} is not a revolute or prismatic joint")
 
 
 def paper_arm_urdf() -> str:
