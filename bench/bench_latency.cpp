@@ -231,20 +231,17 @@ SerialArm<7> panda_arm() {
   return SerialArm<7>(joints, serial_arm::Vec3(0.0, 0.0, -9.81));
 }
 
-// One period's rows of the 7-joint arm: momentum, gravity and dT/dq.
+// One period's rows of the 7-joint arm: momentum, gravity and dT/dq (momentum_rows).
 Component serial_arm_rows_component() {
   return [] {
     auto arm = std::make_shared<SerialArm<7>>(panda_arm());
-    auto y = std::make_shared<SerialArm<7>::Regressor>();
-    return std::function<void(long)>([arm, y](long i) {
+    auto rows = std::make_shared<std::array<SerialArm<7>::Regressor, 3>>();
+    return std::function<void(long)>([arm, rows](long i) {
       const SerialArm<7>::Vector q = SerialArm<7>::Vector::LinSpaced(-1.0, 1.0) * std::sin(1e-3 * static_cast<double>(i));
       const SerialArm<7>::Vector v = SerialArm<7>::Vector::LinSpaced(0.5, -0.5);
-      arm->momentum_regressor(q, v, *y);
-      do_not_optimize(y->sum());
-      arm->gravity_regressor(q, *y);
-      do_not_optimize(y->sum());
-      arm->kinetic_gradient_regressor(q, v, *y);
-      do_not_optimize(y->sum());
+      auto& [momentum, gravity, gradient] = *rows;
+      arm->momentum_rows(q, v, momentum, gravity, gradient);
+      do_not_optimize(momentum.sum() + gravity.sum() + gradient.sum());
     });
   };
 }

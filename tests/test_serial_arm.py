@@ -59,6 +59,15 @@ def test_the_kinetic_gradient_is_dT_dq():
         np.testing.assert_allclose(arm.kinetic_gradient_regressor(q, v) @ pi, expected, rtol=0, atol=1e-14)
 
 
+def test_the_rows_at_once_are_the_rows_one_by_one():
+    arm = paper_arm((0.0, -GRAVITY, 0.0))
+    for q, v, _ in states(5):
+        momentum, gravity, gradient = arm.momentum_rows(q, v)
+        np.testing.assert_array_equal(momentum, arm.momentum_regressor(q, v))
+        np.testing.assert_array_equal(gravity, arm.gravity_regressor(q))
+        np.testing.assert_array_equal(gradient, arm.kinetic_gradient_regressor(q, v))
+
+
 def test_the_gravity_of_a_vertical_plane():
     """Gravity along -y, in the joints' plane: g(q) by hand."""
     arm, pi, p = paper_arm((0.0, -GRAVITY, 0.0)), paper_parameters(), TABLE_II

@@ -76,6 +76,14 @@ class PySerialArm {
     check("q", q), check("v", v);
     return regressor([&](const auto& arm, auto& y, auto vec) { arm.kinetic_gradient_regressor(vec(q), vec(v), y); });
   }
+  py::tuple momentum_rows(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+    check("q", q), check("v", v);
+    return evaluate<py::tuple>([&](const auto& arm, auto vec, auto) {
+      typename std::decay_t<decltype(arm)>::Regressor momentum, gravity, gradient;
+      arm.momentum_rows(vec(q), vec(v), momentum, gravity, gradient);
+      return py::make_tuple(Eigen::MatrixXd(momentum), Eigen::MatrixXd(gravity), Eigen::MatrixXd(gradient));
+    });
+  }
   Eigen::VectorXd rigid_torque(const Eigen::VectorXd& pi, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                const Eigen::VectorXd& a) const {
     check_parameters(pi), check("q", q), check("v", v), check("a", a);
@@ -152,6 +160,8 @@ void expose_serial_arm(py::module_& m) {
       .def("gravity_regressor", &PySerialArm::gravity, py::arg("q"), "Y_g with Y_g @ parameters = g(q).")
       .def("kinetic_gradient_regressor", &PySerialArm::kinetic_gradient, py::arg("q"), py::arg("v"),
            "dT/dq as a regressor, exact (no finite differences).")
+      .def("momentum_rows", &PySerialArm::momentum_rows, py::arg("q"), py::arg("v"),
+           "(momentum, gravity, kinetic gradient) regressors on one kinematics pass, as the n-joint chain takes them.")
       .def("rigid_torque", &PySerialArm::rigid_torque, py::arg("parameters"), py::arg("q"), py::arg("v"), py::arg("a"),
            "M(q) a + C(q, v) v + g(q), rotor inertia included, friction left out.")
       .def("mass_matrix", &PySerialArm::mass_matrix, py::arg("parameters"), py::arg("q"),

@@ -51,7 +51,7 @@ long allocations_in_serial_arm() {
     parameters(10 * j) = 1.0;                                          // m
     parameters(10 * j + 4) = parameters(10 * j + 6) = parameters(10 * j + 9) = 0.01;  // I_xx, I_yy, I_zz
   }
-  Arm::Regressor y;
+  Arm::Regressor y, gravity, gradient;
   double checksum = 0.0;
   allocations = 0;
   counting = true;
@@ -66,6 +66,8 @@ long allocations_in_serial_arm() {
     arm.kinetic_gradient_regressor(q, v, y);
     checksum += y.sum();
     checksum += arm.acceleration(parameters, q, v, arm.rigid_torque(parameters, q, v, v)).sum();
+    arm.momentum_rows(q, v, y, gravity, gradient);
+    checksum += y.sum() + gravity.sum() + gradient.sum();
   }
   counting = false;
   CHECK(std::isfinite(checksum));

@@ -1410,6 +1410,10 @@ class SerialArm:
         """
         Y_p with Y_p @ parameters = M(q) v.
         """
+    def momentum_rows(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], v: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> tuple:
+        """
+        (momentum, gravity, kinetic gradient) regressors on one kinematics pass, as the n-joint chain takes them.
+        """
     def rigid_torque(self, parameters: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], v: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         M(q) a + C(q, v) v + g(q), rotor inertia included, friction left out.

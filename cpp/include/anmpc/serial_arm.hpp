@@ -76,7 +76,7 @@ class SerialArm {
   void torque_regressor(const Vector& q, const Vector& v, const Vector& a, Real coulomb_width,
                         Regressor& y) const noexcept {
     const State s = state(q, v, a, gravity_);
-    contract(s, [&](int j) { return wrench_regressor(s, j); }, [&](int i) { return motion_subspace(i); }, y);
+    contract(s, each_link([&](int j) { return wrench_regressor(s, j); }), [&](int i) { return motion_subspace(i); }, y);
     for (int i = 0; i < N; ++i) {
       joint_columns(y, i, v(i), v(i) / std::sqrt(v(i) * v(i) + coulomb_width * coulomb_width), a(i));
     }
@@ -85,14 +85,14 @@ class SerialArm {
   // Y_p with Y_p pi = M(q) v, the generalized momentum, rotor inertia included.
   void momentum_regressor(const Vector& q, const Vector& v, Regressor& y) const noexcept {
     const State s = state(q, v, Vector::Zero(), serial_arm::Vec3::Zero());
-    contract(s, [&](int j) { return momentum_link_regressor(s, j); }, [&](int i) { return motion_subspace(i); }, y);
+    contract(s, each_link([&](int j) { return momentum_link_regressor(s, j); }), [&](int i) { return motion_subspace(i); }, y);
     for (int i = 0; i < N; ++i) joint_columns(y, i, 0.0, 0.0, v(i));
   }
 
   // Y_g with Y_g pi = g(q), the torques that hold the arm still.
   void gravity_regressor(const Vector& q, Regressor& y) const noexcept {
     const State s = state(q, Vector::Zero(), Vector::Zero(), gravity_);
-    contract(s, [&](int j) { return wrench_regressor(s, j); }, [&](int i) { return motion_subspace(i); }, y);
+    contract(s, each_link([&](int j) { return wrench_regressor(s, j); }), [&](int i) { return motion_subspace(i); }, y);
     for (int i = 0; i < N; ++i) joint_columns(y, i, 0.0, 0.0, 0.0);
   }
 
@@ -101,9 +101,28 @@ class SerialArm {
   // (so that dp/dt = tau - f + dT/dq - g(q), the momentum rows' last term).
   void kinetic_gradient_regressor(const Vector& q, const Vector& v, Regressor& y) const noexcept {
     const State s = state(q, v, Vector::Zero(), serial_arm::Vec3::Zero());
-    contract(s, [&](int j) { return momentum_link_regressor(s, j); },
-             [&](int i) { return cross_motion(s.velocity[i], motion_subspace(i)); }, y);
+    contract(s, each_link([&](int j) { return momentum_link_regressor(s, j); }), kinetic_direction(s), y);
     for (int i = 0; i < N; ++i) joint_columns(y, i, 0.0, 0.0, 0.0);
+  }
+
+  // The three at once on one kinematics pass, what the n-joint chain takes
+  // each period: the same rows as momentum_regressor, gravity_regressor and
+  // kinetic_gradient_regressor, for three quarters of their cost (the
+  // Panda's: 31,539 instructions against 40,454, docs/nlink.md).
+  void momentum_rows(const Vector& q, const Vector& v, Regressor& momentum, Regressor& gravity,
+                     Regressor& kinetic_gradient) const noexcept {
+    const State moving = state(q, v, Vector::Zero(), serial_arm::Vec3::Zero());
+    const State still = at_rest_under_gravity(moving);
+    const Links links = each_link([&](int j) { return momentum_link_regressor(moving, j); });
+    const auto subspace = [&](int i) { return motion_subspace(i); };
+    contract(moving, links, subspace, momentum);
+    contract(still, each_link([&](int j) { return wrench_regressor(still, j); }), subspace, gravity);
+    contract(moving, links, kinetic_direction(moving), kinetic_gradient);
+    for (int i = 0; i < N; ++i) {
+      joint_columns(momentum, i, 0.0, 0.0, v(i));
+      joint_columns(gravity, i, 0.0, 0.0, 0.0);
+      joint_columns(kinetic_gradient, i, 0.0, 0.0, 0.0);
+    }
   }
 
   // The same dynamics from the parameters, without forming a regressor (a
@@ -247,6 +266,11 @@ class SerialArm {
     return out;
   }
 
+  // v_i x S_i: the direction whose dot with H_i is dT/dq_i.
+  auto kinetic_direction(const State& s) const noexcept {
+    return [this, &s](int i) { return cross_motion(s.velocity[static_cast<std::size_t>(i)], motion_subspace(i)); };
+  }
+
   Vec6 motion_subspace(int i) const noexcept {
     const SerialJoint& joint = joints_[static_cast<std::size_t>(i)];
     Vec6 s = Vec6::Zero();
@@ -319,13 +343,20 @@ class SerialArm {
     return phi;
   }
 
+  using Links = std::array<LinkRegressor, N>;
+
+  template <class LinkOf>
+  static Links each_link(const LinkOf& link_of) noexcept {
+    Links links;
+    for (int j = 0; j < N; ++j) links[static_cast<std::size_t>(j)] = link_of(j);
+    return links;
+  }
+
   // Row i, link j >= i: direction(i) carried out to link j, dotted with link
   // j's regressor (the force transform's dual); links before i: zero.
-  template <class LinkOf, class DirectionOf>
-  void contract(const State& s, const LinkOf& link_of, const DirectionOf& direction_of, Regressor& y) const noexcept {
+  template <class DirectionOf>
+  void contract(const State& s, const Links& links, const DirectionOf& direction_of, Regressor& y) const noexcept {
     y.setZero();
-    std::array<LinkRegressor, N> links;
-    for (int j = 0; j < N; ++j) links[static_cast<std::size_t>(j)] = link_of(j);
     for (int i = 0; i < N; ++i) {
       Vec6 u = direction_of(i);
       for (int j = i; j < N; ++j) {
@@ -334,6 +365,19 @@ class SerialArm {
         y.template block<1, serial_arm::link_parameters>(i, serial_arm::link_parameters * j) = u.transpose() * links[k];
       }
     }
+  }
+
+  // The poses of `moving`, at rest, under gravity alone.
+  State at_rest_under_gravity(const State& moving) const noexcept {
+    State s = moving;
+    Vec6 parent = Vec6::Zero();
+    parent.template head<3>() = -gravity_;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(N); ++k) {
+      s.velocity[k].setZero();
+      s.acceleration[k] = to_child(s.rotation[k], s.translation[k], parent);
+      parent = s.acceleration[k];
+    }
+    return s;
   }
 
   static void joint_columns(Regressor& y, int i, Real viscous, Real coulomb, Real armature) noexcept {
