@@ -158,9 +158,12 @@ def test_a_sliding_arm_s_power_balance_holds():
     assert change == pytest.approx(work, rel=1e-5)
 
 
-def test_a_joint_that_stops_sticks():
-    """A joint coasting against friction with no torque comes to rest and stays."""
-    states, _ = run_plant(anmpc.PlantEffects(coulomb=(0.2, 1.0)), np.zeros((500, 2)), start=(0.0, 0.0, 0.5, 0.0))
+@pytest.mark.parametrize("coulomb, periods", [((0.2, 1.0), 500), ((0.05, 0.05), 3000)])
+def test_a_joint_that_stops_sticks(coulomb, periods):
+    """A joint coasting against friction with no torque comes to rest and
+    stays. With the friction's direction taken at each RK4 stage, the small
+    friction's joint crept at 1.4e-5 rad/s for good instead (until 2026-12-25)."""
+    states, _ = run_plant(anmpc.PlantEffects(coulomb=coulomb), np.zeros((periods, 2)), start=(0.0, 0.0, 1.0, 0.0))
     stopped = np.flatnonzero(states[:, 2] == 0.0)
     assert stopped.size and np.all(states[stopped[0]:, 2] == 0.0)
     assert np.ptp(states[stopped[0]:, 0]) == 0.0

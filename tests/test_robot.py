@@ -142,6 +142,32 @@ def test_the_cores_dynamics_are_mujocos(name):
         np.testing.assert_allclose(core.rigid_torque(pi, q, v, np.zeros(n)), data.qfrc_bias[:n], rtol=0, atol=1e-11)
 
 
+def test_the_panda_plant_follows_scipy_integrated_pinocchio_dynamics():
+    """SerialPlant (the core's dynamics, RK4) against DOP853 on Pinocchio's
+    aba with viscous friction and rotor inertias: held torques over 0.3 s."""
+    arm = example("panda")
+    n, dt = arm.dof, 1e-3
+    pi = arm.parameters()
+    pi[10 * n::3] = 0.05  # viscous friction
+    pi[10 * n + 2::3] = 0.02  # rotor inertia
+    model = arm.model.copy()
+    model.armature = pi[10 * n + 2::3].copy()
+    data = model.createData()
+    plant = _core.SerialPlant(arm.serial_arm(), pi, dt)
+    x = np.concatenate([arm.random_q(np.random.default_rng(4)), np.zeros(n)])
+    plant.reset(x[:n], x[n:])
+
+    def rhs(_, y, tau):
+        return np.concatenate([y[n:], pin.aba(model, data, y[:n], y[n:], tau - 0.05 * y[n:])])
+
+    for k in range(300):
+        tau = 2.0 * np.sin(np.arange(1, n + 1) * 3.0 * k * dt)
+        plant.step(tau)
+        x = solve_ivp(rhs, (0.0, dt), x, args=(tau,), method="DOP853", rtol=1e-12, atol=1e-12).y[:, -1]
+    np.testing.assert_allclose(plant.position, x[:n], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(plant.velocity, x[n:], rtol=0, atol=1e-8)
+
+
 def test_unaligned_and_sliding_joints_reach_the_core():
     """A Pinocchio model built in code: a revolute joint about a tilted axis,
     then a prismatic one along another, with rotated placements."""

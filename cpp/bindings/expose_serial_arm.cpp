@@ -1,4 +1,7 @@
-// SerialArm: any serial arm's regressors, for up to max_joints joints.
+// SerialArm and SerialPlant: any serial arm's regressors, dynamics and
+// simulation, for up to max_joints joints.
+#include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
@@ -8,6 +11,8 @@
 #include <pybind11/stl.h>
 
 #include "anmpc/serial_arm.hpp"
+#include "anmpc/serial_plant.hpp"
+#include "anmpc/validation_messages.hpp"
 #include "expose.hpp"
 
 namespace py = pybind11;
@@ -57,6 +62,17 @@ class PySerialArm {
       : arm_(make_arm(joints, gravity)), dof_(static_cast<int>(joints.size())) {}
 
   int dof() const { return dof_; }
+  const AnyArm& arm() const { return arm_; }
+
+  void check_parameters(const Eigen::VectorXd& pi) const {
+    const int n = 13 * dof_;
+    require(pi.size() == n && pi.allFinite(), "parameters: needs " + std::to_string(n) + " finite numbers, got " +
+                                                  std::to_string(pi.size()));
+  }
+  void check(const char* name, const Eigen::VectorXd& x) const {
+    require(x.size() == dof_ && x.allFinite(),
+            std::string(name) + ": needs " + std::to_string(dof_) + " finite numbers, got " + std::to_string(x.size()));
+  }
 
   Eigen::MatrixXd torque(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                          double coulomb_width) const {
@@ -104,17 +120,6 @@ class PySerialArm {
   }
 
  private:
-  void check_parameters(const Eigen::VectorXd& pi) const {
-    const int n = 13 * dof_;
-    require(pi.size() == n && pi.allFinite(), "parameters: needs " + std::to_string(n) + " finite numbers, got " +
-                                                  std::to_string(pi.size()));
-  }
-
-  void check(const char* name, const Eigen::VectorXd& x) const {
-    require(x.size() == dof_ && x.allFinite(),
-            std::string(name) + ": needs " + std::to_string(dof_) + " finite numbers, got " + std::to_string(x.size()));
-  }
-
   // Runs `f(arm, to_vector, to_parameters)` on the arm's own fixed sizes.
   template <class Result, class F>
   Result evaluate(const F& f) const {
@@ -137,6 +142,78 @@ class PySerialArm {
 
   AnyArm arm_;
   int dof_;
+};
+
+template <std::size_t... K>
+std::variant<SerialPlant<static_cast<int>(K) + 1>...> plants_of(std::index_sequence<K...>);
+using AnyPlant = decltype(plants_of(std::make_index_sequence<max_joints>{}));
+
+class PySerialPlant {
+ public:
+  PySerialPlant(const PySerialArm& arm, const Eigen::VectorXd& pi, double dt, int substeps, double actuator_lag,
+                int torque_delay, double torque_noise, const std::optional<Eigen::VectorXd>& torque_limit,
+                std::uint64_t seed)
+      : arm_(arm),
+        plant_(make_plant(arm, pi, dt, substeps, actuator_lag, torque_delay, torque_noise,
+                          torque_limit.value_or(Eigen::VectorXd::Constant(arm.dof(), std::numeric_limits<double>::infinity())),
+                          seed)) {}
+
+  void reset(const Eigen::VectorXd& q, const Eigen::VectorXd& v, double time) {
+    arm_.check("q", q), arm_.check("v", v);
+    require(std::isfinite(time), "time: must be finite");
+    std::visit([&](auto& plant) {
+      using Vector = typename std::decay_t<decltype(plant)>::Vector;
+      plant.reset(Vector(q), Vector(v), time);
+    }, plant_);
+  }
+  void step(const Eigen::VectorXd& tau) {
+    arm_.check("tau", tau);
+    std::visit([&](auto& plant) { plant.step(typename std::decay_t<decltype(plant)>::Vector(tau)); }, plant_);
+  }
+  void set_parameters(const Eigen::VectorXd& pi) {
+    arm_.check_parameters(pi);
+    require_non_negative_joint_terms(pi);
+    std::visit([&](auto& plant) { plant.set_parameters(typename std::decay_t<decltype(plant)>::Parameters(pi)); }, plant_);
+  }
+  void set_fault_gains(const Eigen::VectorXd& gains) {
+    arm_.check("gains", gains);
+    std::visit([&](auto& plant) { plant.set_fault_gains(typename std::decay_t<decltype(plant)>::Vector(gains)); }, plant_);
+  }
+  Eigen::VectorXd position() const { return std::visit([](const auto& p) { return Eigen::VectorXd(p.position()); }, plant_); }
+  Eigen::VectorXd velocity() const { return std::visit([](const auto& p) { return Eigen::VectorXd(p.velocity()); }, plant_); }
+  Eigen::VectorXd applied_torque() const {
+    return std::visit([](const auto& p) { return Eigen::VectorXd(p.applied_torque()); }, plant_);
+  }
+  double time() const { return std::visit([](const auto& p) { return double(p.time()); }, plant_); }
+
+ private:
+  static void require_non_negative_joint_terms(const Eigen::VectorXd& pi) {
+    const Eigen::Index links = pi.size() / 13 * 10;
+    require((pi.tail(pi.size() - links).array() >= 0.0).all(),
+            "parameters: the joints' frictions and rotor inertias must be >= 0");
+  }
+
+  static AnyPlant make_plant(const PySerialArm& arm, const Eigen::VectorXd& pi, double dt, int substeps, double lag,
+                             int delay, double noise, const Eigen::VectorXd& limit, std::uint64_t seed) {
+    arm.check_parameters(pi);
+    require_non_negative_joint_terms(pi);
+    require(limit.size() == arm.dof(), "torque_limit: needs " + std::to_string(arm.dof()) + " numbers");
+    return std::visit([&](const auto& a) -> AnyPlant {
+      using Plant = SerialPlant<std::decay_t<decltype(a)>::Vector::RowsAtCompileTime>;
+      typename Plant::Effects effects;
+      effects.actuator_lag = lag;
+      effects.torque_delay = delay;
+      effects.torque_noise = noise;
+      effects.torque_limit = typename Plant::Vector(limit);
+      effects.seed = seed;
+      const std::string error = message(check(effects, dt, substeps));
+      require(error.empty(), error);
+      return Plant(a, typename Plant::Parameters(pi), dt, substeps, effects);
+    }, arm.arm());
+  }
+
+  PySerialArm arm_;
+  AnyPlant plant_;
 };
 
 }  // namespace
@@ -170,6 +247,26 @@ void expose_serial_arm(py::module_& m) {
            "M(q)^-1 (tau - C(q, v) v - g(q)): the joints' acceleration, friction already in tau "
            "(physical parameters: Robot.is_physical).")
       .def("__reduce__", refuse_pickle("pickle the Robot (or the joint table) it was built from"));
+
+  guarded_class<PySerialPlant>(m, "SerialPlant",
+                               "Any serial arm, simulated (anmpc/serial_plant.hpp): the arm's true parameters, "
+                               "RK4 over substeps, the two-link plant's actuator line and stiction.")
+      .def(py::init<const PySerialArm&, const Eigen::VectorXd&, double, int, double, int, double,
+                    const std::optional<Eigen::VectorXd>&, std::uint64_t>(),
+           py::arg("arm"), py::arg("parameters"), py::arg("dt"), py::arg("substeps") = 4, py::arg("actuator_lag") = 0.0,
+           py::arg("torque_delay") = 0, py::arg("torque_noise") = 0.0, py::arg("torque_limit") = py::none(), py::arg("seed") = 0)
+      .def("reset", &PySerialPlant::reset, py::arg("q"), py::arg("v"), py::arg("time") = 0.0,
+           "Starts at (q, v); a joint at rest starts held by its Coulomb friction.")
+      .def("step", &PySerialPlant::step, py::arg("tau"), "One control period under the command tau.")
+      .def("set_parameters", &PySerialPlant::set_parameters, py::arg("parameters"),
+           "A change of the arm from now on (a payload gripped or released).")
+      .def("set_fault_gains", &PySerialPlant::set_fault_gains, py::arg("gains"), "Each actuator's gain h from now on.")
+      .def_property_readonly("position", &PySerialPlant::position)
+      .def_property_readonly("velocity", &PySerialPlant::velocity)
+      .def_property_readonly("applied_torque", &PySerialPlant::applied_torque,
+                             "The torque the joints received over the last period, its mean.")
+      .def_property_readonly("time", &PySerialPlant::time)
+      .def("__reduce__", refuse_pickle("a SerialPlant holds a running state"));
 }
 
 }  // namespace anmpc::bindings

@@ -7,6 +7,7 @@
 
 #include "anmpc/paper_loop.hpp"
 #include "anmpc/serial_arm.hpp"
+#include "anmpc/serial_plant.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -37,8 +38,10 @@ long allocations_in_loop(const anmpc::ControllerConfig& config) {
 }
 
 // 1e4 evaluations of a 7-joint arm's four regressors (the n-joint chain's rows)
-// and of its dynamics from the parameters (a plant's).
+// and of its dynamics from the parameters; 1e3 periods of its plant with
+// stiction, lag, delay and noise.
 long allocations_in_serial_arm() {
+  using anmpc::SerialPlant;
   using Arm = anmpc::SerialArm<7>;
   Arm::Joints joints;
   for (std::size_t i = 0; i < joints.size(); ++i) {
@@ -69,6 +72,17 @@ long allocations_in_serial_arm() {
     arm.momentum_rows(q, v, y, gravity, gradient);
     checksum += y.sum() + gravity.sum() + gradient.sum();
   }
+  SerialPlant<7>::Effects effects;
+  effects.actuator_lag = 0.002;
+  effects.torque_delay = 1;
+  effects.torque_noise = 0.01;
+  parameters.segment<21>(70).setConstant(0.05);  // friction and rotor inertias
+  SerialPlant<7> plant(arm, parameters, 1e-3, 4, effects);
+  plant.reset(Arm::Vector::Zero(), Arm::Vector::Zero());
+  for (int i = 0; i < 1000; ++i) {
+    plant.step(Arm::Vector::Constant(0.5 * std::sin(1e-2 * i)));
+    checksum += plant.position().sum();
+  }
   counting = false;
   CHECK(std::isfinite(checksum));
   return allocations.load();
@@ -81,7 +95,7 @@ int main() {
   CHECK(momentum_chain == 0);
   const long serial_arm = allocations_in_serial_arm();
   CHECK(serial_arm == 0);
-  std::printf("no_allocation: %ld allocations in 1e4 evaluations of a 7-joint arm's regressors and dynamics\n", serial_arm);
+  std::printf("no_allocation: %ld allocations in 1e4 evaluations of a 7-joint arm's regressors and dynamics and 1e3 of its plant's periods\n", serial_arm);
   std::printf("no_allocation: %ld (paper chain) and %ld (momentum chain) allocations in 1e5 closed-loop steps\n",
               paper_chain, momentum_chain);
   return anmpc_test::failures == 0 ? 0 : 1;

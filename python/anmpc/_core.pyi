@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'ChainKind', 'Controller', 'CoreArmModel', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Differentiation', 'EstimateStatus', 'FaultKind', 'LawActuator', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnLostTracking', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'SerialArm', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopCategory', 'StopPhase', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_field_docs', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
+__all__: list[str] = ['ArmParams', 'ChainKind', 'Controller', 'CoreArmModel', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Differentiation', 'EstimateStatus', 'FaultKind', 'LawActuator', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnLostTracking', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'SerialArm', 'SerialPlant', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopCategory', 'StopPhase', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_field_docs', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
 class CoreArmModel:
     """
     The arm's fixed part, as the core holds it (anmpc.ArmModel).
@@ -1424,6 +1424,49 @@ class SerialArm:
         """
     @property
     def dof(self) -> int:
+        ...
+class SerialPlant:
+    """
+    Any serial arm, simulated (anmpc/serial_plant.hpp): the arm's true parameters, RK4 over substeps, the two-link plant's actuator line and stiction.
+    """
+    @staticmethod
+    def __new__(type, *args, **kwargs):
+        """
+        Create and return a new object.  See help(type) for accurate signature.
+        """
+    def __init__(self, arm: SerialArm, parameters: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, substeps: typing.SupportsInt | typing.SupportsIndex = 4, actuator_lag: typing.SupportsFloat | typing.SupportsIndex = 0.0, torque_delay: typing.SupportsInt | typing.SupportsIndex = 0, torque_noise: typing.SupportsFloat | typing.SupportsIndex = 0.0, torque_limit: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, seed: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        ...
+    def __reduce__(self) -> typing.Any:
+        ...
+    def reset(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], v: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Starts at (q, v); a joint at rest starts held by its Coulomb friction.
+        """
+    def set_fault_gains(self, gains: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        """
+        Each actuator's gain h from now on.
+        """
+    def set_parameters(self, parameters: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        """
+        A change of the arm from now on (a payload gripped or released).
+        """
+    def step(self, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        """
+        One control period under the command tau.
+        """
+    @property
+    def applied_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        The torque the joints received over the last period, its mean.
+        """
+    @property
+    def position(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def time(self) -> float:
+        ...
+    @property
+    def velocity(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
 def coriolis(params: ArmParams, theta2: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
     ...

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "anmpc/actuator_line.hpp"
 #include "anmpc/arm_model.hpp"
 #include "anmpc/plant.hpp"
 #include "anmpc/precision.hpp"
@@ -19,7 +20,7 @@
 ANMPC_NAMESPACE_BEGIN
 
 struct PlantEffects {
-  static constexpr int max_torque_delay = 64;  // periods
+  static constexpr int max_torque_delay = ActuatorLine<2>::max_delay;  // periods
   static constexpr Real unbounded = std::numeric_limits<Real>::infinity();
 
   Vec2 coulomb = Vec2::Zero();   // N m per joint: sliding friction, and the most it holds at rest
@@ -71,10 +72,7 @@ class PhysicalPlant {
   const Vec2& applied_torque() const noexcept { return applied_; }
 
  private:
-  struct Stage {
-    Vec2 acceleration;
-    Vec2 hold;  // the torque friction must supply to keep a stuck joint at rest
-  };
+  using Stage = Stiction<2>::Stage;
   struct Pose {
     ElbowAngle elbow;  // theta2
     ElbowAngle base;   // theta1 - gravity_direction
@@ -92,28 +90,21 @@ class PhysicalPlant {
       return std::fabs(delta) <= ElbowShift::max_shift ? from.at(delta) : ElbowAngle(absolute);
     }
   };
-  struct LagFactors {
-    Real half, whole, mean;
-  };
-  static LagFactors lag_over(Real lag, Real h) noexcept;
   Trig trig_from(const Vec2& position) const noexcept;
-  Stage stage(const Pose& pose, const Vec2& velocity, const Vec2& delivered) const noexcept;
-  // The command as the actuator takes it this period: delayed, noisy, limited, times h.
-  Vec2 actuator_input(const Vec2& tau) noexcept;
-  void unstick_what_slips(const Pose& pose, const Vec2& delivered) noexcept;
+  // `sliding`: the velocity whose direction Coulomb friction opposes (the
+  // substep's first, held over its stages).
+  Stage stage(const Pose& pose, const Vec2& velocity, const Vec2& sliding, const Vec2& delivered) const noexcept;
   void substep(Real h, const Vec2& input, const Trig& trig) noexcept;
 
   Plant ideal_;  // the parameters and gains; and the whole plant when there is no effect
   PlantEffects effects_;
   bool ideal_only_;  // effects_.none(), decided once
   bool has_gravity_;
-  LagFactors lag_;
+  ActuatorLine<2> actuator_;
+  Stiction<2> stiction_;
   Vec4 state_ = Vec4::Zero();
-  Vec2 delivered_ = Vec2::Zero();  // the lag's state: the torque at the joints now
   Vec2 applied_ = Vec2::Zero();
   Vec2 applied_sum_ = Vec2::Zero();
-  std::array<Vec2, PlantEffects::max_torque_delay + 1> commands_{};  // the delay line
-  std::array<bool, 2> stuck_{false, false};
   Real start_time_ = 0.0;
   std::int64_t period_ = 0;  // time from a period count, so it does not drift
 };
