@@ -14,7 +14,6 @@
 #include <array>
 #include <cmath>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 
@@ -165,10 +164,44 @@ class SerialArm {
   }
 
   // The joints' acceleration under the joint torques `tau` (friction already
-  // in them): M(q)^-1 (tau - C(q, v) v - g(q)).
+  // in them): M(q)^-1 (tau - C(q, v) v - g(q)), by the articulated-body
+  // algorithm (three passes, no matrix of the joints' size to factor; a
+  // joint's rotor inertia adds to its articulated inertia's pivot).
   Vector acceleration(const Parameters& pi, const Vector& q, const Vector& v, const Vector& tau) const noexcept {
-    const Vector bias = rigid_torque(pi, q, v, Vector::Zero());
-    return Eigen::LDLT<Matrix>(mass_matrix(pi, q)).solve(tau - bias);
+    const State s = state(q, v, Vector::Zero(), serial_arm::Vec3::Zero());
+    std::array<Mat6, N> inertia;  // articulated, of links j..N-1, in link j's frame
+    std::array<Vec6, N> bias;     // its bias force
+    std::array<Vec6, N> coriolis;  // v_j x S_j dq_j: link j's velocity-product acceleration
+    for (int j = 0; j < N; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      inertia[k] = spatial_inertia(pi, j);
+      bias[k] = cross_force(s.velocity[k], inertia[k] * s.velocity[k]);
+      coriolis[k] = cross_motion(s.velocity[k], motion_subspace(j) * v(j));
+    }
+    std::array<Vec6, N> u_columns;  // I^A S
+    Vector pivot, reduced;          // S^T I^A S + armature, tau - S^T p^A
+    for (int j = N - 1; j >= 0; --j) {
+      const auto k = static_cast<std::size_t>(j);
+      const Vec6 subspace = motion_subspace(j);
+      u_columns[k] = inertia[k] * subspace;
+      pivot(j) = subspace.dot(u_columns[k]) + armature(pi, j);
+      reduced(j) = tau(j) - subspace.dot(bias[k]);
+      if (j == 0) break;
+      const Mat6 passed = inertia[k] - u_columns[k] * u_columns[k].transpose() / pivot(j);
+      const Vec6 passed_bias = bias[k] + passed * coriolis[k] + u_columns[k] * (reduced(j) / pivot(j));
+      inertia[k - 1] += inertia_to_parent(s.rotation[k], s.translation[k], passed);
+      bias[k - 1] += to_parent(s.rotation[k], s.translation[k], passed_bias);
+    }
+    Vector a;
+    Vec6 parent = Vec6::Zero();
+    parent.template head<3>() = -gravity_;
+    for (int j = 0; j < N; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      const Vec6 link = to_child(s.rotation[k], s.translation[k], parent) + coriolis[k];
+      a(j) = (reduced(j) - u_columns[k].dot(link)) / pivot(j);
+      parent = link + motion_subspace(j) * a(j);
+    }
+    return a;
   }
 
   const Joints& joints() const noexcept { return joints_; }

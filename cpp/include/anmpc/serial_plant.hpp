@@ -107,12 +107,30 @@ class SerialPlant {
   }
   static Real sign(Real x) noexcept { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
+  // No joint is stuck, and each one with Coulomb friction is sliding.
+  bool every_joint_slides(const Vector& sliding) const noexcept {
+    if (stiction_.any()) return false;
+    for (int j = 0; j < N; ++j) {
+      if (sliding(j) == 0.0 && parameters_(friction_column(j) + 1) > 0.0) return false;
+    }
+    return true;
+  }
+
   // Coulomb friction as in PhysicalPlant::stage: against `sliding`, the
   // substep's first velocity (or the torque that breaks a joint away); a
   // stuck joint's friction is whatever holds it, and its acceleration zero:
   // the free joints' equations, with the stuck joints' rows and columns of
   // M replaced by the identity.
   Stage stage(const Vector& q, const Vector& v, const Vector& sliding, const Vector& delivered) const noexcept {
+    if (every_joint_slides(sliding)) {
+      // Friction's direction is known without the bias: the articulated-body
+      // pass alone (about half the cost of forming and factoring M).
+      Vector tau = delivered;
+      for (int j = 0; j < N; ++j) {
+        tau(j) -= parameters_(friction_column(j)) * v(j) + parameters_(friction_column(j) + 1) * sign(sliding(j));
+      }
+      return Stage{arm_.acceleration(parameters_, q, v, tau), Vector::Zero()};
+    }
     Vector rhs = delivered - arm_.rigid_torque(parameters_, q, v, Vector::Zero());
     for (int j = 0; j < N; ++j) {
       rhs(j) -= parameters_(friction_column(j)) * v(j);
