@@ -37,9 +37,10 @@ long allocations_in_loop(const anmpc::ControllerConfig& config) {
   return allocations.load();
 }
 
-// 1e4 evaluations of a 7-joint arm's four regressors (the n-joint chain's rows)
-// and of its dynamics from the parameters; 1e3 periods of its plant with
-// stiction, lag, delay and noise.
+// 100 evaluations of a 7-joint arm's four regressors (the n-joint chain's
+// rows) and of its dynamics from the parameters, 100 periods of its plant
+// with stiction, lag, delay and noise: every call's path allocates or not
+// alike, and more would take minutes under the sanitizers' debug build.
 long allocations_in_serial_arm() {
   using anmpc::SerialPlant;
   using Arm = anmpc::SerialArm<7>;
@@ -58,8 +59,8 @@ long allocations_in_serial_arm() {
   double checksum = 0.0;
   allocations = 0;
   counting = true;
-  for (int i = 0; i < 10000; ++i) {
-    const Arm::Vector q = Arm::Vector::Constant(1e-4 * i), v = Arm::Vector::Constant(0.5);
+  for (int i = 0; i < 100; ++i) {
+    const Arm::Vector q = Arm::Vector::Constant(1e-2 * i), v = Arm::Vector::Constant(0.5);
     arm.torque_regressor(q, v, v, 0.05, y);
     checksum += y.sum();
     arm.momentum_regressor(q, v, y);
@@ -79,8 +80,8 @@ long allocations_in_serial_arm() {
   parameters.segment<21>(70).setConstant(0.05);  // friction and rotor inertias
   SerialPlant<7> plant(arm, parameters, 1e-3, 4, effects);
   plant.reset(Arm::Vector::Zero(), Arm::Vector::Zero());
-  for (int i = 0; i < 1000; ++i) {
-    plant.step(Arm::Vector::Constant(0.5 * std::sin(1e-2 * i)));
+  for (int i = 0; i < 100; ++i) {
+    plant.step(Arm::Vector::Constant(0.5 * std::sin(0.1 * i)));
     checksum += plant.position().sum();
   }
   counting = false;
@@ -95,7 +96,7 @@ int main() {
   CHECK(momentum_chain == 0);
   const long serial_arm = allocations_in_serial_arm();
   CHECK(serial_arm == 0);
-  std::printf("no_allocation: %ld allocations in 1e4 evaluations of a 7-joint arm's regressors and dynamics and 1e3 of its plant's periods\n", serial_arm);
+  std::printf("no_allocation: %ld allocations in 100 evaluations of a 7-joint arm's regressors and dynamics and 100 of its plant's periods\n", serial_arm);
   std::printf("no_allocation: %ld (paper chain) and %ld (momentum chain) allocations in 1e5 closed-loop steps\n",
               paper_chain, momentum_chain);
   return anmpc_test::failures == 0 ? 0 : 1;
