@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 
+#include "anmpc/arm_model.hpp"  // smooth_sign
 #include "anmpc/precision.hpp"
 
 ANMPC_NAMESPACE_BEGIN
@@ -77,7 +78,7 @@ class SerialArm {
     const State s = state(q, v, a, gravity_);
     contract(s, each_link([&](int j) { return wrench_regressor(s, j); }), [&](int i) { return motion_subspace(i); }, y);
     for (int i = 0; i < N; ++i) {
-      joint_columns(y, i, v(i), v(i) / std::sqrt(v(i) * v(i) + coulomb_width * coulomb_width), a(i));
+      joint_columns(y, i, v(i), smooth_sign(v(i), coulomb_width), a(i));
     }
   }
 
@@ -92,7 +93,6 @@ class SerialArm {
   void gravity_regressor(const Vector& q, Regressor& y) const noexcept {
     const State s = state(q, Vector::Zero(), Vector::Zero(), gravity_);
     contract(s, each_link([&](int j) { return wrench_regressor(s, j); }), [&](int i) { return motion_subspace(i); }, y);
-    for (int i = 0; i < N; ++i) joint_columns(y, i, 0.0, 0.0, 0.0);
   }
 
   // dT/dq as a regressor, exactly: dT/dq_i = (v_i x S_i) . H_i, with v_i
@@ -101,7 +101,6 @@ class SerialArm {
   void kinetic_gradient_regressor(const Vector& q, const Vector& v, Regressor& y) const noexcept {
     const State s = state(q, v, Vector::Zero(), serial_arm::Vec3::Zero());
     contract(s, each_link([&](int j) { return momentum_link_regressor(s, j); }), kinetic_direction(s), y);
-    for (int i = 0; i < N; ++i) joint_columns(y, i, 0.0, 0.0, 0.0);
   }
 
   // The three at once on one kinematics pass, what the n-joint chain takes
@@ -117,11 +116,7 @@ class SerialArm {
     contract(moving, links, subspace, momentum);
     contract(still, each_link([&](int j) { return wrench_regressor(still, j); }), subspace, gravity);
     contract(moving, links, kinetic_direction(moving), kinetic_gradient);
-    for (int i = 0; i < N; ++i) {
-      joint_columns(momentum, i, 0.0, 0.0, v(i));
-      joint_columns(gravity, i, 0.0, 0.0, 0.0);
-      joint_columns(kinetic_gradient, i, 0.0, 0.0, 0.0);
-    }
+    for (int i = 0; i < N; ++i) joint_columns(momentum, i, 0.0, 0.0, v(i));
   }
 
   // The same dynamics from the parameters, without forming a regressor (a
@@ -386,7 +381,8 @@ class SerialArm {
   }
 
   // Row i, link j >= i: direction(i) carried out to link j, dotted with link
-  // j's regressor (the force transform's dual); links before i: zero.
+  // j's regressor (the force transform's dual); links before i and the
+  // joint columns: zero.
   template <class DirectionOf>
   void contract(const State& s, const Links& links, const DirectionOf& direction_of, Regressor& y) const noexcept {
     y.setZero();
