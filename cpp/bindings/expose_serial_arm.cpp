@@ -65,7 +65,7 @@ class PySerialArm {
   const AnyArm& arm() const { return arm_; }
 
   void check_parameters(const Eigen::VectorXd& pi) const {
-    const int n = 13 * dof_;
+    const int n = (serial_arm::link_parameters + serial_arm::joint_parameters) * dof_;
     require(pi.size() == n && pi.allFinite(), "parameters: needs " + std::to_string(n) + " finite numbers, got " +
                                                   std::to_string(pi.size()));
   }
@@ -188,7 +188,8 @@ class PySerialPlant {
 
  private:
   static void require_non_negative_joint_terms(const Eigen::VectorXd& pi) {
-    const Eigen::Index links = pi.size() / 13 * 10;
+    const Eigen::Index links = pi.size() / (serial_arm::link_parameters + serial_arm::joint_parameters) *
+                               serial_arm::link_parameters;
     require((pi.tail(pi.size() - links).array() >= 0.0).all(),
             "parameters: the joints' frictions and rotor inertias must be >= 0");
   }
