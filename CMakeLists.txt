@@ -105,6 +105,7 @@ add_library(anmpc_core STATIC
   cpp/src/encoder.cpp
   cpp/src/physical_plant.cpp
   cpp/src/log_storage.cpp
+  cpp/src/serial_chain.cpp
   cpp/src/simulator.cpp)
 add_library(anmpc::core ALIAS anmpc_core)
 set_target_properties(anmpc_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
@@ -146,6 +147,7 @@ if(ANMPC_BUILD_PYTHON)
     cpp/bindings/expose_controller.cpp
     cpp/bindings/expose_simulator.cpp
     cpp/bindings/expose_serial_arm.cpp
+    cpp/bindings/expose_serial_chain.cpp
     cpp/bindings/construction_guard.cpp
     cpp/bindings/conversions.cpp)
   target_link_libraries(_core PRIVATE anmpc_core)

@@ -15,6 +15,7 @@ void expose_arm(pybind11::module_& m);
 void expose_controller(pybind11::module_& m);
 void expose_simulator(pybind11::module_& m);
 void expose_serial_arm(pybind11::module_& m);
+void expose_serial_chain(pybind11::module_& m);
 
 // Construction-time checks raise ValueError (pybind11 maps invalid_argument).
 inline void require(bool ok, const std::string& message) {

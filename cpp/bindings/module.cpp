@@ -13,5 +13,6 @@ PYBIND11_MODULE(_core, m) {
   anmpc::bindings::expose_controller(m);
   anmpc::bindings::expose_simulator(m);
   anmpc::bindings::expose_serial_arm(m);
+  anmpc::bindings::expose_serial_chain(m);
   anmpc::bindings::guard_inits(m);
 }

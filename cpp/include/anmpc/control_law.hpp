@@ -15,9 +15,12 @@ inline Vec2 predicted_angle(const Measurement& m, const Vec2& acceleration,
          0.5 * acceleration * horizon_time * horizon_time;
 }
 
-// theta_ddot* of (9): the constant acceleration for which (8) lands on `reference`.
-inline Vec2 predictive_acceleration(const Measurement& m, const Vec2& reference,
-                                    Real horizon_time) noexcept {
+// theta_ddot* of (9): the constant acceleration for which (8) lands on
+// `reference`, for any number of joints.
+template <int N>
+Eigen::Matrix<Real, N, 1> predictive_acceleration(const JointMeasurement<N>& m,
+                                                  const Eigen::Matrix<Real, N, 1>& reference,
+                                                  Real horizon_time) noexcept {
   return (2.0 / (horizon_time * horizon_time)) *
          (reference - m.velocity * horizon_time - m.theta);
 }

@@ -7,12 +7,16 @@
 
 ANMPC_NAMESPACE_BEGIN
 
-// Angle, velocity and acceleration as the controller sees them at one sample.
-struct Measurement {
-  Vec2 theta = Vec2::Zero();
-  Vec2 velocity = Vec2::Zero();
-  Vec2 acceleration = Vec2::Zero();
+// Angle, velocity and acceleration as a controller sees them at one sample,
+// for an arm of N joints (the two-link controller's: Measurement).
+template <int N>
+struct JointMeasurement {
+  using Vector = Eigen::Matrix<Real, N, 1>;
+  Vector theta = Vector::Zero();
+  Vector velocity = Vector::Zero();
+  Vector acceleration = Vector::Zero();
 };
+using Measurement = JointMeasurement<2>;
 
 class BackwardDifferentiator {
  public:

@@ -18,10 +18,14 @@
 
 ANMPC_NAMESPACE_BEGIN
 
-class KinematicFilter {
+// For N joints, each filtered alone (the two-link chain's: KinematicFilter).
+template <int N>
+class JointKinematicFilter {
  public:
+  using Vector = Eigen::Matrix<Real, N, 1>;
+
   // bandwidth in rad/s; the gains hold for this dt only.
-  KinematicFilter(Real bandwidth, Real dt) noexcept : dt_(dt) {
+  JointKinematicFilter(Real bandwidth, Real dt) noexcept : dt_(dt) {
     const Real p = std::exp(-bandwidth * dt);
     const Real q = 1.0 - p;
     gain_angle_ = 1.0 - p * p * p;
@@ -32,7 +36,7 @@ class KinematicFilter {
   void reset() noexcept { primed_ = false; }
 
   // The estimate at this sample: filtered angle, velocity and acceleration.
-  const Measurement& update(const Vec2& theta) noexcept {
+  const JointMeasurement<N>& update(const Vector& theta) noexcept {
     if (!primed_) {
       // At rest at the first reading.
       estimate_.theta = theta;
@@ -41,9 +45,9 @@ class KinematicFilter {
       primed_ = true;
     } else {
       // Predict one period ahead, in units of the angle: x = (theta, v dt, a dt^2 / 2).
-      const Vec2 predicted = estimate_.theta + step_velocity_ + half_step_acceleration_;
-      const Vec2 predicted_velocity = step_velocity_ + 2.0 * half_step_acceleration_;
-      const Vec2 innovation = theta - predicted;
+      const Vector predicted = estimate_.theta + step_velocity_ + half_step_acceleration_;
+      const Vector predicted_velocity = step_velocity_ + 2.0 * half_step_acceleration_;
+      const Vector innovation = theta - predicted;
       estimate_.theta = predicted + gain_angle_ * innovation;
       step_velocity_ = predicted_velocity + gain_velocity_ * innovation;
       half_step_acceleration_ += gain_acceleration_ * innovation;
@@ -53,16 +57,18 @@ class KinematicFilter {
     return estimate_;
   }
 
-  const Measurement& estimate() const noexcept { return estimate_; }
+  const JointMeasurement<N>& estimate() const noexcept { return estimate_; }
 
  private:
   Real dt_;
   Real gain_angle_, gain_velocity_, gain_acceleration_;
   bool primed_ = false;
   // The state (theta, v dt, a dt^2 / 2): the filtered angle is the estimate's.
-  Vec2 step_velocity_ = Vec2::Zero();
-  Vec2 half_step_acceleration_ = Vec2::Zero();
-  Measurement estimate_;
+  Vector step_velocity_ = Vector::Zero();
+  Vector half_step_acceleration_ = Vector::Zero();
+  JointMeasurement<N> estimate_;
 };
+
+using KinematicFilter = JointKinematicFilter<2>;
 
 ANMPC_NAMESPACE_END

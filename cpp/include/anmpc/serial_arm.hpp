@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>  // link_is_physical
 #include <Eigen/Geometry>  // cross products
 
 #include "anmpc/arm_model.hpp"  // smooth_sign
@@ -30,6 +31,25 @@ using Vec6 = Eigen::Matrix<Real, 6, 1>;
 using LinkRegressor = Eigen::Matrix<Real, 6, 10>;
 constexpr int link_parameters = 10;
 constexpr int joint_parameters = 3;  // viscous friction, Coulomb friction, rotor inertia
+using LinkParameters = Eigen::Matrix<Real, link_parameters, 1>;
+
+// Whether a link's ten parameters are a rigid body's: its pseudo-inertia
+// [[tr(I)/2 1 - I, m c], [m c^T, m]] positive semi-definite (a non-negative
+// mass, its centre within the body, the inertia's triangle inequalities;
+// the check Robot.is_physical makes), to round-off of its largest entry.
+inline bool link_is_physical(const LinkParameters& p) noexcept {
+  Mat3 inertia;
+  inertia << p(4), p(5), p(7), p(5), p(6), p(8), p(7), p(8), p(9);
+  Eigen::Matrix<Real, 4, 4> pseudo;
+  pseudo.template topLeftCorner<3, 3>() = 0.5 * inertia.trace() * Mat3::Identity() - inertia;
+  pseudo.template topRightCorner<3, 1>() = p.template segment<3>(1);
+  pseudo.template bottomLeftCorner<1, 3>() = p.template segment<3>(1).transpose();
+  pseudo(3, 3) = p(0);
+  if (!pseudo.allFinite()) return false;
+  const Real scale = pseudo.cwiseAbs().maxCoeff();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Real, 4, 4>> solver(pseudo, Eigen::EigenvaluesOnly);
+  return solver.eigenvalues().minCoeff() >= -1e-12 * scale;
+}
 }  // namespace serial_arm
 
 // One joint: its frame's pose in its parent's at q = 0 (x_parent = rotation

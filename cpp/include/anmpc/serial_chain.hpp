@@ -1,0 +1,184 @@
+// The real-sensor chain on any serial arm (docs/nlink.md, "The chain"): per
+// joint the kinematic velocity filter; the momentum residual on the arm's
+// model with each actuator's fault size and the payload-or-fault test
+// (SerialResidual); the payload on the end effector re-measured when the arm
+// changes; and the law, computed torque on the reference (5)-(7),
+// M(q) a + n(q, v) with a the predictive acceleration (9), friction fed
+// forward. What it does not do yet: fit the arm's own parameters online (the
+// model is the one it was given, but for the last link's payload).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "anmpc/control_law.hpp"
+#include "anmpc/controller_config.hpp"
+#include "anmpc/kinematic_filter.hpp"
+#include "anmpc/reference.hpp"
+#include "anmpc/serial_residual.hpp"
+
+ANMPC_NAMESPACE_BEGIN
+
+// The n-joint chain's settings; the defaults are the two-link controller's
+// where it has the same setting.
+struct SerialChainConfig {
+  Real dt = ControllerConfig{}.dt;
+  int horizon = ControllerConfig{}.horizon;
+  Real t_min = ControllerConfig{}.t_min(0);
+  Real t_max = ControllerConfig{}.t_max(0);
+  Real beta = ControllerConfig{}.beta(0);
+  Sigmoid sigmoid = ControllerConfig{}.sigmoid;
+  Real velocity_bandwidth = MomentumConfig{}.velocity_bandwidth;  // rad/s
+  Real coulomb_width = MomentumConfig{}.coulomb_width;            // rad/s
+  // The least noise level of a joint's residual before and while it is
+  // learned [N m]: the two-link detector's smaller joint's.
+  Real noise_floor = ResidualConfig{}.noise.minCoeff();
+  // How long a change of the arm is measured before the model takes it [s].
+  Real payload_window = 0.3;
+  // The payloads expected: up to this mass [kg], within this distance of
+  // the last link's frame [m]; the payload fits' prior (its standard
+  // deviations: the mass, the mass times the distance, and times its square).
+  Real payload_mass = 3.0;
+  Real payload_radius = 0.1;
+  ResidualConfig residual{};
+
+  Real horizon_time() const noexcept { return horizon * dt; }
+};
+
+// The first rule `c` breaks, if any: the shared settings by the two-link
+// controller's rules and names, then the chain's own.
+Issue check(const SerialChainConfig& c) noexcept;
+
+// The n-joint chain with the two-link controller's settings (Python's
+// ControllerConfig.momentum_chain(), its residual thresholds tuned): each
+// per-joint pair must hold one value for every joint (an Issue otherwise).
+Issue serial_chain_config(const ControllerConfig& shared, SerialChainConfig& out) noexcept;
+
+// What one update decided, per joint.
+template <int N>
+struct SerialVerdict {
+  using Vector = Eigen::Matrix<Real, N, 1>;
+  std::array<FaultKind, N> fault{};
+  Vector h_hat = Vector::Ones();
+  Vector residual = Vector::Zero();   // N m
+  Vector spread = Vector::Zero();     // the residual's expected spread, N m
+  Vector statistic = Vector::Zero();  // in units of the flag's threshold
+  bool waiting = false;               // the test is suspended (refilling, or measuring a change of the arm)
+  std::int64_t payload_changes = 0;   // changes of the arm adopted into the model
+};
+
+template <int N>
+class SerialChain {
+ public:
+  using Arm = SerialArm<N>;
+  using Vector = typename Arm::Vector;
+  using Parameters = typename Arm::Parameters;
+
+  // `model`: the arm's parameters as known (physical); `torque_limit`: the
+  // actuators' (the law's command is clipped to it, so that the residual
+  // compares the torque that can be delivered). `config`: check() first.
+  SerialChain(const Arm& arm, const Parameters& model, const Vector& torque_limit,
+              const SerialChainConfig& config) noexcept
+      : arm_(arm),
+        initial_model_(model),
+        model_(model),
+        limit_(torque_limit),
+        config_(config),
+        filter_(config.velocity_bandwidth, config.dt),
+        torque_filter_(config.velocity_bandwidth, config.dt),
+        residual_(config.dt, config.noise_floor, config.payload_window, config.payload_mass, config.payload_radius,
+                  config.residual) {}
+
+  void reset() noexcept {
+    model_ = initial_model_;
+    filter_.reset();
+    torque_filter_.reset();
+    residual_.reset();
+    applied_.setZero();
+    verdict_ = SerialVerdict<N>{};
+  }
+
+  // One control period: the measured angle `theta`, the desired path at
+  // this period and a horizon ahead; returns the torque to command.
+  // A non-finite input is refused: zero torque, nothing updated.
+  Vector update(const Vector& theta, const Vector& desired, const Vector& desired_ahead) noexcept {
+    if (!all_finite(theta) || !all_finite(desired) || !all_finite(desired_ahead)) {
+      applied_.setZero();
+      return applied_;
+    }
+    const JointMeasurement<N>& m = filter_.update(theta);
+    residual_.update(serial_momentum(arm_, model_, m.theta, m.velocity, config_.coulomb_width),
+                     torque_filter_.update(applied_).theta, config_.residual);
+    if (residual_.payload_ready()) adopt_payload();
+    record();
+    applied_ = law(m, desired, desired_ahead);
+    return applied_;
+  }
+
+  const Parameters& model() const noexcept { return model_; }
+  const SerialVerdict<N>& verdict() const noexcept { return verdict_; }
+  const JointMeasurement<N>& measurement() const noexcept { return filter_.estimate(); }
+
+ private:
+  // The law's torque: computed torque toward the reference; a partial fault's
+  // joint scaled by 1 / h_hat, a totally failed joint's torque off.
+  Vector law(const JointMeasurement<N>& m, const Vector& desired, const Vector& desired_ahead) const noexcept {
+    const Real horizon_time = config_.horizon_time();
+    Vector reference;
+    for (int j = 0; j < N; ++j) {
+      const Real error = desired(j) - m.theta(j);
+      const Real time_coeff = time_coefficient(config_.sigmoid, error, config_.t_min, config_.t_max, config_.beta);
+      reference(j) = reference_point(desired_ahead(j), error, time_coeff, horizon_time);
+    }
+    Vector torque = arm_.rigid_torque(model_, m.theta, m.velocity, predictive_acceleration(m, reference, horizon_time));
+    for (int j = 0; j < N; ++j) {
+      const int first = serial_arm::link_parameters * N + serial_arm::joint_parameters * j;
+      torque(j) += model_(first) * m.velocity(j) + model_(first + 1) * smooth_sign(m.velocity(j), config_.coulomb_width);
+      if (residual_.kind(j) == FaultKind::partial) torque(j) /= residual_.h_hat()(j);
+      if (residual_.kind(j) == FaultKind::total || !std::isfinite(torque(j))) torque(j) = 0.0;
+      torque(j) = std::clamp(torque(j), -limit_(j), limit_(j));
+    }
+    return torque;
+  }
+
+  // The measured change of the last link into the model: as fitted where
+  // the link stays a rigid body, else as a point mass (the fit's inertia is
+  // the least excited part of it); the model is kept if neither is.
+  void adopt_payload() noexcept {
+    constexpr int last = serial_arm::link_parameters * (N - 1);
+    auto link = model_.template segment<serial_arm::link_parameters>(last);
+    for (const serial_chain::Payload& change : {residual_.payload_change(), residual_.point_mass_change()}) {
+      const serial_arm::LinkParameters changed = link + change;
+      if (changed.allFinite() && serial_arm::link_is_physical(changed)) {
+        link = changed;
+        ++verdict_.payload_changes;
+        break;
+      }
+    }
+    residual_.restart();
+  }
+
+  void record() noexcept {
+    for (int j = 0; j < N; ++j) verdict_.fault[static_cast<std::size_t>(j)] = residual_.kind(j);
+    verdict_.h_hat = residual_.h_hat();
+    verdict_.residual = residual_.residual();
+    verdict_.spread = residual_.spread();
+    verdict_.statistic = residual_.statistic();
+    verdict_.waiting = residual_.waiting();
+  }
+
+  Arm arm_;
+  Parameters initial_model_;
+  Parameters model_;
+  Vector limit_;
+  SerialChainConfig config_;
+  JointKinematicFilter<N> filter_;
+  // The command through the same filter as the angle, so that the residual
+  // compares like with like (the two-link chain's reason).
+  JointKinematicFilter<N> torque_filter_;
+  SerialResidual<N> residual_;
+  Vector applied_ = Vector::Zero();  // the last command: what acts over the period to the next sample
+  SerialVerdict<N> verdict_;
+};
+
+ANMPC_NAMESPACE_END
