@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'ChainKind', 'Controller', 'CoreArmModel', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Differentiation', 'EstimateStatus', 'FaultKind', 'LawActuator', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnLostTracking', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'SerialArm', 'SerialPlant', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopCategory', 'StopPhase', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_field_docs', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'simulate']
+__all__: list[str] = ['ArmParams', 'ChainKind', 'Controller', 'CoreArmModel', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Differentiation', 'EstimateStatus', 'FaultKind', 'LawActuator', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnLostTracking', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'SerialArm', 'SerialPlant', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopCategory', 'StopPhase', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_field_docs', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'run_serial_loop', 'simulate']
 class CoreArmModel:
     """
     The arm's fixed part, as the core holds it (anmpc.ArmModel).
@@ -1495,6 +1495,10 @@ def regressor_joint1(theta2: typing.SupportsFloat | typing.SupportsIndex, veloci
 def regressor_joint2(theta2: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[1, 3]"]:
     """
     D2 of (17).
+    """
+def run_serial_loop(plant: SerialPlant, model: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], config: CoreConfig, desired: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], desired_ahead: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], counts_per_rev: typing.SupportsFloat | typing.SupportsIndex = 0.0, torque_limit: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, events: collections.abc.Sequence[tuple[typing.SupportsInt | typing.SupportsIndex, bool, typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]]] = [], noise_floor: typing.SupportsFloat | typing.SupportsIndex = 0.004, payload_window: typing.SupportsFloat | typing.SupportsIndex = 0.3, payload_mass: typing.SupportsFloat | typing.SupportsIndex = 3.0, payload_radius: typing.SupportsFloat | typing.SupportsIndex = 0.1) -> dict:
+    """
+    The n-joint chain (anmpc/serial_chain.hpp) in closed loop with `plant` from its state, one period per row of `desired` (and `desired_ahead`, a horizon on); `model`: the arm as the chain knows it; `config`: the two-link controller's (its per-joint pairs one value each); events: (period, changes_arm, parameters or gains). Returns the log as arrays, per period and joint.
     """
 def simulate(setup: SimulationSetup) -> dict:
     """

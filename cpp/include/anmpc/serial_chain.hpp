@@ -109,6 +109,13 @@ class SerialChain {
     const JointMeasurement<N>& m = filter_.update(theta);
     residual_.update(serial_momentum(arm_, model_, m.theta, m.velocity, config_.coulomb_width),
                      torque_filter_.update(applied_).theta, config_.residual);
+    if (residual_.change_detected()) {
+      // Back to the arm as given at once: after a release, a model still
+      // holding the payload overdrives a wrist (its inertia is mostly the
+      // payload's), and the law can go unstable before the change is measured.
+      last_link() = initial_model_.template segment<serial_arm::link_parameters>(last_link_first);
+      residual_.measure_change();
+    }
     if (residual_.payload_ready()) adopt_payload();
     record();
     applied_ = law(m, desired, desired_ahead);
@@ -141,22 +148,18 @@ class SerialChain {
     return torque;
   }
 
-  // The measured change of the last link into the model: as fitted where
-  // the link stays a rigid body, else as a point mass (the fit's inertia is
-  // the least excited part of it); the model is kept if neither is.
+  // The measured payload onto the arm as given, if the last link stays a
+  // rigid body with it.
   void adopt_payload() noexcept {
-    constexpr int last = serial_arm::link_parameters * (N - 1);
-    auto link = model_.template segment<serial_arm::link_parameters>(last);
-    for (const serial_chain::Payload& change : {residual_.payload_change(), residual_.point_mass_change()}) {
-      const serial_arm::LinkParameters changed = link + change;
-      if (changed.allFinite() && serial_arm::link_is_physical(changed)) {
-        link = changed;
-        ++verdict_.payload_changes;
-        break;
-      }
+    const serial_arm::LinkParameters changed = last_link() + residual_.payload();
+    if (changed.allFinite() && serial_arm::link_is_physical(changed)) {
+      last_link() = changed;
+      ++verdict_.payload_changes;
     }
     residual_.restart();
   }
+  static constexpr int last_link_first = serial_arm::link_parameters * (N - 1);
+  auto last_link() noexcept { return model_.template segment<serial_arm::link_parameters>(last_link_first); }
 
   void record() noexcept {
     for (int j = 0; j < N; ++j) verdict_.fault[static_cast<std::size_t>(j)] = residual_.kind(j);

@@ -98,7 +98,8 @@ class SerialResidual {
         settle_periods_(periods_at_least_one(3.0 / (c.bandwidth * dt) + c.window / dt)),
         learn_periods_(periods_at_least_one(c.noise_time / dt)),
         noise_floor_(noise_floor),
-        prior_(payload_prior(payload_mass, payload_radius)) {
+        prior_(payload_prior(payload_mass, payload_radius)),
+        radius_(std::sqrt(3.0) * payload_radius) {
     reset();
   }
 
@@ -125,7 +126,19 @@ class SerialResidual {
     statistic_.setZero();
     wait_ = settle_periods_;
     collecting_ = 0;
+    change_detected_ = false;
     payload_ready_ = false;
+  }
+
+  // After change_detected(), on the model the caller has gone back to (the
+  // arm as given, without payload): measures the change over payload_window
+  // from this sample on. The residual and the payload's directions start
+  // from zero together, so r = W d holds from the first sample.
+  void measure_change() noexcept {
+    restart();
+    wait_ = 0;
+    collecting_ = payload_periods_;
+    collected_ = Window{};
   }
 
   // One sample: the rows at it and the torque the actuators delivered over
@@ -154,34 +167,43 @@ class SerialResidual {
       --wait_;
     } else if (collecting_ > 0) {
       collect();
-    } else {
+    } else if (!change_detected_) {
       test(c);
     }
   }
 
-  // A change of the arm measured whole: the last link's parameters' change
-  // d, by least squares over payload_window; the caller adopts it (or not)
-  // and restarts.
+  // The arm changed (the payload test held for confirm_time): the caller
+  // goes back to the arm as given and calls measure_change().
+  bool change_detected() const noexcept { return change_detected_; }
+  // The change measured whole (payload_window on): the caller adopts
+  // payload() (or not) and restarts.
   bool payload_ready() const noexcept { return payload_ready_; }
-  Payload payload_change() const noexcept { return solve(collected_.ww, collected_.wr); }
-  // The same change as a point mass: its mass and first moments fitted
-  // alone, its inertia the point's (a rigid body, whatever the fit).
-  Payload point_mass_change() const noexcept {
+  // The payload on the arm as given, as a point mass: its mass and first
+  // moments fitted alone, its inertia the point's (the inertia directions
+  // are the least excited, and the law's torque on a wrist is the most
+  // sensitive to them), its centre no farther out than the prior's extent
+  // (a tiny mass's fitted centre is anywhere). Zero for a mass fitted <= 0.
+  Payload payload() const noexcept {
     constexpr int moments = 4;  // m, m c
     const Eigen::Matrix<Real, moments, moments> ww =
         collected_.ww.template topLeftCorner<moments, moments>() +
         prior_.template head<moments>().asDiagonal().toDenseMatrix();
     const Eigen::Matrix<Real, moments, 1> fit = ww.ldlt().solve(collected_.wr.template head<moments>());
+    const Real mass = fit(0);
     Payload point = Payload::Zero();
-    if (!(fit(0) > 0.0)) return point;
-    const serial_arm::Vec3 h = fit.template tail<3>();
-    const serial_arm::Mat3 inertia = (h.squaredNorm() * serial_arm::Mat3::Identity() - h * h.transpose()) / fit(0);
-    point << fit(0), h(0), h(1), h(2), inertia(0, 0), inertia(0, 1), inertia(1, 1), inertia(0, 2), inertia(1, 2),
-        inertia(2, 2);
+    if (!(mass > 0.0)) return point;
+    serial_arm::Vec3 centre = fit.template tail<3>() / mass;
+    if (centre.norm() > radius_) centre *= radius_ / centre.norm();
+    const serial_arm::Mat3 inertia =
+        mass * (centre.squaredNorm() * serial_arm::Mat3::Identity() - centre * centre.transpose());
+    point << mass, mass * centre(0), mass * centre(1), mass * centre(2), inertia(0, 0), inertia(0, 1), inertia(1, 1),
+        inertia(0, 2), inertia(1, 2), inertia(2, 2);
     return point;
   }
   // Whether the detector is waiting: refilling its windows or measuring a change of the arm.
-  bool waiting() const noexcept { return learning_ > 0 || wait_ > 0 || collecting_ > 0 || payload_ready_; }
+  bool waiting() const noexcept {
+    return learning_ > 0 || wait_ > 0 || collecting_ > 0 || change_detected_ || payload_ready_;
+  }
 
   const Vector& residual() const noexcept { return residual_; }
   const Vector& spread() const noexcept { return spread_; }
@@ -213,10 +235,6 @@ class SerialResidual {
       information(i) = 1.0 / (s * s);
     }
     return information;
-  }
-  // The change d that best explains the sums under the prior.
-  Payload solve(const Normal& ww, const Payload& wr) const noexcept {
-    return (ww + prior_.asDiagonal().toDenseMatrix()).ldlt().solve(wr);
   }
 
   Vector noise_level() const noexcept {
@@ -265,7 +283,8 @@ class SerialResidual {
     return e;
   }
   Real payload_explained() const noexcept {
-    return window_.wr.dot(solve(window_.ww, window_.wr));
+    // The change d that best explains the sums under the prior, and the energy it removes.
+    return window_.wr.dot((window_.ww + prior_.asDiagonal().toDenseMatrix()).ldlt().solve(window_.wr));
   }
   Real fault_explained(int j, const ResidualConfig& c) const noexcept {
     if (!(std::fabs(filtered_torque_(j)) >= c.min_torque) || !(window_.tt(j) > 0.0)) return 0.0;
@@ -294,10 +313,7 @@ class SerialResidual {
       if (streak_[k] >= confirm_steps_) flag(j, h, c);
     }
     payload_streak_ = payload_beats_every_fault ? saturating_increment(payload_streak_) : 0;
-    if (payload_streak_ >= confirm_steps_) {
-      collecting_ = payload_periods_;
-      collected_ = Window{};
-    }
+    if (payload_streak_ >= confirm_steps_) change_detected_ = true;
   }
 
   void collect() noexcept {
@@ -338,6 +354,7 @@ class SerialResidual {
   int confirm_steps_, payload_periods_, settle_periods_, learn_periods_;
   Real noise_floor_;
   Payload prior_;
+  Real radius_;  // the farthest a payload's centre may be: the prior's extent on every axis
 
   bool primed_ = false;
   SerialMomentum<N> previous_;
@@ -358,6 +375,7 @@ class SerialResidual {
   int learning_ = 0;  // periods left of learning the noise level, after reset()
   int wait_ = 0;
   int collecting_ = 0;
+  bool change_detected_ = false;
   bool payload_ready_ = false;
 };
 
