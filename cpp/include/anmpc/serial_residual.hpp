@@ -119,6 +119,7 @@ class SerialResidual {
     primed_ = false;
     residual_.setZero();
     filtered_torque_.setZero();
+    onset_torque_.setZero();
     payload_filtered_.setZero();
     window_ = Window{};
     streak_.fill(0);
@@ -153,6 +154,17 @@ class SerialResidual {
     const Vector rate = (sample.momentum - previous_.momentum) / dt_ + 0.5 * (previous_.beta + sample.beta);
     residual_ = decay_ * residual_ + gain * (rate - applied);
     filtered_torque_ = decay_ * filtered_torque_ + gain * applied;
+    if (collecting_ == 0 && within_noise()) {
+      // No change under way: both hypotheses' regressors start again from
+      // zero, so that a change's onset meets them as it meets the residual.
+      // Run from the start instead, a payload's regressor already held its
+      // weight on the shoulder when the residual began to rise, while a
+      // wrist's torque, near zero before the grip, did not: the grip read
+      // as the wrist's total fault.
+      onset_torque_.setZero();
+      payload_filtered_.setZero();
+    }
+    onset_torque_ = decay_ * onset_torque_ + gain * applied;
     const Directions direction_rate = (sample.payload_momentum - previous_.payload_momentum) / dt_ +
                                       0.5 * (previous_.payload_beta + sample.payload_beta);
     payload_filtered_ = decay_ * payload_filtered_ - gain * direction_rate;  // r = W d
@@ -261,7 +273,7 @@ class SerialResidual {
     w.weight = window_decay_ * w.weight + 1.0;
     for (int j = 0; j < N; ++j) {
       spread_(j) = std::hypot(level(j), c.model_error * filtered_torque_(j));
-      const Real r = residual_(j) / spread_(j), t = filtered_torque_(j) / spread_(j);
+      const Real r = residual_(j) / spread_(j), t = onset_torque_(j) / spread_(j);
       w.rr(j) = window_decay_ * w.rr(j) + r * r;
       w.rt(j) = window_decay_ * w.rt(j) + r * t;
       w.tt(j) = window_decay_ * w.tt(j) + t * t;
@@ -286,28 +298,44 @@ class SerialResidual {
     // The change d that best explains the sums under the prior, and the energy it removes.
     return window_.wr.dot((window_.ww + prior_.asDiagonal().toDenseMatrix()).ldlt().solve(window_.wr));
   }
-  Real fault_explained(int j, const ResidualConfig& c) const noexcept {
-    if (!(std::fabs(filtered_torque_(j)) >= c.min_torque) || !(window_.tt(j) > 0.0)) return 0.0;
-    return window_.rt(j) * window_.rt(j) / window_.tt(j);
+  // Joint j's fault fit r_j = g tau_j: its g, within [-1, 0] (a gain falls
+  // from 1 to no less than 0, so a fault's residual is at most the torque
+  // itself), and the energy it removes. Unconstrained, a payload's weight
+  // on a wrist whose own torque is small read as g << -1, a "total fault".
+  struct FaultFit {
+    Real g = 0.0;
+    Real explained = 0.0;
+  };
+  FaultFit fault_fit(const Window& sums, int j, const ResidualConfig& c) const noexcept {
+    if (!(std::fabs(filtered_torque_(j)) >= c.min_torque) || !(sums.tt(j) > 0.0)) return {};
+    const Real g = std::clamp(sums.rt(j) / sums.tt(j), Real(-1.0), Real(0.0));
+    return {g, 2.0 * g * sums.rt(j) - g * g * sums.tt(j)};
+  }
+  // Joint j's fault on `sums`: significant (it removes at least
+  // `significant` of the residual's energy, in noise units), explaining
+  // its residual, the other joints quiet.
+  bool fault_holds(const Window& sums, const FaultFit& fit, int j, Real significant,
+                   const ResidualConfig& c) const noexcept {
+    bool quiet = true;
+    for (int i = 0; i < N; ++i) quiet = quiet && (i == j || flagged(i) || sums.rr(i) <= c.quiet * sums.weight);
+    return fit.explained >= significant && fit.explained >= c.explained * sums.rr(j) && quiet;
   }
 
   void test(const ResidualConfig& c) noexcept {
     const Real total = energy();
-    const Real significant = c.significance * window_.weight;
     const Real payload = payload_explained();
+    const Real significant = c.significance * window_.weight;
     bool payload_beats_every_fault = payload >= significant && payload >= c.explained * total;
     for (int j = 0; j < N; ++j) {
       const auto k = static_cast<std::size_t>(j);
       statistic_(j) = 0.0;
       if (flagged(j)) continue;
-      const Real explained = fault_explained(j, c);
+      const FaultFit fit = fault_fit(window_, j, c);
       payload_beats_every_fault =
-          payload_beats_every_fault && total - explained >= c.payload_margin * (total - payload);
-      bool quiet = true;
-      for (int i = 0; i < N; ++i) quiet = quiet && (i == j || flagged(i) || window_.rr(i) <= c.quiet * window_.weight);
-      const Real h = explained > 0.0 ? 1.0 + window_.rt(j) / window_.tt(j) : 1.0;
-      const bool holds = explained >= significant && explained >= c.explained * window_.rr(j) && quiet &&
-                         total - payload >= c.payload_margin * (total - explained);
+          payload_beats_every_fault && total - fit.explained >= c.payload_margin * (total - payload);
+      const bool holds = fault_holds(window_, fit, j, significant, c) &&
+                         total - payload >= c.payload_margin * (total - fit.explained);
+      const Real h = 1.0 + fit.g;
       if (holds) statistic_(j) = (1.0 - h) / (1.0 - c.partial_threshold);
       streak_[k] = holds && h < c.partial_threshold ? saturating_increment(streak_[k]) : 0;
       if (streak_[k] >= confirm_steps_) flag(j, h, c);
@@ -343,6 +371,14 @@ class SerialResidual {
     if (h_hat_(j) < c.total_threshold) kind_[static_cast<std::size_t>(j)] = FaultKind::total;
   }
 
+  // Every joint not flagged within 3 spreads (of the last sample's).
+  bool within_noise() const noexcept {
+    for (int j = 0; j < N; ++j) {
+      if (!flagged(j) && !(std::fabs(residual_(j)) <= 3.0 * spread_(j))) return false;
+    }
+    return true;
+  }
+
   bool any_flag() const noexcept {
     for (int j = 0; j < N; ++j) {
       if (flagged(j)) return true;
@@ -359,7 +395,8 @@ class SerialResidual {
   bool primed_ = false;
   SerialMomentum<N> previous_;
   Vector residual_ = Vector::Zero();
-  Vector filtered_torque_ = Vector::Zero();
+  Vector filtered_torque_ = Vector::Zero();  // the command through the observer's filter
+  Vector onset_torque_ = Vector::Zero();     // the same, from the last sample within the noise
   Directions payload_filtered_ = Directions::Zero();  // W: r = W d for a change d of the last link
   Window window_;
   Window collected_;  // unweighted, over a change of the arm's payload_window
