@@ -23,12 +23,14 @@ def path(periods, horizon=10):
     return q[:periods], q[horizon:]
 
 
-def run(seconds, events=(), counts_per_rev=0.0, model=None, config=None, **kwargs):
+def run(seconds, events=(), counts_per_rev=0.0, model=None, config=None, plant_actuator=None, **kwargs):
+    """The closed loop from the path's start; plant_actuator: the plant's
+    actuator_lag and torque_delay (kwargs: run_serial_loop's, the chain's)."""
     arm, truth = paper_arm(VERTICAL), paper_parameters()
-    desired, ahead = path(int(seconds / DT))
-    plant = _core.SerialPlant(arm, truth, DT, substeps=4)
-    plant.reset(desired[0], np.zeros(2))
     config = config or anmpc.ControllerConfig.momentum_chain(**serial_runs.CONFIG_CHANGES)
+    desired, ahead = path(int(seconds / DT), config.to_core().horizon)
+    plant = _core.SerialPlant(arm, truth, DT, substeps=4, **(plant_actuator or {}))
+    plant.reset(desired[0], np.zeros(2))
     log = _core.run_serial_loop(plant, truth if model is None else model, config.to_core(), desired, ahead,
                                 counts_per_rev=counts_per_rev, events=list(events), **kwargs)
     return log, desired
@@ -62,6 +64,25 @@ def test_a_fault_is_flagged_on_its_joint_with_its_size(joint, gain):
     assert flagged.size and start <= flagged[0] <= start + 100
     assert np.flatnonzero(log["fault"][flagged[0]]).tolist() == [joint]
     assert abs(log["h_hat"][flagged[0] + 1000, joint] - gain) < 0.05
+
+
+def test_a_known_actuator_is_neither_fault_nor_noise():
+    """A lag of 3 ms and a delay of 2 periods in the plant (its actuator line,
+    the lag solved at RK4's stages): told them, the chain's delivered torque
+    (each period's mean, in closed form) keeps the residual at the ideal
+    actuator's level and its law, predicting through them, tracks; not told,
+    the law rings and the residual is tens of N m."""
+    actuator = dict(actuator_lag=3e-3, torque_delay=2)
+    after_start = slice(1000, None)
+
+    def outcome(log, desired):
+        error = (log["theta"] - desired)[after_start]
+        return np.abs(log["residual"][after_start]).max(), np.sqrt(np.mean(error ** 2))
+
+    told_residual, told_rms = outcome(*run(4.0, plant_actuator=actuator, **actuator))
+    assert told_residual < 1e-3 and told_rms < 5e-4
+    blind_residual, blind_rms = outcome(*run(4.0, plant_actuator=actuator))
+    assert blind_residual > 1.0 and blind_rms > 5e-3
 
 
 def with_mass(parameters, mass, centre):
@@ -101,6 +122,12 @@ def test_a_bad_input_names_the_field():
         run(0.1, torque_limit=np.array([1.0, 0.0]))
     with pytest.raises(ValueError, match="payload_window"):
         run(0.1, payload_window=0.0)
+    with pytest.raises(ValueError, match="actuator_lag"):
+        run(0.1, actuator_lag=-1e-3)
+    with pytest.raises(ValueError, match="actuator_lag.*32 periods"):
+        run(0.1, actuator_lag=0.1)  # the law would predict through 100 periods
+    with pytest.raises(ValueError, match="torque_delay"):
+        run(0.1, torque_delay=_core.CoreArmModel.max_torque_delay + 1)
     arm = paper_arm(VERTICAL)
     plant = _core.SerialPlant(arm, truth, DT)
     with pytest.raises(ValueError, match="desired"):

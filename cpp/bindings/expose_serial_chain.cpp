@@ -87,7 +87,8 @@ py::dict as_dict(const SerialLog& log, const Eigen::VectorXd& final_model) {
 
 // The chain's own settings, beside the two-link controller's.
 struct ChainSettings {
-  double noise_floor, payload_window, payload_mass, payload_radius;
+  double noise_floor, payload_window, payload_mass, payload_radius, actuator_lag;
+  int torque_delay;
 };
 
 py::dict run(PySerialPlant& plant, const Eigen::VectorXd& model, const ControllerConfig& shared,
@@ -107,6 +108,8 @@ py::dict run(PySerialPlant& plant, const Eigen::VectorXd& model, const Controlle
   config.payload_window = own.payload_window;
   config.payload_mass = own.payload_mass;
   config.payload_radius = own.payload_radius;
+  config.actuator_lag = own.actuator_lag;
+  config.torque_delay = own.torque_delay;
   const std::string error = message(serial_chain_config(shared, config));
   require(error.empty(), error);
   return std::visit([&](auto& p) {
@@ -133,19 +136,21 @@ void expose_serial_chain(py::module_& m) {
       [](PySerialPlant& plant, const Eigen::VectorXd& model, const ControllerConfig& config, const Table& desired,
          const Table& desired_ahead, double counts_per_rev, const std::optional<Eigen::VectorXd>& torque_limit,
          const std::vector<EventTuple>& events, double noise_floor, double payload_window, double payload_mass,
-         double payload_radius) {
-        return run(plant, model, config, ChainSettings{noise_floor, payload_window, payload_mass, payload_radius},
-                   desired, desired_ahead, counts_per_rev, torque_limit, events);
+         double payload_radius, double actuator_lag, int torque_delay) {
+        const ChainSettings own{noise_floor, payload_window, payload_mass, payload_radius, actuator_lag, torque_delay};
+        return run(plant, model, config, own, desired, desired_ahead, counts_per_rev, torque_limit, events);
       },
       py::arg("plant"), py::arg("model"), py::arg("config"), py::arg("desired"), py::arg("desired_ahead"),
       py::arg("counts_per_rev") = 0.0, py::arg("torque_limit") = py::none(),
       py::arg("events") = std::vector<EventTuple>{}, py::arg("noise_floor") = defaults.noise_floor,
       py::arg("payload_window") = defaults.payload_window, py::arg("payload_mass") = defaults.payload_mass,
-      py::arg("payload_radius") = defaults.payload_radius,
+      py::arg("payload_radius") = defaults.payload_radius, py::arg("actuator_lag") = defaults.actuator_lag,
+      py::arg("torque_delay") = defaults.torque_delay,
       "The n-joint chain (anmpc/serial_chain.hpp) in closed loop with `plant` from its state, one period per row "
       "of `desired` (and `desired_ahead`, a horizon on); `model`: the arm as the chain knows it; `config`: the "
       "two-link controller's (its per-joint pairs one value each); events: (period, changes_arm, parameters or "
-      "gains). Returns the log as arrays, per period and joint.");
+      "gains); actuator_lag [s], torque_delay [periods]: the actuator as the chain knows it (config.law_actuator: "
+      "whether its law predicts through it). Returns the log as arrays, per period and joint.");
 }
 
 }  // namespace anmpc::bindings

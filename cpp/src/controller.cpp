@@ -48,7 +48,7 @@ Controller::Controller(const ControllerConfig& config, const ArmParams& initial_
       initial_estimate_(usable(initial_estimate)),
       chain_(make_chain(config_, model_, initial_estimate_)),
       supervisor_(config_, estimates_needed()),
-      actuator_(model_, config_.dt) {
+      actuator_(model_.torque_delay, model_.actuator_lag, config_.dt) {
   built_invalid_ = static_cast<bool>(check(config, model, !check(model))) ||
                    static_cast<bool>(check(initial_estimate)) || static_cast<bool>(check(model));
   reset();
@@ -90,7 +90,7 @@ Issue Controller::configure(const ControllerConfig& config) {
   if (!issue) {
     config_ = config;
     chain_ = make_chain(config_, model_, initial_estimate_);
-    actuator_ = DeliveredTorque(model_, config_.dt);
+    actuator_ = DeliveredTorque(model_.torque_delay, model_.actuator_lag, config_.dt);
     supervisor_ = Supervisor(config_, estimates_needed());
     built_invalid_ = false;
     reset();

@@ -15,7 +15,14 @@ Issue check(const SerialChainConfig& c) noexcept {
   shared.momentum.velocity_bandwidth = c.velocity_bandwidth;
   shared.momentum.coulomb_width = c.coulomb_width;
   shared.residual = c.residual;
+  shared.law_actuator = c.law_actuator;
   if (const Issue issue = check(shared)) return issue;
+  // The actuator, by the two-link model's rules and names.
+  ArmModel actuator;
+  actuator.actuator_lag = c.actuator_lag;
+  actuator.torque_delay = c.torque_delay;
+  if (const Issue issue = check(actuator)) return issue;
+  if (const Issue issue = check(shared, actuator)) return issue;
   Checker rules;
   rules.require(finite_positive(c.noise_floor), "noise_floor", "must be finite and > 0", c.noise_floor);
   rules.require(std::isfinite(c.payload_window) && c.payload_window >= c.dt, "payload_window",
@@ -43,6 +50,7 @@ Issue serial_chain_config(const ControllerConfig& shared, SerialChainConfig& out
   out.velocity_bandwidth = shared.momentum.velocity_bandwidth;
   out.coulomb_width = shared.momentum.coulomb_width;
   out.residual = shared.residual;
+  out.law_actuator = shared.law_actuator;
   return check(out);
 }
 

@@ -29,7 +29,7 @@ Real worst_gap(Real lag, int delay, int plant_delay, unsigned seed) {
   ArmModel model;
   model.actuator_lag = lag;
   model.torque_delay = delay;
-  DeliveredTorque delivered(model, dt);
+  DeliveredTorque delivered(model.torque_delay, model.actuator_lag, dt);
   std::mt19937 random(seed);
   std::uniform_real_distribution<Real> command(-0.5, 0.5);
   Real worst = 0.0;
@@ -55,7 +55,7 @@ void matches_the_step_response() {
   ArmModel model;
   model.actuator_lag = lag;
   model.torque_delay = 2;
-  DeliveredTorque delivered(model, dt);
+  DeliveredTorque delivered(model.torque_delay, model.actuator_lag, dt);
   Real worst = 0.0;
   for (int k = 0; k < 40; ++k) {
     const Vec2 mean = delivered.over_period(Vec2(u, -u));

@@ -7,6 +7,7 @@
 
 #include "anmpc/paper_loop.hpp"
 #include "anmpc/serial_arm.hpp"
+#include "anmpc/serial_chain.hpp"
 #include "anmpc/serial_plant.hpp"
 #include "test_support.hpp"
 
@@ -37,24 +38,37 @@ long allocations_in_loop(const anmpc::ControllerConfig& config) {
   return allocations.load();
 }
 
+using Arm7 = anmpc::SerialArm<7>;
+
+// A 7-joint arm (not a real one: its joints alternate two axes, its links
+// are 1 kg rods) and its parameters, friction and rotor inertias included.
+Arm7 seven_joint_arm() {
+  Arm7::Joints joints;
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    joints[i].translation << 0.0, 0.1 * static_cast<double>(i), 0.3;
+    joints[i].axis = i % 2 == 0 ? anmpc::serial_arm::Vec3::UnitZ() : anmpc::serial_arm::Vec3::UnitY();
+  }
+  return Arm7(joints, anmpc::serial_arm::Vec3(0.0, 0.0, -9.81));
+}
+Arm7::Parameters seven_joint_parameters() {
+  Arm7::Parameters parameters = Arm7::Parameters::Zero();
+  for (int j = 0; j < 7; ++j) {
+    parameters(10 * j) = 1.0;                                          // m
+    parameters(10 * j + 4) = parameters(10 * j + 6) = parameters(10 * j + 9) = 0.01;  // I_xx, I_yy, I_zz
+  }
+  parameters.segment<21>(70).setConstant(0.05);  // friction and rotor inertias
+  return parameters;
+}
+
 // 100 evaluations of a 7-joint arm's four regressors (the n-joint chain's
 // rows) and of its dynamics from the parameters, 100 periods of its plant
 // with stiction, lag, delay and noise: every call's path allocates or not
 // alike, and more would take minutes under the sanitizers' debug build.
 long allocations_in_serial_arm() {
   using anmpc::SerialPlant;
-  using Arm = anmpc::SerialArm<7>;
-  Arm::Joints joints;
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    joints[i].translation << 0.0, 0.1 * static_cast<double>(i), 0.3;
-    joints[i].axis = i % 2 == 0 ? anmpc::serial_arm::Vec3::UnitZ() : anmpc::serial_arm::Vec3::UnitY();
-  }
-  const Arm arm(joints, anmpc::serial_arm::Vec3(0.0, 0.0, -9.81));
-  Arm::Parameters parameters = Arm::Parameters::Zero();
-  for (int j = 0; j < 7; ++j) {
-    parameters(10 * j) = 1.0;                                          // m
-    parameters(10 * j + 4) = parameters(10 * j + 6) = parameters(10 * j + 9) = 0.01;  // I_xx, I_yy, I_zz
-  }
+  using Arm = Arm7;
+  const Arm arm = seven_joint_arm();
+  const Arm::Parameters parameters = seven_joint_parameters();
   Arm::Regressor y, gravity, gradient;
   double checksum = 0.0;
   allocations = 0;
@@ -77,7 +91,6 @@ long allocations_in_serial_arm() {
   effects.actuator_lag = 0.002;
   effects.torque_delay = 1;
   effects.torque_noise = 0.01;
-  parameters.segment<21>(70).setConstant(0.05);  // friction and rotor inertias
   SerialPlant<7> plant(arm, parameters, 1e-3, 4, effects);
   plant.reset(Arm::Vector::Zero(), Arm::Vector::Zero());
   for (int i = 0; i < 100; ++i) {
@@ -89,6 +102,48 @@ long allocations_in_serial_arm() {
   return allocations.load();
 }
 
+// 5 s of the 7-joint chain's closed loop on its plant (lag 2 ms, a period
+// of delay, both known to the chain, whose law predicts through them), a
+// payload gripped at 2.5 s (after the noise is learned) and actuator 3 at
+// half gain from 4 s: the update's every stage, the change measured and the
+// fault sized included.
+long allocations_in_serial_chain() {
+  const Arm7 arm = seven_joint_arm();
+  const Arm7::Parameters parameters = seven_joint_parameters();
+  anmpc::SerialChainConfig config;
+  config.actuator_lag = 0.002;
+  config.torque_delay = 1;
+  config.law_actuator = anmpc::LawActuator::predict;
+  CHECK(!check(config));
+  anmpc::SerialPlant<7>::Effects effects;
+  effects.actuator_lag = config.actuator_lag;
+  effects.torque_delay = config.torque_delay;
+  anmpc::SerialPlant<7> plant(arm, parameters, config.dt, 2, effects);
+  plant.reset(Arm7::Vector::Zero(), Arm7::Vector::Zero());
+  anmpc::SerialChain<7> chain(arm, parameters, Arm7::Vector::Constant(50.0), config);
+  Arm7::Parameters gripped = parameters;
+  gripped(60) += 1.0;  // 1 kg on the last link
+  Arm7::Vector half = Arm7::Vector::Ones();
+  half(3) = 0.5;
+  double checksum = 0.0;
+  allocations = 0;
+  counting = true;
+  for (int k = 0; k < 5000; ++k) {
+    if (k == 2500) plant.set_parameters(gripped);
+    if (k == 4000) plant.set_fault_gains(half);
+    const double t = k * config.dt;
+    const Arm7::Vector desired = Arm7::Vector::Constant(0.3 * std::sin(t));
+    const Arm7::Vector ahead = Arm7::Vector::Constant(0.3 * std::sin(t + config.horizon_time()));
+    plant.step(chain.update(plant.position(), desired, ahead));
+    checksum += plant.position().sum();
+  }
+  counting = false;
+  CHECK(std::isfinite(checksum));
+  CHECK(chain.verdict().payload_changes >= 1);
+  CHECK(chain.verdict().fault[3] != anmpc::FaultKind::none);
+  return allocations.load();
+}
+
 int main() {
   const long paper_chain = allocations_in_loop(anmpc::ControllerConfig{});
   const long momentum_chain = allocations_in_loop(anmpc::momentum_chain_config());
@@ -96,6 +151,10 @@ int main() {
   CHECK(momentum_chain == 0);
   const long serial_arm = allocations_in_serial_arm();
   CHECK(serial_arm == 0);
+  const long serial_chain = allocations_in_serial_chain();
+  CHECK(serial_chain == 0);
+  std::printf("no_allocation: %ld allocations in 5,000 updates of a 7-joint chain with its actuator in the model\n",
+              serial_chain);
   std::printf("no_allocation: %ld allocations in 100 evaluations of a 7-joint arm's regressors and dynamics and 100 of its plant's periods\n", serial_arm);
   std::printf("no_allocation: %ld (paper chain) and %ld (momentum chain) allocations in 1e5 closed-loop steps\n",
               paper_chain, momentum_chain);

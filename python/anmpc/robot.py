@@ -129,6 +129,12 @@ class Robot:
         links = tuple(f"{joint}.{p}" for joint in self.joint_names for p in LINK_PARAMETERS)
         return links + tuple(f"{joint}.{p}" for joint in self.joint_names for p in JOINT_PARAMETERS)
 
+    @property
+    def torque_limit(self) -> np.ndarray:
+        """Each joint's actuator limit [N m], the URDF's effort (inf where it gives none)."""
+        limit = np.array(self.model.effortLimit, dtype=float)
+        return np.where(limit > 0.0, limit, np.inf)
+
     def parameters(self) -> np.ndarray:
         """The model's parameters: the URDF's inertias, its joints' damping
         (viscous) and friction (Coulomb), and the model's armature."""

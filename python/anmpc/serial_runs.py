@@ -20,8 +20,12 @@ EFFECTS = ("none", "realistic")
 # (t_max; the two-link default of 10 s is the paper's smooth recovery): a
 # payload gripped far from a wrist's axis pushes it off by a few tenths of a
 # radian before it is measured, and a 10 s recovery keeps that error for
-# seconds.
-CONFIG_CHANGES = dict(t_max=(0.3, 0.3))
+# seconds. Their law predicts through the actuator (law_actuator), over a
+# horizon of 15 periods, not 10: the law's loop (about sqrt(2) / 15 ms = 94
+# rad/s) then sits further below the velocity filter's 250 rad/s, and with a
+# period of delay the 10-period law rings, its residual a third of its torque
+# (docs/nlink.md, "The actuator").
+CONFIG_CHANGES = dict(t_max=(0.3, 0.3), horizon=15, law_actuator="predict")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -48,7 +52,17 @@ class SerialScenario:
     actuator_lag: float = 0.0
     torque_delay: int = 0
     torque_noise: float = 0.0
+    # The actuator as the chain knows it: None, ideal; f >= 0, the arm's
+    # delay and f times its lag (1: identified right, 2 or 0.5: misjudged 2x).
+    known_actuator: Optional[float] = 1.0
     dt: float = dataclasses.field(default_factory=lambda: _core.CoreConfig().dt)
+
+    @property
+    def model_actuator(self) -> Dict[str, Any]:
+        """The chain's actuator_lag and torque_delay (run_serial_loop's keywords)."""
+        if self.known_actuator is None:
+            return dict(actuator_lag=0.0, torque_delay=0)
+        return dict(actuator_lag=self.known_actuator * self.actuator_lag, torque_delay=self.torque_delay)
 
     def path(self, periods: int) -> np.ndarray:
         t = np.arange(periods)[:, None] * self.dt
@@ -56,16 +70,21 @@ class SerialScenario:
 
 
 def random_scenario(robot, seed: int, *, duration: float = 12.0, effects: str = "none",
-                    counts_per_rev: float = 2.0 ** 17, healthy_share: float = 0.25) -> SerialScenario:
+                    counts_per_rev: float = 2.0 ** 17, healthy_share: float = 0.25,
+                    known_actuator: Optional[float] = 1.0) -> SerialScenario:
     """A random run of `robot` (an anmpc.Robot): a path within its joint
     limits, a payload of PAYLOAD_MASS gripped at 2-4 s and released at 5-7 s,
     and with probability 1 - healthy_share a fault at 8-10 s on a random
     joint, half of them total and half partial (gain FAULT_GAIN_PARTIAL).
     effects="realistic": viscous and Coulomb friction and rotor inertia in
     the arm (known to the chain), an actuator lag of up to 2 ms, a delay of
-    0 or 1 period and torque noise (not known to it)."""
+    0 or 1 period (known to it as `known_actuator` says: SerialScenario's
+    field) and torque noise (not known to it). The actuators saturate at the
+    robot's torque_limit, which the chain's law clips to as well."""
     if effects not in EFFECTS:
         raise ValueError(f"effects: one of {EFFECTS}, got {effects!r}")
+    if known_actuator is not None and not (np.isfinite(known_actuator) and known_actuator >= 0.0):
+        raise ValueError(f"known_actuator: needs None or a finite number >= 0, got {known_actuator!r}")
     if not duration >= 11.0:
         raise ValueError(f"duration: must be >= 11 s (the fault comes at 8-10 s), got {duration!r}")
     rng = np.random.default_rng(seed)
@@ -92,7 +111,8 @@ def random_scenario(robot, seed: int, *, duration: float = 12.0, effects: str = 
         grip_time=float(rng.uniform(2.0, 4.0)), release_time=float(rng.uniform(5.0, 7.0)),
         fault_joint=-1 if healthy else int(rng.integers(n)),
         fault_gain=0.0 if rng.uniform() < 0.5 else float(rng.uniform(*FAULT_GAIN_PARTIAL)),
-        fault_time=float(rng.uniform(8.0, 10.0)), counts_per_rev=counts_per_rev, **extra)
+        fault_time=float(rng.uniform(8.0, 10.0)), counts_per_rev=counts_per_rev, known_actuator=known_actuator,
+        **extra)
 
 
 def with_point_mass(parameters: np.ndarray, n: int, mass: float, offset: np.ndarray) -> np.ndarray:
@@ -125,10 +145,12 @@ def simulate(robot, scenario: SerialScenario, config: Optional[ControllerConfig]
         events.append((period(scenario.fault_time), False, gains))
     plant = _core.SerialPlant(robot.serial_arm(), scenario.truth, scenario.dt, substeps=substeps,
                               actuator_lag=scenario.actuator_lag, torque_delay=scenario.torque_delay,
-                              torque_noise=scenario.torque_noise, seed=scenario.seed)
+                              torque_noise=scenario.torque_noise, torque_limit=robot.torque_limit,
+                              seed=scenario.seed)
     plant.reset(scenario.q0, np.zeros(n))
     return _core.run_serial_loop(plant, scenario.truth, config.to_core(), path[:periods], path[horizon:],
-                                 counts_per_rev=scenario.counts_per_rev, events=events)
+                                 counts_per_rev=scenario.counts_per_rev, torque_limit=robot.torque_limit,
+                                 events=events, **scenario.model_actuator)
 
 
 def run_metrics(scenario: SerialScenario, log: Dict[str, np.ndarray]) -> Dict[str, Any]:

@@ -76,8 +76,11 @@ struct ArmModel {
 // The periods from a command to most of its torque: the delay and the lag,
 // in periods of dt (a Real: a lag of any size, an infinite count included,
 // compares before it is counted).
+inline Real actuator_periods(int torque_delay, Real actuator_lag, Real dt) noexcept {
+  return static_cast<Real>(torque_delay) + std::round(actuator_lag / dt);
+}
 inline Real actuator_periods(const ArmModel& model, Real dt) noexcept {
-  return static_cast<Real>(model.torque_delay) + std::round(model.actuator_lag / dt);
+  return actuator_periods(model.torque_delay, model.actuator_lag, dt);
 }
 
 // The fields' names in messages, in the order c1, c2, c3, mu1, mu2.

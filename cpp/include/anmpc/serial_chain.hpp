@@ -4,8 +4,10 @@
 // (SerialResidual); the payload on the end effector re-measured when the arm
 // changes; and the law, computed torque on the reference (5)-(7),
 // M(q) a + n(q, v) with a the predictive acceleration (9), friction fed
-// forward. What it does not do yet: fit the arm's own parameters online (the
-// model is the one it was given, but for the last link's payload).
+// forward; the actuator's lag and delay, known, in the residual and, on
+// request, in the law (it steers from the state predicted through them).
+// What it does not do yet: fit the arm's own parameters online (the model is
+// the one it was given, but for the last link's payload).
 #pragma once
 
 #include <array>
@@ -13,6 +15,7 @@
 
 #include "anmpc/control_law.hpp"
 #include "anmpc/controller_config.hpp"
+#include "anmpc/delivered_torque.hpp"
 #include "anmpc/kinematic_filter.hpp"
 #include "anmpc/reference.hpp"
 #include "anmpc/serial_residual.hpp"
@@ -40,6 +43,13 @@ struct SerialChainConfig {
   // deviations: the mass, the mass times the distance, and times its square).
   Real payload_mass = 3.0;
   Real payload_radius = 0.1;
+  // The actuator between the command and the joints as the chain knows it
+  // (ArmModel's fields, by its rules): the residual compares the torque it
+  // delivers, and with law_actuator = predict the law steers from the state
+  // predicted through it (the two-link controller's law_torque_predicted).
+  Real actuator_lag = 0.0;  // s, a first-order lag
+  int torque_delay = 0;     // whole periods
+  LawActuator law_actuator = ControllerConfig{}.law_actuator;
   ResidualConfig residual{};
 
   Real horizon_time() const noexcept { return horizon * dt; }
@@ -52,6 +62,8 @@ Issue check(const SerialChainConfig& c) noexcept;
 // The n-joint chain with the two-link controller's settings (Python's
 // ControllerConfig.momentum_chain(), its residual thresholds tuned): each
 // per-joint pair must hold one value for every joint (an Issue otherwise).
+// The chain's own settings (the noise floor, the payload's, the actuator's)
+// are `out`'s as given.
 Issue serial_chain_config(const ControllerConfig& shared, SerialChainConfig& out) noexcept;
 
 // What one update decided, per joint.
@@ -86,6 +98,7 @@ class SerialChain {
         config_(config),
         filter_(config.velocity_bandwidth, config.dt),
         torque_filter_(config.velocity_bandwidth, config.dt),
+        actuator_(config.torque_delay, config.actuator_lag, config.dt),
         residual_(config.dt, config.noise_floor, config.payload_window, config.payload_mass, config.payload_radius,
                   config.residual) {}
 
@@ -93,6 +106,7 @@ class SerialChain {
     model_ = initial_model_;
     filter_.reset();
     torque_filter_.reset();
+    actuator_.reset();
     residual_.reset();
     applied_.setZero();
     verdict_ = SerialVerdict<N>{};
@@ -108,7 +122,7 @@ class SerialChain {
     }
     const JointMeasurement<N>& m = filter_.update(theta);
     residual_.update(serial_momentum(arm_, model_, m.theta, m.velocity, config_.coulomb_width),
-                     torque_filter_.update(applied_).theta, config_.residual);
+                     torque_filter_.update(actuator_.over_period(applied_)).theta, config_.residual);
     if (residual_.change_detected()) {
       // Back to the arm as given at once: after a release, a model still
       // holding the payload overdrives a wrist (its inertia is mostly the
@@ -118,7 +132,7 @@ class SerialChain {
     }
     if (residual_.payload_ready()) adopt_payload();
     record();
-    applied_ = law(m, desired, desired_ahead);
+    applied_ = predicts() ? law_predicted(desired, desired_ahead) : law(m, desired, desired_ahead);
     return applied_;
   }
 
@@ -127,6 +141,41 @@ class SerialChain {
   const JointMeasurement<N>& measurement() const noexcept { return filter_.estimate(); }
 
  private:
+  bool predicts() const noexcept { return config_.law_actuator == LawActuator::predict && !actuator_.ideal(); }
+
+  // law_actuator = predict: the torque computed now acts `periods` later, so
+  // the law steers from the state the arm will be in then, toward the path
+  // as far on (extrapolated along the step from desired to desired_ahead).
+  Vector law_predicted(const Vector& desired, const Vector& desired_ahead) const noexcept {
+    const auto periods = static_cast<int>(actuator_periods(config_.torque_delay, config_.actuator_lag, config_.dt));
+    const Vector on = (static_cast<Real>(periods) * config_.dt / config_.horizon_time()) * (desired_ahead - desired);
+    return law(predicted_measurement(periods), desired + on, desired_ahead + on);
+  }
+  // The measurement advanced `periods` by the model under the torques already
+  // sent as the actuator will deliver them (beyond them the last command
+  // held), a flagged joint's by its fault size.
+  JointMeasurement<N> predicted_measurement(int periods) const noexcept {
+    JointDeliveredTorque<N> future = actuator_;
+    JointMeasurement<N> m = filter_.estimate();
+    const Real dt = config_.dt;
+    for (int k = 0; k < periods; ++k) {
+      const Vector torque = future.over_period(applied_).cwiseProduct(residual_.h_hat()) - friction(m.velocity);
+      const Vector acceleration = arm_.acceleration(model_, m.theta, m.velocity, torque);
+      m.theta += dt * m.velocity + (0.5 * dt * dt) * acceleration;
+      m.velocity += dt * acceleration;
+    }
+    return m;
+  }
+  // The model's viscous and Coulomb friction torque at `velocity`.
+  Vector friction(const Vector& velocity) const noexcept {
+    Vector torque;
+    for (int j = 0; j < N; ++j) {
+      const int first = serial_arm::link_parameters * N + serial_arm::joint_parameters * j;
+      torque(j) = model_(first) * velocity(j) + model_(first + 1) * smooth_sign(velocity(j), config_.coulomb_width);
+    }
+    return torque;
+  }
+
   // The law's torque: computed torque toward the reference; a partial fault's
   // joint scaled by 1 / h_hat, a totally failed joint's torque off.
   Vector law(const JointMeasurement<N>& m, const Vector& desired, const Vector& desired_ahead) const noexcept {
@@ -137,10 +186,9 @@ class SerialChain {
       const Real time_coeff = time_coefficient(config_.sigmoid, error, config_.t_min, config_.t_max, config_.beta);
       reference(j) = reference_point(desired_ahead(j), error, time_coeff, horizon_time);
     }
-    Vector torque = arm_.rigid_torque(model_, m.theta, m.velocity, predictive_acceleration(m, reference, horizon_time));
+    Vector torque = arm_.rigid_torque(model_, m.theta, m.velocity, predictive_acceleration(m, reference, horizon_time)) +
+                    friction(m.velocity);
     for (int j = 0; j < N; ++j) {
-      const int first = serial_arm::link_parameters * N + serial_arm::joint_parameters * j;
-      torque(j) += model_(first) * m.velocity(j) + model_(first + 1) * smooth_sign(m.velocity(j), config_.coulomb_width);
       if (residual_.kind(j) == FaultKind::partial) torque(j) /= residual_.h_hat()(j);
       if (residual_.kind(j) == FaultKind::total || !std::isfinite(torque(j))) torque(j) = 0.0;
       torque(j) = std::clamp(torque(j), -limit_(j), limit_(j));
@@ -179,6 +227,7 @@ class SerialChain {
   // The command through the same filter as the angle, so that the residual
   // compares like with like (the two-link chain's reason).
   JointKinematicFilter<N> torque_filter_;
+  JointDeliveredTorque<N> actuator_;  // the actuator as known: the residual's torque is what it delivers
   SerialResidual<N> residual_;
   Vector applied_ = Vector::Zero();  // the last command: what acts over the period to the next sample
   SerialVerdict<N> verdict_;
