@@ -119,6 +119,24 @@ def test_the_cores_dynamics_are_pinocchios(name):
             np.testing.assert_allclose(mine, theirs, rtol=0, atol=1e-12 * max(1.0, np.abs(theirs).max()))
 
 
+def test_the_cores_built_in_panda_is_example_robot_datas():
+    """anmpc/panda_arm.hpp, the Panda for C++ hosts without Pinocchio: its
+    parameters and limits are the URDF's as Pinocchio reads them, and its
+    joint table gives Pinocchio's joint torques (rnea) to round-off."""
+    arm = example("panda")
+    table = _core.panda_table()
+    np.testing.assert_array_equal(table["parameters"], arm.parameters())
+    np.testing.assert_array_equal(table["torque_limit"], arm.torque_limit)
+    np.testing.assert_array_equal(table["lower_limit"], arm.model.lowerPositionLimit)
+    np.testing.assert_array_equal(table["upper_limit"], arm.model.upperPositionLimit)
+    data, rng = arm.model.createData(), np.random.default_rng(3)
+    for _ in range(20):
+        q, v, a = arm.random_q(rng), rng.normal(0, 1.5, arm.dof), rng.normal(0, 3.0, arm.dof)
+        theirs = pin.rnea(arm.model, data, q, v, a)
+        mine = table["arm"].rigid_torque(table["parameters"], q, v, a)
+        np.testing.assert_allclose(mine, theirs, rtol=0, atol=1e-12 * max(1.0, np.abs(theirs).max()))
+
+
 @pytest.mark.parametrize("name", ["ur5", "panda"])
 def test_the_cores_dynamics_are_mujocos(name):
     """The same URDF in MuJoCo, another physics engine (meshes dropped, its

@@ -10,6 +10,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "anmpc/panda_arm.hpp"
 #include "anmpc/serial_plant.hpp"
 #include "anmpc/validation_messages.hpp"
 #include "expose.hpp"
@@ -19,7 +20,26 @@ namespace py = pybind11;
 
 namespace anmpc::bindings {
 
+namespace {
+
+// The C++ core's built-in Panda (anmpc/panda_arm.hpp), for checking it against Pinocchio's.
+py::dict panda_table() {
+  const panda::Arm arm = panda::arm();
+  py::dict out;
+  out["arm"] = PySerialArm(std::vector<SerialJoint>(arm.joints().begin(), arm.joints().end()), arm.gravity());
+  out["parameters"] = Eigen::VectorXd(panda::parameters());
+  out["torque_limit"] = Eigen::VectorXd(panda::torque_limit());
+  out["lower_limit"] = Eigen::VectorXd(panda::lower_limit());
+  out["upper_limit"] = Eigen::VectorXd(panda::upper_limit());
+  return out;
+}
+
+}  // namespace
+
 void expose_serial_arm(py::module_& m) {
+  m.def("panda_table", &panda_table,
+        "The C++ core's built-in Franka Panda (anmpc/panda_arm.hpp): its SerialArm, parameters, torque and joint "
+        "limits, as a dict.");
   guarded_class<PySerialArm>(m, "SerialArm",
                              "Any serial arm's regressors and dynamics (anmpc/serial_arm.hpp), 1 to 8 joints: each joint's "
                              "pose in its parent's at q = 0, its unit axis, whether it slides, and gravity.")

@@ -132,6 +132,17 @@ py::dict run(PySerialPlant& plant, const Eigen::VectorXd& model, const Controlle
 void expose_serial_chain(py::module_& m) {
   const SerialChainConfig defaults;
   m.def(
+      "serial_chain_defaults",
+      [defaults] {
+        py::dict out;
+        out["horizon"] = defaults.horizon;
+        out["t_max"] = defaults.t_max;
+        out["law_actuator"] = std::string(law_actuator_names[static_cast<int>(defaults.law_actuator)]);
+        return out;
+      },
+      "The n-joint chain's defaults that differ from the two-link controller's (anmpc/serial_chain.hpp): horizon "
+      "[periods], t_max [s], law_actuator.");
+  m.def(
       "run_serial_loop",
       [](PySerialPlant& plant, const Eigen::VectorXd& model, const ControllerConfig& config, const Table& desired,
          const Table& desired_ahead, double counts_per_rev, const std::optional<Eigen::VectorXd>& torque_limit,

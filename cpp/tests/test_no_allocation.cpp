@@ -6,6 +6,7 @@
 #include <new>
 
 #include "anmpc/paper_loop.hpp"
+#include "anmpc/panda_arm.hpp"
 #include "anmpc/serial_arm.hpp"
 #include "anmpc/serial_chain.hpp"
 #include "anmpc/serial_plant.hpp"
@@ -102,45 +103,50 @@ long allocations_in_serial_arm() {
   return allocations.load();
 }
 
-// 5 s of the 7-joint chain's closed loop on its plant (lag 2 ms, a period
-// of delay, both known to the chain, whose law predicts through them), a
-// payload gripped at 2.5 s (after the noise is learned) and actuator 3 at
-// half gain from 4 s: the update's every stage, the change measured and the
-// fault sized included.
+// 5 s of the Panda's chain in closed loop on its plant (lag 2 ms, a period
+// of delay, both known to the chain, whose law predicts through them), 1 kg
+// gripped at 2.5 s (after the noise is learned) and actuator 2 failed from
+// 4 s: the update's every stage, the change measured and the fault sized
+// included.
 long allocations_in_serial_chain() {
-  const Arm7 arm = seven_joint_arm();
-  const Arm7::Parameters parameters = seven_joint_parameters();
+  namespace panda = anmpc::panda;
+  const panda::Arm arm = panda::arm();
+  const panda::Arm::Parameters parameters = panda::parameters();
   anmpc::SerialChainConfig config;
   config.actuator_lag = 0.002;
   config.torque_delay = 1;
-  config.law_actuator = anmpc::LawActuator::predict;
   CHECK(!check(config));
   anmpc::SerialPlant<7>::Effects effects;
   effects.actuator_lag = config.actuator_lag;
   effects.torque_delay = config.torque_delay;
+  effects.torque_limit = panda::torque_limit();
   anmpc::SerialPlant<7> plant(arm, parameters, config.dt, 2, effects);
-  plant.reset(Arm7::Vector::Zero(), Arm7::Vector::Zero());
-  anmpc::SerialChain<7> chain(arm, parameters, Arm7::Vector::Constant(50.0), config);
-  Arm7::Parameters gripped = parameters;
-  gripped(60) += 1.0;  // 1 kg on the last link
-  Arm7::Vector half = Arm7::Vector::Ones();
-  half(3) = 0.5;
+  const panda::Arm::Vector middle = 0.5 * (panda::lower_limit() + panda::upper_limit());
+  plant.reset(middle, panda::Arm::Vector::Zero());
+  anmpc::SerialChain<7> chain(arm, parameters, panda::torque_limit(), config);
+  panda::Arm::Parameters gripped = parameters;
+  gripped(60) += 1.0;   // 1 kg on the last link,
+  gripped(63) += 0.05;  // 5 cm along its z axis (m c_z)
+  gripped(64) += 0.0025;  // and its inertia about the frame's x and y axes, m c_z^2
+  gripped(66) += 0.0025;
+  panda::Arm::Vector failed = panda::Arm::Vector::Ones();
+  failed(1) = 0.0;
   double checksum = 0.0;
   allocations = 0;
   counting = true;
   for (int k = 0; k < 5000; ++k) {
     if (k == 2500) plant.set_parameters(gripped);
-    if (k == 4000) plant.set_fault_gains(half);
+    if (k == 4000) plant.set_fault_gains(failed);
     const double t = k * config.dt;
-    const Arm7::Vector desired = Arm7::Vector::Constant(0.3 * std::sin(t));
-    const Arm7::Vector ahead = Arm7::Vector::Constant(0.3 * std::sin(t + config.horizon_time()));
+    const panda::Arm::Vector desired = middle + panda::Arm::Vector::Constant(0.3 * std::sin(t));
+    const panda::Arm::Vector ahead = middle + panda::Arm::Vector::Constant(0.3 * std::sin(t + config.horizon_time()));
     plant.step(chain.update(plant.position(), desired, ahead));
     checksum += plant.position().sum();
   }
   counting = false;
   CHECK(std::isfinite(checksum));
   CHECK(chain.verdict().payload_changes >= 1);
-  CHECK(chain.verdict().fault[3] != anmpc::FaultKind::none);
+  CHECK(chain.verdict().fault[1] != anmpc::FaultKind::none);
   return allocations.load();
 }
 
@@ -153,7 +159,7 @@ int main() {
   CHECK(serial_arm == 0);
   const long serial_chain = allocations_in_serial_chain();
   CHECK(serial_chain == 0);
-  std::printf("no_allocation: %ld allocations in 5,000 updates of a 7-joint chain with its actuator in the model\n",
+  std::printf("no_allocation: %ld allocations in 5,000 updates of the Panda's chain with its actuator in the model\n",
               serial_chain);
   std::printf("no_allocation: %ld allocations in 100 evaluations of a 7-joint arm's regressors and dynamics and 100 of its plant's periods\n", serial_arm);
   std::printf("no_allocation: %ld (paper chain) and %ld (momentum chain) allocations in 1e5 closed-loop steps\n",

@@ -7,7 +7,7 @@ import enum
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'ChainKind', 'Controller', 'CoreArmModel', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Differentiation', 'EstimateStatus', 'FaultKind', 'LawActuator', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnLostTracking', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'SerialArm', 'SerialPlant', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopCategory', 'StopPhase', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_field_docs', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'regressor_joint1', 'regressor_joint2', 'run_serial_loop', 'simulate']
+__all__: list[str] = ['ArmParams', 'ChainKind', 'Controller', 'CoreArmModel', 'CoreConfig', 'CoreEncoderConfig', 'CorePlantEffects', 'CosineTrajectory', 'Differentiation', 'EstimateStatus', 'FaultKind', 'LawActuator', 'Mode', 'ModeFilter', 'ModeMethod', 'OnFault', 'OnLostTracking', 'OnPartial', 'Pairing', 'Plant', 'SampledTrajectory', 'SerialArm', 'SerialPlant', 'Sigmoid', 'SimulationSetup', 'SineSumTrajectory', 'StepInfo', 'StopCategory', 'StopPhase', 'StopReason', 'Trajectory', 'WaypointTrajectory', 'WindowEstimator3', 'WindowEstimator4', 'config_field_docs', 'config_fields', 'coriolis', 'default_max_log_bytes', 'inverse_dynamics', 'kinematic_filter', 'log_columns', 'mass_matrix', 'max_substeps', 'momentum_chain_config', 'momentum_rows', 'panda_table', 'regressor_joint1', 'regressor_joint2', 'run_serial_loop', 'serial_chain_defaults', 'simulate']
 class CoreArmModel:
     """
     The arm's fixed part, as the core holds it (anmpc.ArmModel).
@@ -1488,6 +1488,10 @@ def momentum_rows(theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64,
     """
     The momentum regressor's rows over sampled motion (for tests and studies of the method).
     """
+def panda_table() -> dict:
+    """
+    The C++ core's built-in Franka Panda (anmpc/panda_arm.hpp): its SerialArm, parameters, torque and joint limits, as a dict.
+    """
 def regressor_joint1(theta2: typing.SupportsFloat | typing.SupportsIndex, velocity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], acceleration: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[1, 4]"]:
     """
     D1 of (14).
@@ -1499,6 +1503,10 @@ def regressor_joint2(theta2: typing.SupportsFloat | typing.SupportsIndex, veloci
 def run_serial_loop(plant: SerialPlant, model: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], config: CoreConfig, desired: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], desired_ahead: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], counts_per_rev: typing.SupportsFloat | typing.SupportsIndex = 0.0, torque_limit: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, events: collections.abc.Sequence[tuple[typing.SupportsInt | typing.SupportsIndex, bool, typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]]] = [], noise_floor: typing.SupportsFloat | typing.SupportsIndex = 0.004, payload_window: typing.SupportsFloat | typing.SupportsIndex = 0.3, payload_mass: typing.SupportsFloat | typing.SupportsIndex = 3.0, payload_radius: typing.SupportsFloat | typing.SupportsIndex = 0.1, actuator_lag: typing.SupportsFloat | typing.SupportsIndex = 0.0, torque_delay: typing.SupportsInt | typing.SupportsIndex = 0) -> dict:
     """
     The n-joint chain (anmpc/serial_chain.hpp) in closed loop with `plant` from its state, one period per row of `desired` (and `desired_ahead`, a horizon on); `model`: the arm as the chain knows it; `config`: the two-link controller's (its per-joint pairs one value each); events: (period, changes_arm, parameters or gains); actuator_lag [s], torque_delay [periods]: the actuator as the chain knows it (config.law_actuator: whether its law predicts through it). Returns the log as arrays, per period and joint.
+    """
+def serial_chain_defaults() -> dict:
+    """
+    The n-joint chain's defaults that differ from the two-link controller's (anmpc/serial_chain.hpp): horizon [periods], t_max [s], law_actuator.
     """
 def simulate(setup: SimulationSetup) -> dict:
     """

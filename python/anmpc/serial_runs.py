@@ -16,16 +16,11 @@ PAYLOAD_MASS = (0.0, 3.0)    # kg, gripped on the last link
 PAYLOAD_OFFSET = 0.1         # m, its centre's largest distance from the last link's frame on each axis
 FAULT_GAIN_PARTIAL = (0.2, 0.7)
 EFFECTS = ("none", "realistic")
-# The n-joint chain's runs lead back to the path within 0.3 s at most
-# (t_max; the two-link default of 10 s is the paper's smooth recovery): a
-# payload gripped far from a wrist's axis pushes it off by a few tenths of a
-# radian before it is measured, and a 10 s recovery keeps that error for
-# seconds. Their law predicts through the actuator (law_actuator), over a
-# horizon of 15 periods, not 10: the law's loop (about sqrt(2) / 15 ms = 94
-# rad/s) then sits further below the velocity filter's 250 rad/s, and with a
-# period of delay the 10-period law rings, its residual a third of its torque
-# (docs/nlink.md, "The actuator").
-CONFIG_CHANGES = dict(t_max=(0.3, 0.3), horizon=15, law_actuator="predict")
+# The n-joint chain's own defaults where they differ from the two-link
+# controller's (anmpc/serial_chain.hpp says why): its horizon, its t_max and
+# its law through the actuator, as ControllerConfig changes.
+_CHAIN = _core.serial_chain_defaults()
+CONFIG_CHANGES = dict(t_max=(_CHAIN["t_max"],) * 2, horizon=_CHAIN["horizon"], law_actuator=_CHAIN["law_actuator"])
 
 
 @dataclasses.dataclass(frozen=True)

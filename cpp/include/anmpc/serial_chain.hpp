@@ -23,12 +23,21 @@
 ANMPC_NAMESPACE_BEGIN
 
 // The n-joint chain's settings; the defaults are the two-link controller's
-// where it has the same setting.
+// where it has the same setting, but for three, measured on random UR5 and
+// Panda runs (docs/nlink.md, "The actuator"), which Python's n-joint runs
+// take too (serial_runs.CONFIG_CHANGES, from _core.serial_chain_defaults()).
 struct SerialChainConfig {
   Real dt = ControllerConfig{}.dt;
-  int horizon = ControllerConfig{}.horizon;
+  // Periods: the law's loop, about sqrt(2) / 15 ms = 94 rad/s, well below the
+  // velocity filter's 250 rad/s. With the two-link 10, a period of delay made
+  // it ring, its residual a third of its torque.
+  int horizon = 15;
   Real t_min = ControllerConfig{}.t_min(0);
-  Real t_max = ControllerConfig{}.t_max(0);
+  // s: back to the path within 0.3 s (the two-link 10 s is the paper's smooth
+  // recovery). A payload gripped far from a wrist's axis pushes it off by a
+  // few tenths of a radian before it is measured, and a 10 s recovery kept
+  // that error for seconds.
+  Real t_max = 0.3;
   Real beta = ControllerConfig{}.beta(0);
   Sigmoid sigmoid = ControllerConfig{}.sigmoid;
   Real velocity_bandwidth = MomentumConfig{}.velocity_bandwidth;  // rad/s
@@ -49,7 +58,9 @@ struct SerialChainConfig {
   // predicted through it (the two-link controller's law_torque_predicted).
   Real actuator_lag = 0.0;  // s, a first-order lag
   int torque_delay = 0;     // whole periods
-  LawActuator law_actuator = ControllerConfig{}.law_actuator;
+  // With the plain law a lag of 2 ms and a period of delay made the UR5's
+  // runs ring: 3 of 200 diverged.
+  LawActuator law_actuator = LawActuator::predict;
   ResidualConfig residual{};
 
   Real horizon_time() const noexcept { return horizon * dt; }
@@ -176,8 +187,9 @@ class SerialChain {
     return torque;
   }
 
-  // The law's torque: computed torque toward the reference; a partial fault's
-  // joint scaled by 1 / h_hat, a totally failed joint's torque off.
+  // The law's torque: computed torque toward the reference (less the
+  // residual while a change of the arm is measured); a partial fault's joint
+  // scaled by 1 / h_hat, a totally failed joint's torque off.
   Vector law(const JointMeasurement<N>& m, const Vector& desired, const Vector& desired_ahead) const noexcept {
     const Real horizon_time = config_.horizon_time();
     Vector reference;
@@ -188,6 +200,13 @@ class SerialChain {
     }
     Vector torque = arm_.rigid_torque(model_, m.theta, m.velocity, predictive_acceleration(m, reference, horizon_time)) +
                     friction(m.velocity);
+    // While a change of the arm is measured the model is known to be wrong,
+    // and the residual is the torque it misses (r = W d): taken off the
+    // command, it holds the arm (a payload's weight on the Panda's last
+    // wrist, which the arm as given has a tenth of the inertia to resist,
+    // pushed it 0.5-0.8 rad off). The measurement is unbiased: the rows use
+    // the torque delivered, whatever it is.
+    if (residual_.measuring_change()) torque -= residual_.residual();
     for (int j = 0; j < N; ++j) {
       if (residual_.kind(j) == FaultKind::partial) torque(j) /= residual_.h_hat()(j);
       if (residual_.kind(j) == FaultKind::total || !std::isfinite(torque(j))) torque(j) = 0.0;

@@ -212,6 +212,8 @@ class SerialResidual {
         inertia(0, 2), inertia(1, 2), inertia(2, 2);
     return point;
   }
+  // Whether a change of the arm is being measured (measure_change() on, payload_ready() not yet).
+  bool measuring_change() const noexcept { return collecting_ > 0; }
   // Whether the detector is waiting: refilling its windows or measuring a change of the arm.
   bool waiting() const noexcept {
     return learning_ > 0 || wait_ > 0 || collecting_ > 0 || change_detected_ || payload_ready_;
