@@ -13,7 +13,9 @@
 // controller, plant (and physical_plant, physical_plant_effects: the plant
 // with no effect and with all of them), differentiator, reference, law, estimator1, estimator2,
 // mode_filter, detector, supervisor; and the momentum chain's controller_momentum
-// and loop_momentum, on a stream recorded from its own closed loop. --window
+// and loop_momentum, on a stream recorded from its own closed loop; the
+// Panda's serial_arm_rows_panda (one period's rows) and serial_chain_panda
+// (the n-joint chain's update, on its own recorded loop). --window
 // sets the mode filters' N, --stride their mode_stride, --mode-method their
 // method (default: the config's). Each controller
 // component reports how many of its calls ran in ANMPC mode: a benchmark of
@@ -33,7 +35,9 @@
 
 #include "anmpc/paper_loop.hpp"
 #include "anmpc/physical_plant.hpp"
+#include "anmpc/panda_arm.hpp"
 #include "anmpc/serial_arm.hpp"
+#include "anmpc/serial_loop.hpp"
 #include "anmpc/control_law.hpp"
 
 namespace {
@@ -214,27 +218,10 @@ ControllerConfig frictionless_momentum_config() {
   return config;
 }
 
-// The Franka Panda's joint frames (example-robot-data's panda.urdf: each
-// joint's origin xyz and roll about x, every axis z): the 7-joint arm whose
-// rows the n-joint chain needs each period. The rows' cost does not depend
-// on the inertias.
-SerialArm<7> panda_arm() {
-  constexpr double half_turn = 1.5707963267948966;
-  const double xyz[7][3] = {{0, 0, 0.333}, {0, 0, 0}, {0, -0.316, 0}, {0.0825, 0, 0},
-                            {-0.0825, 0.384, 0}, {0, 0, 0}, {0.088, 0, 0}};
-  const double roll[7] = {0, -half_turn, half_turn, half_turn, -half_turn, half_turn, half_turn};
-  SerialArm<7>::Joints joints;
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    joints[i].translation << xyz[i][0], xyz[i][1], xyz[i][2];
-    joints[i].rotation << 1, 0, 0, 0, std::cos(roll[i]), -std::sin(roll[i]), 0, std::sin(roll[i]), std::cos(roll[i]);
-  }
-  return SerialArm<7>(joints, serial_arm::Vec3(0.0, 0.0, -9.81));
-}
-
 // One period's rows of the 7-joint arm: momentum, gravity and dT/dq (momentum_rows).
 Component serial_arm_rows_component() {
   return [] {
-    auto arm = std::make_shared<SerialArm<7>>(panda_arm());
+    auto arm = std::make_shared<SerialArm<7>>(panda::arm());
     auto rows = std::make_shared<std::array<SerialArm<7>::Regressor, 3>>();
     return std::function<void(long)>([arm, rows](long i) {
       const SerialArm<7>::Vector q = SerialArm<7>::Vector::LinSpaced(-1.0, 1.0) * std::sin(1e-3 * static_cast<double>(i));
@@ -246,9 +233,83 @@ Component serial_arm_rows_component() {
   };
 }
 
+// The Panda's chain (SerialChain<7>, its defaults) on a stream recorded from
+// its own closed loop: 30 s of a path about the joints' middle, an actuator
+// lag of 2 ms and a period of delay (known to the chain, whose law predicts
+// through them: three forward-dynamics passes a period), a 2^17 encoder,
+// 1.5 kg gripped at 10 s and released at 17 s, joint 2 failed at 24 s.
+struct SerialRecording {
+  std::vector<panda::Arm::Vector> reading, desired, ahead;
+};
+
+SerialChainConfig panda_chain_config() {
+  SerialChainConfig config;
+  config.actuator_lag = 0.002;
+  config.torque_delay = 1;
+  return config;
+}
+
+SerialRecording record_panda_chain() {
+  const SerialChainConfig config = panda_chain_config();
+  SerialPlant<7>::Effects effects;
+  effects.actuator_lag = config.actuator_lag;
+  effects.torque_delay = config.torque_delay;
+  effects.torque_limit = panda::torque_limit();
+  const panda::Arm arm = panda::arm();
+  SerialPlant<7> plant(arm, panda::parameters(), config.dt, 2, effects);
+  const panda::Arm::Vector middle = 0.5 * (panda::lower_limit() + panda::upper_limit());
+  const panda::Arm::Vector frequency = panda::Arm::Vector::LinSpaced(0.15, 0.35);  // Hz
+  plant.reset(middle, panda::Arm::Vector::Zero());
+  SerialChain<7> chain(arm, panda::parameters(), panda::torque_limit(), config);
+  panda::Arm::Parameters gripped = panda::parameters();
+  gripped(60) += 1.5;
+  gripped(63) += 1.5 * 0.05;  // 5 cm out along the last link's z axis
+  gripped(64) += 1.5 * 0.0025;
+  gripped(66) += 1.5 * 0.0025;
+  panda::Arm::Vector failed = panda::Arm::Vector::Ones();
+  failed(1) = 0.0;
+  const auto path = [&](double t) {
+    return panda::Arm::Vector(middle + 0.3 * (two_pi * t * frequency).array().sin().matrix());
+  };
+  SerialRecording r;
+  panda::Arm::Vector reading;
+  for (long k = 0; k < cycle; ++k) {
+    if (k == 10000) plant.set_parameters(gripped);
+    if (k == 17000) plant.set_parameters(panda::parameters());
+    if (k == 24000) plant.set_fault_gains(failed);
+    const double t = static_cast<double>(k) * config.dt;
+    for (int j = 0; j < panda::joints; ++j) reading(j) = encoder_reading(plant.position()(j), 131072.0);
+    r.reading.push_back(reading);
+    r.desired.push_back(path(t));
+    r.ahead.push_back(path(t + config.horizon_time()));
+    plant.step(chain.update(r.reading.back(), r.desired.back(), r.ahead.back()));
+  }
+  return r;
+}
+
+// What the replayed chain's calls were doing, filled while they run: testing
+// for faults and changes (no flag), waiting (learning the noise, refilling
+// or measuring a change), or flagged.
+std::array<long, 3> serial_chain_states{0, 0, 0};
+
+Component serial_chain_component(const SerialRecording& r) {
+  return [&r] {
+    auto chain = std::make_shared<SerialChain<7>>(panda::arm(), panda::parameters(), panda::torque_limit(),
+                                                  panda_chain_config());
+    return std::function<void(long)>([&r, chain](long i) {
+      const std::size_t k = static_cast<std::size_t>(i % cycle);
+      if (i > 0 && k == 0) chain->reset();  // as the controller components: the recorded loop exactly
+      do_not_optimize(chain->update(r.reading[k], r.desired[k], r.ahead[k]));
+      const SerialVerdict<7>& v = chain->verdict();
+      const bool flagged = std::any_of(v.fault.begin(), v.fault.end(), [](FaultKind f) { return f != FaultKind::none; });
+      ++serial_chain_states[flagged ? 2 : (v.waiting ? 1 : 0)];
+    });
+  };
+}
+
 // Each entry builds fresh state and returns the per-call function over the recording.
 std::vector<std::pair<std::string, Component>> components(const Recording& r, const ControllerConfig& config,
-                                                          const Recording& momentum) {
+                                                          const Recording& momentum, const SerialRecording& panda) {
   return {
       {"clock overhead", [] { return [](long) {}; }},
       {"loop", loop_component(config, "loop")},
@@ -258,6 +319,7 @@ std::vector<std::pair<std::string, Component>> components(const Recording& r, co
       {"controller_momentum_frictionless",
        controller_component(momentum, frictionless_momentum_config(), "controller_momentum_frictionless")},
       {"serial_arm_rows_panda", serial_arm_rows_component()},
+      {"serial_chain_panda", serial_chain_component(panda)},
       {"plant", plant_component<Plant>(r)},
       {"physical_plant", plant_component<PhysicalPlant>(r)},
       {"physical_plant_effects", plant_component<PhysicalPlant>(r, every_effect())},
@@ -346,7 +408,8 @@ int main(int argc, char** argv) {
   const ControllerConfig config = make_config(window, stride, method);
   const Recording recording = record(config);
   const Recording momentum = record(momentum_chain_config());
-  const auto list = components(recording, config, momentum);
+  const SerialRecording panda_recording = record_panda_chain();
+  const auto list = components(recording, config, momentum, panda_recording);
 
   if (only) {
     for (const auto& [name, make] : list) {
@@ -379,6 +442,8 @@ int main(int argc, char** argv) {
     std::printf("%s: %ld calls in ANMPC, %ld in EXCITATION, %ld in SAFE_STOP\n", name.c_str(), modes[0],
                 modes[1], modes[2]);
   }
+  std::printf("serial_chain_panda: %ld calls testing, %ld waiting, %ld with a joint flagged\n",
+              serial_chain_states[0], serial_chain_states[1], serial_chain_states[2]);
   std::printf("sizeof(Controller) = %zu bytes, plus the mode filters' buffers on the heap (window %d)\n",
               sizeof(Controller), window);
   std::printf("%s}}\n", json.c_str());

@@ -1,10 +1,11 @@
 """The C++ core as an installed CMake package: configure, build and install it
 into a temporary prefix, then build and run a consumer project against it with
-find_package(anmpc CONFIG), with cmeel-eigen: the paper loop and the 1 kHz
-hosting loop. The README's C++ block, which tests/test_docs.py runs, is the
+find_package(anmpc CONFIG), with cmeel-eigen: the paper loop, the 1 kHz
+hosting loop and the 7-joint chain's 1 kHz loop on the Panda. The README's C++ block, which tests/test_docs.py runs, is the
 same with the commands written out."""
 
 import pathlib
+import re
 import subprocess
 
 import pytest
@@ -44,6 +45,15 @@ def test_installed_package_builds_and_runs_a_consumer(tmp_path, progress):
     hosted = run([tmp_path / "consumer" / "hosting_loop", "0.3"])
     assert hosted.stdout.startswith("periods 300, deadlines missed ")
     assert "after deactivate: mode SAFE_STOP, reason inactive, active no" in hosted.stdout
+    # The 7-joint chain's 1 kHz loop on the simulated Panda: the payload taken
+    # on, the failed actuator (joint 1) flagged as a total fault, and the arm
+    # tracked to within 5 mrad before it.
+    panda = run([tmp_path / "consumer" / "panda_loop", "8"])
+    assert panda.stdout.startswith("periods 8000, deadlines missed ")
+    assert "flagged: joint 1 (total" in panda.stdout and " joint 0 " not in panda.stdout
+    changes = int(re.search(r"payload changes (\d+)", panda.stdout).group(1))
+    worst = float(re.search(r"before the fault (\S+) rad", panda.stdout).group(1))
+    assert changes >= 1 and worst < 5e-3
 
 
 def test_one_version_number():

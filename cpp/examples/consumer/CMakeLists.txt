@@ -8,3 +8,6 @@ target_link_libraries(paper_loop PRIVATE anmpc::core)
 find_package(Threads REQUIRED)
 add_executable(hosting_loop hosting_loop.cpp)
 target_link_libraries(hosting_loop PRIVATE anmpc::core Threads::Threads)
+# A 1 kHz loop hosting the 7-joint chain on the simulated Panda.
+add_executable(panda_loop panda_loop.cpp)
+target_link_libraries(panda_loop PRIVATE anmpc::core Threads::Threads)
