@@ -50,8 +50,9 @@ def test_on_the_true_model_the_residual_is_zero_and_the_arm_tracks():
 
 @pytest.mark.parametrize("joint, gain", [
     pytest.param(0, 0.5, marks=pytest.mark.xfail(strict=True, reason=(
-        "missed since the tests' regressors restart at every sample within the noise (docs/nlink.md): "
-        "the residual of this partial fault crosses zero with its torque"))),
+        "a payload at the last link's frame origin, the elbow, moves joint 0's torque alone: under the "
+        "payload prior (3 kg) the test cannot tell it from this fault and waits (docs/nlink.md; with a "
+        "0.3 kg prior it is flagged in 23 ms, h_hat 0.500)"))),
     (1, 0.0)])
 def test_a_fault_is_flagged_on_its_joint_with_its_size(joint, gain):
     """At 2^16 counts/rev: flagged within 0.1 s on the faulted joint only,
@@ -104,6 +105,19 @@ def test_a_payload_is_no_fault_and_its_mass_is_measured():
     assert held[0] == pytest.approx(1.0, rel=0.05)
     np.testing.assert_allclose(held[1:4], [0.1, 0.0, 0.0], atol=0.015)  # m c
     assert np.abs(log["model"][10:20] - truth[10:20]).max() < 0.05
+
+
+def test_the_arm_is_held_while_a_payload_is_measured():
+    """2 kg gripped 0.1 m out on link 2 (its own mass is about 1 kg): while
+    the chain measures it, the residual taken off the command holds the arm
+    within 20 mrad (without it, the model as given let it sag 39 mrad), and
+    within 2.5 mrad once it is adopted."""
+    truth = paper_parameters()
+    log, desired = run(6.0, events=[(3000, True, with_mass(truth, 2.0, (0.1, 0.0, 0.0)))],
+                       counts_per_rev=2.0 ** 16)
+    error = np.abs(log["theta"] - desired)
+    assert not log["fault"].any() and log["payload_changes"][-1] >= 1
+    assert error[3000:4000].max() < 0.02 and error[4000:].max() < 2.5e-3
 
 
 def test_a_bad_input_names_the_field():
