@@ -18,6 +18,9 @@ import anmpc
 from anmpc import serial_runs
 
 
+LOST_PATH = 0.5  # rad: the real-arms issue's "loses the arm"
+
+
 @functools.lru_cache(maxsize=None)
 def _robot(name: str) -> anmpc.Robot:
     return anmpc.Robot.from_example(name)
@@ -49,6 +52,8 @@ def table(rows) -> str:
         f"|h_hat - h| 1 s after the flag: median {q(found.h_error.dropna(), 0.5)}, p95 {q(found.h_error.dropna(), 0.95)}",
         f"tracking RMS before the fault: median {q(t.tracking_rms, 0.5)} rad, p95 {q(t.tracking_rms, 0.95)} rad, "
         f"max error {t.tracking_max.max():.3g} rad",
+        f"runs that lost the path (tracking error over {LOST_PATH} rad before the fault) "
+        f"{int((t.tracking_max > LOST_PATH).sum())}",
         f"payload changes adopted per run: median {q(t.payload_changes, 0.5)}",
     ]
     return "\n".join(lines)
