@@ -308,19 +308,21 @@ class SerialResidual {
     Real g = 0.0;
     Real explained = 0.0;
   };
-  FaultFit fault_fit(const Window& sums, int j, const ResidualConfig& c) const noexcept {
-    if (!(std::fabs(filtered_torque_(j)) >= c.min_torque) || !(sums.tt(j) > 0.0)) return {};
-    const Real g = std::clamp(sums.rt(j) / sums.tt(j), Real(-1.0), Real(0.0));
-    return {g, 2.0 * g * sums.rt(j) - g * g * sums.tt(j)};
+  FaultFit fault_fit(int j, const ResidualConfig& c) const noexcept {
+    const Window& w = window_;
+    if (!(std::fabs(filtered_torque_(j)) >= c.min_torque) || !(w.tt(j) > 0.0)) return {};
+    const Real g = std::clamp(w.rt(j) / w.tt(j), Real(-1.0), Real(0.0));
+    return {g, 2.0 * g * w.rt(j) - g * g * w.tt(j)};
   }
-  // Joint j's fault on `sums`: significant (it removes at least
+  // Joint j's fault on the window: significant (it removes at least
   // `significant` of the residual's energy, in noise units), explaining
   // its residual, the other joints quiet.
-  bool fault_holds(const Window& sums, const FaultFit& fit, int j, Real significant,
+  bool fault_holds(const FaultFit& fit, int j, Real significant,
                    const ResidualConfig& c) const noexcept {
     bool quiet = true;
-    for (int i = 0; i < N; ++i) quiet = quiet && (i == j || flagged(i) || sums.rr(i) <= c.quiet * sums.weight);
-    return fit.explained >= significant && fit.explained >= c.explained * sums.rr(j) && quiet;
+    const Window& w = window_;
+    for (int i = 0; i < N; ++i) quiet = quiet && (i == j || flagged(i) || w.rr(i) <= c.quiet * w.weight);
+    return fit.explained >= significant && fit.explained >= c.explained * w.rr(j) && quiet;
   }
 
   void test(const ResidualConfig& c) noexcept {
@@ -332,10 +334,10 @@ class SerialResidual {
       const auto k = static_cast<std::size_t>(j);
       statistic_(j) = 0.0;
       if (flagged(j)) continue;
-      const FaultFit fit = fault_fit(window_, j, c);
+      const FaultFit fit = fault_fit(j, c);
       payload_beats_every_fault =
           payload_beats_every_fault && total - fit.explained >= c.payload_margin * (total - payload);
-      const bool holds = fault_holds(window_, fit, j, significant, c) &&
+      const bool holds = fault_holds(fit, j, significant, c) &&
                          total - payload >= c.payload_margin * (total - fit.explained);
       const Real h = 1.0 + fit.g;
       if (holds) statistic_(j) = (1.0 - h) / (1.0 - c.partial_threshold);
