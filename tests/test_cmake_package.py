@@ -52,7 +52,7 @@ def test_installed_package_builds_and_runs_a_consumer(tmp_path, progress):
     assert panda.stdout.startswith("periods 8000, deadlines missed ")
     assert "flagged: joint 1 (total" in panda.stdout and " joint 0 " not in panda.stdout
     changes = int(re.search(r"payload changes (\d+)", panda.stdout).group(1))
-    worst = float(re.search(r"before the fault (\S+) rad", panda.stdout).group(1))
+    worst = float(re.search(r"to the fault (\S+) rad", panda.stdout).group(1))
     assert changes >= 1 and worst < 5e-3
 
 
