@@ -59,7 +59,7 @@ struct SerialChainConfig {
   Real actuator_lag = 0.0;  // s, a first-order lag
   int torque_delay = 0;     // whole periods
   // With the plain law a lag of 2 ms and a period of delay made the UR5's
-  // runs ring: 3 of 200 diverged.
+  // runs ring: 5 of 200 held-out runs ended in NaN.
   LawActuator law_actuator = LawActuator::predict;
   ResidualConfig residual{};
 
